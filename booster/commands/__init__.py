@@ -1,0 +1,1 @@
+"""One module per `booster` subcommand (see booster/cli.py for the protocol)."""

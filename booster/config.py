@@ -1,0 +1,112 @@
+"""Typed configuration: the base class every stage config derives from, YAML loading, stable hashing.
+
+Each stage keeps its own config model next to its code (``booster/<stage>/config.py``) and derives
+from :class:`Config`. Every config
+
+* forbids unknown fields (``extra="forbid"``),
+* loads from YAML with :func:`load_config`, where a validation error names the file, the field path
+  and what was expected,
+* has a content hash (:meth:`Config.config_hash`) that is the same across processes and machines and
+  does not depend on key order or on whether a default was spelled out or omitted.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from pathlib import Path
+from typing import Any, TypeVar
+
+import yaml
+from pydantic import BaseModel, ConfigDict, ValidationError
+
+from booster.errors import ConfigError
+
+C = TypeVar("C", bound="Config")
+
+
+class Config(BaseModel):
+    """Base for all BooSTer configs."""
+
+    model_config = ConfigDict(extra="forbid", validate_assignment=True)
+
+    def canonical_json(self) -> str:
+        """All fields (defaults included), keys sorted, no whitespace: the thing that is hashed."""
+        return json.dumps(self.model_dump(mode="json"), sort_keys=True, separators=(",", ":"), allow_nan=False)
+
+    def config_hash(self, length: int = 16) -> str:
+        """sha256 over the class name and :meth:`canonical_json`; ``length`` hex digits."""
+        payload = f"{type(self).__name__}:{self.canonical_json()}".encode()
+        return hashlib.sha256(payload).hexdigest()[:length]
+
+    def to_yaml(self, path: str | Path) -> None:
+        Path(path).write_text(yaml.safe_dump(self.model_dump(mode="json"), sort_keys=True))
+
+
+def format_validation_error(err: ValidationError, source: str) -> str:
+    """One line per problem: ``<source>: field 'a.b.0': <what was expected> (got <input>)``."""
+    lines = []
+    for e in err.errors():
+        loc = ".".join(str(p) for p in e["loc"]) or "<root>"
+        got = e.get("input")
+        got_s = repr(got)
+        if len(got_s) > 60:
+            got_s = got_s[:57] + "..."
+        if e["type"] == "extra_forbidden":
+            lines.append(f"{source}: unknown field '{loc}' (not a setting of this config; check the spelling)")
+        elif e["type"] == "missing":
+            lines.append(f"{source}: field '{loc}' is required but missing")
+        else:
+            lines.append(f"{source}: field '{loc}': {e['msg']} (got {got_s})")
+    return "\n".join(lines)
+
+
+def parse_config(cls: type[C], data: dict[str, Any] | None, source: str = "<config>") -> C:
+    """Validate a dict into ``cls``; a failure raises :class:`ConfigError` naming ``source`` and fields."""
+    try:
+        return cls.model_validate(data or {})
+    except ValidationError as err:
+        raise ConfigError(format_validation_error(err, source)) from None
+
+
+def read_yaml(path: str | Path) -> dict[str, Any]:
+    p = Path(path)
+    if not p.is_file():
+        raise ConfigError(f"config file not found: {p} (pass the path of a YAML file)")
+    try:
+        data = yaml.safe_load(p.read_text())
+    except yaml.YAMLError as err:
+        raise ConfigError(f"{p}: not valid YAML: {err}") from None
+    if data is None:
+        return {}
+    if not isinstance(data, dict):
+        raise ConfigError(f"{p}: expected a mapping of settings at the top level, got {type(data).__name__}")
+    return data
+
+
+def load_config(cls: type[C], path: str | Path | None, overrides: list[str] | None = None) -> C:
+    """Load ``cls`` from a YAML file (or defaults if ``path`` is None), apply ``key.sub=value`` overrides."""
+    data = read_yaml(path) if path is not None else {}
+    if overrides:
+        data = apply_overrides(data, overrides)
+    return parse_config(cls, data, str(path) if path is not None else "<defaults>")
+
+
+def apply_overrides(data: dict[str, Any], overrides: list[str]) -> dict[str, Any]:
+    """Apply ``a.b.c=value`` strings to a nested dict (values parsed as YAML scalars/lists)."""
+    out = json.loads(json.dumps(data))  # deep copy of plain data
+    for item in overrides:
+        if "=" not in item:
+            raise ConfigError(f"override '{item}' is not of the form key.path=value")
+        key, raw = item.split("=", 1)
+        value = yaml.safe_load(raw) if raw != "" else ""
+        node = out
+        parts = key.strip().split(".")
+        for part in parts[:-1]:
+            nxt = node.get(part)
+            if not isinstance(nxt, dict):
+                nxt = {}
+                node[part] = nxt
+            node = nxt
+        node[parts[-1]] = value
+    return out
