@@ -1,0 +1,35 @@
+"""Read a disparity map of any supported format, with invalid (inf/NaN/negative) set to 0."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from booster.data.sample import clean_disparity
+from booster.errors import DataError
+from booster.io.exr import read_exr
+from booster.io.pfm import read_pfm
+from booster.io.png16 import read_disparity_png
+
+DISPARITY_EXTENSIONS = (".pfm", ".png", ".exr")
+
+
+def read_disparity(path: str | Path, scale: float = 256.0) -> np.ndarray:
+    """Dispatch by extension (.pfm / .png (value/scale) / .exr) -> float32 (H, W), invalid = 0.
+
+    Multi-channel PFM/EXR files use their first channel.
+    """
+    p = Path(path)
+    ext = p.suffix.lower()
+    if ext == ".pfm":
+        d = read_pfm(p)
+    elif ext == ".png":
+        d = read_disparity_png(p, scale=scale)
+    elif ext == ".exr":
+        d = read_exr(p)
+    else:
+        raise DataError(f"{p}: unknown disparity file type {ext!r}; expected one of {', '.join(DISPARITY_EXTENSIONS)}")
+    if d.ndim == 3:
+        d = d[:, :, 0]
+    return clean_disparity(d)
