@@ -1,0 +1,29 @@
+"""`booster compare EXPERIMENT`: the paper's tables from MLflow, deltas against baselines, bar charts."""
+
+from __future__ import annotations
+
+import argparse
+
+NAME = "compare"
+HELP = "tables (Markdown/CSV) and bar charts of an experiment's evaluation runs, with deltas vs baselines"
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("experiment", help="MLflow experiment name (a workflow's `experiment:`)")
+    p.add_argument("--tracking-uri", default=None, help="sqlite:///path/mlflow.db or http://host:5000 (default $MLFLOW_TRACKING_URI or runs/mlflow.db)")
+    p.add_argument("--out", default=None, help="directory for tables.md, tables.csv and charts/<benchmark>.png")
+    p.add_argument("--workflow-run", default=None, help="a workflow (parent) run id; default the newest")
+    p.add_argument("--metrics", default=None, help="comma-separated metrics to keep (e.g. epe,bad_2)")
+
+
+def run(args: argparse.Namespace) -> int:
+    from booster.workflow.compare import compare
+
+    res = compare(args.experiment, tracking_uri=args.tracking_uri, out_dir=args.out, workflow_run_id=args.workflow_run,
+                  metrics=args.metrics.split(",") if args.metrics else None)
+    print(res["markdown"])
+    if args.out:
+        print(f"wrote {args.out}/tables.md, {args.out}/tables.csv")
+        for c in res["charts"]:
+            print(f"chart: {c}")
+    return 0

@@ -1,0 +1,70 @@
+"""`booster generate`: single-view images (or procedural ones) -> DiffMFS stereo store, on Ray."""
+
+from __future__ import annotations
+
+import argparse
+
+NAME = "generate"
+HELP = "generate DiffMFS stereo pairs from single-view images into a Parquet store (Ray, resumable)"
+DESCRIPTION = (HELP + ". Rerunning the same command after an interruption finishes the job: complete shards are "
+               "kept, done inputs are skipped, and the result equals an uninterrupted run.")
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    src = p.add_mutually_exclusive_group(required=True)
+    src.add_argument("--images", metavar="DIR", help="folder of single-view images (searched recursively)")
+    src.add_argument("--procedural", metavar="N", type=int,
+                     help="use N procedural single-view images with their exact relative depth (needs depth: given)")
+    p.add_argument("--out", metavar="STORE", required=True, help="output store directory (created or resumed)")
+    p.add_argument("--config", metavar="YAML", help="GenerateConfig YAML (see booster/generate/config.py)")
+    p.add_argument("--set", metavar="KEY=VALUE", action="append", default=[],
+                   help="override a config field, e.g. --set inpaint=telea (repeatable)")
+    p.add_argument("--procedural-size", metavar="HxW", default="256x512", help="size of procedural images (default 256x512)")
+    p.add_argument("--limit", type=int, default=None, help="only the first N inputs (sorted)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def _size(text: str) -> tuple[int, int]:
+    from booster.errors import UserError
+
+    try:
+        h, w = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise UserError(f"--procedural-size '{text}' is not of the form HxW, e.g. 256x512") from None
+    return h, w
+
+
+def run(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from booster.config import load_config
+    from booster.errors import UserError
+    from booster.generate.config import GenerateConfig
+    from booster.generate.fanout import run_generate
+    from booster.generate.inputs import file_items, procedural_items
+
+    overrides = list(args.set)
+    if args.procedural is not None:
+        overrides = ["depth=given"] + overrides
+    cfg = load_config(GenerateConfig, args.config, overrides)
+    proc_shape = _size(args.procedural_size)
+    if args.procedural is not None:
+        if args.procedural < 1:
+            raise UserError(f"--procedural {args.procedural}: give a positive number of images")
+        if cfg.depth != "given":
+            raise UserError("--procedural images come with their depth: use depth: given")
+        items = procedural_items(args.procedural, cfg.seed)
+        desc = {"procedural": args.procedural, "shape": list(proc_shape)}
+    else:
+        items = file_items(args.images)
+        if not items:
+            raise UserError(f"no images (jpg/jpeg/png/webp/tif/tiff) under {args.images}")
+        desc = {"images": str(Path(args.images).resolve())}
+    if args.limit is not None:
+        items = items[: args.limit]
+        desc["limit"] = args.limit
+    manifest = run_generate(items, args.out, cfg, desc, proc_shape=proc_shape, progress=not args.no_progress)
+    print(f"{args.out}: {manifest.rows} samples in {len(manifest.shards)} shards, {len(manifest.rejected)} inputs rejected")
+    for r in manifest.rejected[:10]:
+        print(f"  rejected {r.id}: {r.reason}")
+    return 0

@@ -1,0 +1,62 @@
+"""`booster workflow run|status|plan FILE [--set key=value ...]`."""
+
+from __future__ import annotations
+
+import argparse
+
+NAME = "workflow"
+HELP = "run a workflow (DAG of cached, resumable stages) on Ray, or show its status / plan"
+DESCRIPTION = (
+    "Workflows are YAML files under workflows/. Outputs are content-addressed under the workflow's "
+    "output_dir: a rerun skips complete stages, resumes cut-off ones and recomputes what a change touches."
+)
+
+
+def _common(p: argparse.ArgumentParser) -> None:
+    p.add_argument("file", help="workflow YAML file, e.g. workflows/ablations.yaml")
+    p.add_argument(
+        "--set", dest="sets", action="append", default=[], metavar="KEY=VALUE",
+        help="override: a var (scale=tiny picks the 'tiny' profile) or a dotted path (stages.train.config.steps=3)",
+    )
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    sub = p.add_subparsers(dest="action", metavar="ACTION", required=True)
+    r = sub.add_parser("run", help="run the workflow")
+    _common(r)
+    r.add_argument("--local", action="store_true", help="run stages one by one in this process, without Ray")
+    r.add_argument("--tracking-uri", default=None, help="MLflow tracking URI (default $MLFLOW_TRACKING_URI or runs/mlflow.db)")
+    r.add_argument("--no-tracking", action="store_true", help="do not log to MLflow")
+    r.add_argument("--address", default=None, help="Ray cluster address (default $RAY_ADDRESS, else a local cluster)")
+    s = sub.add_parser("status", help="per stage: done / cached / stale / partial / pending")
+    _common(s)
+    pl = sub.add_parser("plan", help="what a run would do and why")
+    _common(pl)
+
+
+def run(args: argparse.Namespace) -> int:
+    from booster.workflow.plan import format_plan, make_plan
+    from booster.workflow.spec import load_workflow
+
+    wf = load_workflow(args.file, args.sets)
+    if args.action == "status":
+        print(f"workflow {wf.name}  outputs: {wf.output_root}")
+        print(format_plan(make_plan(wf), verbose=False))
+        return 0
+    if args.action == "plan":
+        entries = make_plan(wf)
+        print(f"workflow {wf.name}: {sum(e.action != 'skip' for e in entries)} of {len(entries)} stages would run")
+        print(format_plan(entries, verbose=True))
+        return 0
+
+    from booster.workflow.runner import run_workflow
+
+    summary = run_workflow(wf, local=args.local, tracking_uri=args.tracking_uri, track=not args.no_tracking, ray_address=args.address)
+    print()
+    print(summary.table())
+    if summary.tracking_uri:
+        print(f"MLflow: workflow run {summary.workflow_run_id} in {summary.tracking_uri}")
+    for f in summary.failures():
+        if f.status == "failed":
+            print(f"FAILED {f.error}")
+    return 0 if summary.ok else 1

@@ -1,0 +1,177 @@
+"""The one Arrow schema of the stereo store, and sample <-> row encoding.
+
+Columns (schema version 1):
+
+=========== ================ ==========================================================================
+column      Arrow type       content
+=========== ================ ==========================================================================
+id          string           sample id, unique within a store
+source      string           source name (``procedural``, ``kitti2015``, ...)
+height      int32            H
+width       int32            W
+left        binary           PNG bytes of the (H, W, 3) uint8 RGB left image
+right       binary           PNG bytes of the right image
+disp        binary, null     raw little-endian float32, H*W*4 bytes, row-major; null = no ground truth
+valid       binary, null     np.packbits of the (H, W) bool mask, row-major, MSB first; null = absent
+nonocc      binary, null     packed bits like ``valid``; null = absent
+mono        binary, null     raw little-endian float32 like ``disp``; null = no mono pseudo-label
+provenance  string           JSON object
+=========== ================ ==========================================================================
+
+Float arrays are raw bytes rather than ``list<float32>`` because decoding is one ``np.frombuffer``
+over the Arrow buffer (no per-element conversion) and the bits stay exactly as written (NaN payloads,
+-0.0); Parquet's ZSTD page compression still applies to them. The schema version lives in the Arrow
+schema metadata under ``booster.schema_version``.
+"""
+
+from __future__ import annotations
+
+import json
+from typing import Any, Mapping
+
+import cv2
+import numpy as np
+import pyarrow as pa
+
+from booster.data.sample import StereoSample
+from booster.errors import DataError
+
+SCHEMA_VERSION = 1
+PNG_LEVEL = 1  # zlib level for image PNGs: level 1 writes 3-4x faster than 6 for ~10 % more bytes
+
+SCHEMA = pa.schema(
+    [
+        pa.field("id", pa.string(), nullable=False),
+        pa.field("source", pa.string(), nullable=False),
+        pa.field("height", pa.int32(), nullable=False),
+        pa.field("width", pa.int32(), nullable=False),
+        pa.field("left", pa.binary(), nullable=False),
+        pa.field("right", pa.binary(), nullable=False),
+        pa.field("disp", pa.binary(), nullable=True),
+        pa.field("valid", pa.binary(), nullable=True),
+        pa.field("nonocc", pa.binary(), nullable=True),
+        pa.field("mono", pa.binary(), nullable=True),
+        pa.field("provenance", pa.string(), nullable=False),
+    ],
+    metadata={
+        "booster.schema_version": str(SCHEMA_VERSION),
+        "booster.encoding": json.dumps(
+            {"left": "png-rgb8", "right": "png-rgb8", "disp": "f32le-raw", "mono": "f32le-raw",
+             "valid": "packbits-msb", "nonocc": "packbits-msb", "provenance": "json"}
+        ),
+    },
+)
+
+COLUMNS = tuple(SCHEMA.names)
+# Parquet codec per column: PNGs are already compressed, raw floats and bit masks are not.
+COMPRESSION = {"id": "ZSTD", "source": "ZSTD", "height": "ZSTD", "width": "ZSTD", "left": "NONE",
+               "right": "NONE", "disp": "ZSTD", "valid": "ZSTD", "nonocc": "ZSTD", "mono": "ZSTD",
+               "provenance": "ZSTD"}
+
+
+def schema_version_of(schema: pa.Schema) -> int | None:
+    meta = schema.metadata or {}
+    raw = meta.get(b"booster.schema_version")
+    return int(raw) if raw is not None else None
+
+
+# ---------------------------------------------------------------- encoding
+
+def encode_png(rgb: np.ndarray) -> bytes:
+    ok, buf = cv2.imencode(".png", cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2BGR),
+                           [cv2.IMWRITE_PNG_COMPRESSION, PNG_LEVEL])
+    if not ok:  # pragma: no cover - cv2 fails only on invalid input, which validate() excludes
+        raise DataError("could not PNG-encode an image")
+    return buf.tobytes()
+
+
+def _f32(arr: np.ndarray | None) -> bytes | None:
+    return None if arr is None else np.ascontiguousarray(arr, dtype="<f4").tobytes()
+
+
+def _bits(mask: np.ndarray | None) -> bytes | None:
+    return None if mask is None else np.packbits(np.ascontiguousarray(mask, dtype=bool).ravel()).tobytes()
+
+
+def encode_sample(sample: StereoSample) -> dict[str, Any]:
+    """A validated sample -> one row (dict of plain Python values) of :data:`SCHEMA`."""
+    try:
+        sample.validate()
+    except ValueError as err:
+        raise DataError(str(err)) from None
+    h, w = sample.shape
+    try:
+        prov = json.dumps(sample.provenance, sort_keys=True, allow_nan=True)
+    except TypeError as err:
+        raise DataError(f"sample '{sample.id}': provenance is not JSON-serialisable ({err})") from None
+    return {
+        "id": str(sample.id),
+        "source": str(sample.source),
+        "height": h,
+        "width": w,
+        "left": encode_png(sample.left),
+        "right": encode_png(sample.right),
+        "disp": _f32(sample.disp),
+        "valid": _bits(sample.valid),
+        "nonocc": _bits(sample.nonocc),
+        "mono": _f32(sample.mono),
+        "provenance": prov,
+    }
+
+
+# ---------------------------------------------------------------- decoding
+
+_IMREAD_RGB = getattr(cv2, "IMREAD_COLOR_RGB", None)
+
+def decode_png(data, h: int, w: int, what: str) -> np.ndarray:
+    """PNG bytes (or any buffer) -> (h, w, 3) uint8 RGB; DataError if broken or of the wrong size."""
+    buf = np.frombuffer(data, np.uint8)
+    if _IMREAD_RGB is not None:
+        img = cv2.imdecode(buf, _IMREAD_RGB)
+    else:  # OpenCV < 4.10 has no RGB read flag
+        img = cv2.imdecode(buf, cv2.IMREAD_COLOR)
+        img = None if img is None else cv2.cvtColor(img, cv2.COLOR_BGR2RGB)
+    if img is None or img.shape != (h, w, 3):
+        got = "undecodable bytes" if img is None else f"shape {img.shape}"
+        raise DataError(f"{what}: expected a ({h}, {w}, 3) PNG image, got {got}")
+    return img
+
+
+def _unf32(data, h: int, w: int, what: str) -> np.ndarray | None:
+    if data is None:
+        return None
+    arr = np.frombuffer(data, dtype="<f4")
+    if arr.size != h * w:
+        raise DataError(f"{what}: expected {h * w} float32 values, got {arr.size}")
+    return arr.reshape(h, w).astype(np.float32, copy=True)
+
+
+def _unbits(data, h: int, w: int, what: str) -> np.ndarray | None:
+    if data is None:
+        return None
+    packed = np.frombuffer(data, dtype=np.uint8)
+    if packed.size != (h * w + 7) // 8:
+        raise DataError(f"{what}: expected {(h * w + 7) // 8} bytes of packed bits, got {packed.size}")
+    return np.unpackbits(packed, count=h * w).reshape(h, w).view(bool)
+
+
+def decode_row(row: Mapping[str, Any], where: str = "store row") -> StereoSample:
+    """One row of :data:`SCHEMA` (bytes or Arrow buffers as values) -> :class:`StereoSample`."""
+    h, w = int(row["height"]), int(row["width"])
+    what = f"{where} '{row['id']}'"
+    prov = row["provenance"]
+    try:
+        provenance = json.loads(prov) if prov else {}
+    except json.JSONDecodeError as err:
+        raise DataError(f"{what}: provenance is not valid JSON ({err})") from None
+    return StereoSample(
+        id=str(row["id"]),
+        source=str(row["source"]),
+        left=decode_png(row["left"], h, w, f"{what} left"),
+        right=decode_png(row["right"], h, w, f"{what} right"),
+        disp=_unf32(row.get("disp"), h, w, f"{what} disp"),
+        valid=_unbits(row.get("valid"), h, w, f"{what} valid"),
+        nonocc=_unbits(row.get("nonocc"), h, w, f"{what} nonocc"),
+        mono=_unf32(row.get("mono"), h, w, f"{what} mono"),
+        provenance=provenance,
+    )

@@ -1,0 +1,195 @@
+"""Read a stereo store: random access by row (for torch), verification, Ray Data streaming."""
+
+from __future__ import annotations
+
+import bisect
+import os
+from collections import OrderedDict
+from pathlib import Path
+from typing import Iterator
+
+import numpy as np
+import pyarrow as pa
+import pyarrow.parquet as pq
+
+from booster.data.manifest import Manifest, read_manifest, sha256_file
+from booster.data.sample import StereoSample
+from booster.data.schema import COLUMNS, SCHEMA, decode_row
+from booster.errors import DataError
+
+_BINARY = ("left", "right", "disp", "valid", "nonocc", "mono")
+
+
+class StereoStore:
+    """A store directory opened for reading. ``store[i]`` decodes row ``i`` (over all shards in
+    manifest order) into a :class:`StereoSample`.
+
+    Row groups are read whole and kept in a small LRU cache (``cache_row_groups``), so sequential or
+    shard-local access decodes each row group once. Parquet page checksums are verified on every read;
+    ``check_sha256=True`` also checks each shard's whole-file checksum the first time it is opened.
+    Any damage surfaces as a :class:`DataError` naming the shard. Safe to pickle (torch workers reopen
+    the files in their own process).
+    """
+
+    def __init__(self, path: str | Path, cache_row_groups: int = 4, check_sha256: bool = False):
+        self.path = Path(path)
+        self.manifest: Manifest = read_manifest(self.path)
+        self.cache_row_groups = max(1, int(cache_row_groups))
+        self.check_sha256 = bool(check_sha256)
+        missing = [s.name for s in self.manifest.shards if not (self.path / s.name).is_file()]
+        if missing:
+            raise DataError(f"store {self.path}: shard file(s) missing: {', '.join(missing[:5])} "
+                            "(re-run the ingest with --resume to rebuild them)")
+        self._offsets = np.cumsum([0] + [s.rows for s in self.manifest.shards]).tolist()
+        self._reset()
+
+    def _reset(self) -> None:
+        self._pid = os.getpid()
+        self._files: dict[int, pq.ParquetFile] = {}
+        self._rg_offsets: dict[int, list[int]] = {}
+        self._cache: OrderedDict = OrderedDict()
+        self._ids: list[str] | None = None
+
+    def __getstate__(self):
+        state = self.__dict__.copy()
+        for k in ("_files", "_rg_offsets", "_cache", "_ids"):
+            state.pop(k, None)
+        return state
+
+    def __setstate__(self, state):
+        self.__dict__.update(state)
+        self._reset()
+
+    # ------------------------------------------------------------ basics
+    def __len__(self) -> int:
+        return self._offsets[-1]
+
+    def shard_paths(self) -> list[Path]:
+        return [self.path / s.name for s in self.manifest.shards]
+
+    def locate(self, index: int) -> tuple[int, int]:
+        """Row ``index`` -> (shard number, row inside that shard)."""
+        n = len(self)
+        if index < 0:
+            index += n
+        if not 0 <= index < n:
+            raise IndexError(f"row {index} out of range for store {self.path} with {n} rows")
+        s = bisect.bisect_right(self._offsets, index) - 1
+        return s, index - self._offsets[s]
+
+    def _corrupt(self, shard: int, err: Exception) -> DataError:
+        name = self.manifest.shards[shard].name
+        first = str(err).strip().splitlines()[0] if str(err).strip() else type(err).__name__
+        return DataError(f"store {self.path}: shard {name} is corrupt or unreadable ({first}); "
+                         f"`booster info {self.path} --verify` lists damaged shards; re-ingest them")
+
+    def _file(self, shard: int) -> pq.ParquetFile:
+        if self._pid != os.getpid():
+            self._reset()
+        f = self._files.get(shard)
+        if f is None:
+            info = self.manifest.shards[shard]
+            path = self.path / info.name
+            try:
+                if path.stat().st_size != info.size_bytes:
+                    raise DataError(f"size {path.stat().st_size} bytes, manifest says {info.size_bytes}")
+                if self.check_sha256 and sha256_file(path) != info.sha256:
+                    raise DataError("sha256 does not match the manifest")
+                f = pq.ParquetFile(path, page_checksum_verification=True)
+                if f.metadata.num_rows != info.rows:
+                    raise DataError(f"{f.metadata.num_rows} rows, manifest says {info.rows}")
+                if f.schema_arrow.remove_metadata() != SCHEMA.remove_metadata():
+                    raise DataError("columns differ from the store schema")
+            except (OSError, pa.ArrowException, DataError) as err:
+                raise self._corrupt(shard, err) from None
+            md = f.metadata
+            self._rg_offsets[shard] = np.cumsum([0] + [md.row_group(i).num_rows for i in range(md.num_row_groups)]).tolist()
+            self._files[shard] = f
+        return f
+
+    def _row_group(self, shard: int, rg: int) -> dict[str, list]:
+        key = (shard, rg)
+        hit = self._cache.get(key)
+        if hit is not None:
+            self._cache.move_to_end(key)
+            return hit
+        f = self._file(shard)
+        try:
+            table = f.read_row_group(rg, columns=list(COLUMNS))
+        except (OSError, pa.ArrowException) as err:
+            raise self._corrupt(shard, err) from None
+        cols: dict[str, list] = {}
+        for name in COLUMNS:
+            arr = table.column(name).combine_chunks()
+            if name in _BINARY:  # zero-copy views on the Arrow buffers
+                cols[name] = [None if not v.is_valid else v.as_buffer() for v in arr]
+            else:
+                cols[name] = arr.to_pylist()
+        self._cache[key] = cols
+        while len(self._cache) > self.cache_row_groups:
+            self._cache.popitem(last=False)
+        return cols
+
+    def row(self, index: int) -> dict:
+        """Encoded row ``index`` as a dict (binary columns as Arrow buffers)."""
+        shard, r = self.locate(index)
+        self._file(shard)
+        offs = self._rg_offsets[shard]
+        rg = bisect.bisect_right(offs, r) - 1
+        cols = self._row_group(shard, rg)
+        k = r - offs[rg]
+        return {name: cols[name][k] for name in COLUMNS}
+
+    def __getitem__(self, index: int) -> StereoSample:
+        shard, _ = self.locate(index)
+        row = self.row(index)
+        try:
+            return decode_row(row, where=f"shard {self.manifest.shards[shard].name} row")
+        except DataError as err:
+            raise DataError(f"store {self.path}: {err}") from None
+
+    def __iter__(self) -> Iterator[StereoSample]:
+        for i in range(len(self)):
+            yield self[i]
+
+    # ------------------------------------------------------------ whole-store views
+    def column(self, name: str) -> list:
+        """One column over all shards as a Python list (use for small columns: id, source, sizes)."""
+        out: list = []
+        for s in range(len(self.manifest.shards)):
+            f = self._file(s)
+            try:
+                out.extend(f.read(columns=[name]).column(name).to_pylist())
+            except (OSError, pa.ArrowException) as err:
+                raise self._corrupt(s, err) from None
+        return out
+
+    @property
+    def ids(self) -> list[str]:
+        if self._pid != os.getpid():
+            self._reset()
+        if self._ids is None:
+            self._ids = self.column("id")
+        return self._ids
+
+    def verify(self) -> list[str]:
+        """Recompute every shard's sha256 (and size); names of shards that are missing or damaged."""
+        bad = []
+        for info in self.manifest.shards:
+            path = self.path / info.name
+            if not path.is_file() or path.stat().st_size != info.size_bytes or sha256_file(path) != info.sha256:
+                bad.append(info.name)
+        return bad
+
+
+def read_ray_dataset(path: str | Path, **read_kwargs):
+    """The complete shards listed in the manifest as a ``ray.data.Dataset`` of encoded rows
+    (decode with :func:`booster.data.schema.decode_row`)."""
+    import ray.data
+
+    store_dir = Path(path)
+    manifest = read_manifest(store_dir)
+    paths = [str(store_dir / s.name) for s in manifest.shards]
+    if not paths:
+        raise DataError(f"store {store_dir} has no shards to read")
+    return ray.data.read_parquet(paths, schema=SCHEMA, **read_kwargs)

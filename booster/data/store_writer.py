@@ -1,0 +1,194 @@
+"""Write a stereo store: Parquet shards (temp name, then rename) plus an atomically replaced manifest."""
+
+from __future__ import annotations
+
+import os
+import re
+import warnings
+from collections import Counter
+from pathlib import Path
+
+import pyarrow as pa
+import pyarrow.parquet as pq
+
+from booster.data.manifest import (MANIFEST_NAME, Manifest, Reject, ShardInfo, fsync_dir, read_manifest,
+                                   sha256_file, write_manifest)
+from booster.data.sample import StereoSample
+from booster.data.schema import COMPRESSION, SCHEMA, SCHEMA_VERSION, encode_sample
+from booster.errors import DataError
+
+SHARD_RE = re.compile(r"^shard-(\d{5,})\.parquet$")
+TMP_SUFFIX = ".tmp"
+
+
+def shard_name(index: int) -> str:
+    return f"shard-{index:05d}.parquet"
+
+
+def write_shard(path: Path, rows: list[dict], row_group_size: int) -> None:
+    """Write rows to ``path`` via ``path.tmp`` + fsync + rename: a crash leaves only a ``.tmp`` file."""
+    tmp = path.with_name(path.name + TMP_SUFFIX)
+    table = pa.Table.from_pylist(rows, schema=SCHEMA)
+    pq.write_table(
+        table, tmp, row_group_size=row_group_size, compression=COMPRESSION, use_dictionary=["source"],
+        write_page_checksum=True, write_statistics=["id", "source", "height", "width"],
+    )
+    with open(tmp, "rb+") as f:
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+    fsync_dir(path.parent)
+
+
+def _read_ids_sources(path: Path) -> tuple[list[str], list[str]]:
+    t = pq.read_table(path, columns=["id", "source"])
+    return t.column("id").to_pylist(), t.column("source").to_pylist()
+
+
+class StoreWriter:
+    """Append samples to a store directory, ``shard_size`` rows per shard.
+
+    ``resume=True`` reopens an existing store written with the same ``config_hash``: complete shards
+    (listed in the manifest and matching their checksum, or renamed but not yet listed) are kept,
+    temp files are removed, :attr:`done_ids` lists what need not be redone, numbering continues.
+    """
+
+    def __init__(self, out_dir: str | Path, config_hash: str, shard_size: int = 64, resume: bool = False,
+                 row_group_size: int = 8):
+        if shard_size < 1:
+            raise DataError(f"shard_size must be >= 1, got {shard_size}")
+        self.out_dir = Path(out_dir)
+        self.shard_size = int(shard_size)
+        self.row_group_size = max(1, min(int(row_group_size), self.shard_size))
+        self._buffer: list[dict] = []
+        self._buffer_ids: set[str] = set()
+        self._closed = False
+        if self.out_dir.exists() and not self.out_dir.is_dir():
+            raise DataError(f"--out {self.out_dir} exists and is not a directory")
+        self.out_dir.mkdir(parents=True, exist_ok=True)
+        existing = (self.out_dir / MANIFEST_NAME).exists() or any(self._shard_files())
+        if existing and not resume:
+            raise DataError(f"{self.out_dir} already holds a store; resume it (resume=True / --resume) or pick an empty directory")
+        self.manifest = Manifest(config_hash=config_hash)
+        self._stored_ids: set[str] = set()
+        self._sources: Counter = Counter()
+        self._next_index = 0
+        if existing:
+            self._resume(config_hash)
+        self._rejected = {r.id: r.reason for r in self.manifest.rejected}
+
+    # ------------------------------------------------------------ resume
+    def _shard_files(self):
+        return sorted(p for p in self.out_dir.iterdir() if SHARD_RE.match(p.name))
+
+    def _resume(self, config_hash: str) -> None:
+        for tmp in self.out_dir.glob(f"*{TMP_SUFFIX}"):
+            tmp.unlink()
+        old: Manifest | None = None
+        if (self.out_dir / MANIFEST_NAME).exists():
+            old = read_manifest(self.out_dir)
+            if old.config_hash != config_hash:
+                raise DataError(
+                    f"{self.out_dir} was written with config hash {old.config_hash}, this run has {config_hash}; "
+                    "use the same settings to resume, or a new --out directory"
+                )
+        kept: list[ShardInfo] = []
+        listed = {s.name: s for s in old.shards} if old else {}
+        for path in self._shard_files():
+            info = listed.get(path.name)
+            try:
+                if info is not None:
+                    if path.stat().st_size != info.size_bytes or sha256_file(path) != info.sha256:
+                        raise DataError("checksum mismatch")
+                    ids, sources = _read_ids_sources(path)
+                else:  # renamed (so complete) but the manifest update did not happen: adopt it
+                    ids, sources = _read_ids_sources(path)
+                    if pq.read_schema(path).remove_metadata() != SCHEMA.remove_metadata() or self._stored_ids & set(ids):
+                        raise DataError("foreign or overlapping shard")
+                    info = ShardInfo(name=path.name, rows=len(ids), sha256=sha256_file(path),
+                                     size_bytes=path.stat().st_size)
+            except (DataError, OSError, pa.ArrowException) as err:
+                warnings.warn(f"resume: dropping {path.name} ({err}); its samples will be redone", stacklevel=3)
+                path.unlink()
+                continue
+            kept.append(info)
+            self._stored_ids.update(ids)
+            self._sources.update(sources)
+        self.manifest = Manifest(
+            schema_version=SCHEMA_VERSION, config_hash=config_hash, shards=kept,
+            rejected=[r for r in (old.rejected if old else []) if r.id not in self._stored_ids],
+            source_counts=dict(self._sources), complete=False,
+        )
+        if kept:
+            self._next_index = max(int(SHARD_RE.match(s.name).group(1)) for s in kept) + 1
+        write_manifest(self.out_dir, self.manifest)
+
+    # ------------------------------------------------------------ public
+    @property
+    def done_ids(self) -> set[str]:
+        """Ids already in complete shards, plus rejected ids (neither needs redoing on resume)."""
+        return self._stored_ids | set(self._rejected)
+
+    @property
+    def rows_written(self) -> int:
+        return len(self._stored_ids) + len(self._buffer)
+
+    def add(self, sample: StereoSample) -> None:
+        """Encode and buffer a sample; a full buffer becomes a shard. DataError for invalid/duplicate."""
+        self._check_open()
+        if sample.id in self._stored_ids or sample.id in self._buffer_ids:
+            raise DataError(f"duplicate sample id '{sample.id}' in store {self.out_dir}")
+        row = encode_sample(sample)
+        self._buffer.append(row)
+        self._buffer_ids.add(sample.id)
+        self._rejected.pop(sample.id, None)
+        if len(self._buffer) >= self.shard_size:
+            self.flush()
+
+    def reject(self, input_id: str, reason: str) -> None:
+        """Record an input that could not be stored, with the reason (kept in the manifest)."""
+        self._check_open()
+        self._rejected[str(input_id)] = " ".join(str(reason).split())
+
+    def flush(self) -> None:
+        """Write the buffered rows (if any) as the next shard and update the manifest."""
+        if self._buffer:
+            name = shard_name(self._next_index)
+            path = self.out_dir / name
+            write_shard(path, self._buffer, self.row_group_size)
+            info = ShardInfo(name=name, rows=len(self._buffer), sha256=sha256_file(path),
+                             size_bytes=path.stat().st_size)
+            self.manifest.shards.append(info)
+            self._sources.update(r["source"] for r in self._buffer)
+            self._stored_ids |= self._buffer_ids
+            self._buffer, self._buffer_ids = [], set()
+            self._next_index += 1
+        self._write_manifest()
+
+    def close(self) -> Manifest:
+        """Flush the last partial shard, mark the manifest complete and return it."""
+        if not self._closed:
+            self.flush()
+            self.manifest.complete = True
+            self._write_manifest()
+            self._closed = True
+        return self.manifest
+
+    def _write_manifest(self) -> None:
+        self.manifest.rejected = [Reject(id=k, reason=v) for k, v in self._rejected.items()]
+        self.manifest.source_counts = dict(sorted(self._sources.items()))
+        write_manifest(self.out_dir, self.manifest)
+
+    def _check_open(self) -> None:
+        if self._closed:
+            raise DataError(f"StoreWriter for {self.out_dir} is closed")
+
+    def __enter__(self) -> "StoreWriter":
+        return self
+
+    def __exit__(self, exc_type, exc, tb) -> None:
+        if exc_type is None:
+            self.close()
+        elif not self._closed:
+            # the buffered samples are whole: keep them, but leave the store marked incomplete
+            self.flush()
+            self._closed = True

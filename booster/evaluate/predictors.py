@@ -1,0 +1,288 @@
+"""Things that turn a stereo pair into a disparity map, as the runner sees them.
+
+A :class:`Predictor` is a small picklable object: built on the driver, shipped to Ray actors, and made
+ready there by :meth:`Predictor.setup` (heavy loading happens there, once per actor). The runner calls
+:meth:`Predictor.predict_sample`; all predictors except the test oracle only look at ``left``/``right``.
+
+* :class:`CheckpointPredictor`: a saved BooSTer/StereoBase checkpoint (``model.safetensors`` + ``model.json``).
+* :class:`ModulePredictor`: an in-memory ``torch.nn.Module`` with the model forward contract.
+* :class:`SGBMPredictor`: OpenCV StereoSGBM, the classical baseline (parameters in ``SGBMConfig``).
+* :class:`OraclePredictor` / :class:`CallablePredictor`: known answers for tests of the whole runner.
+"""
+
+from __future__ import annotations
+
+import copy
+import hashlib
+import json
+import math
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+
+from booster.data.sample import StereoSample
+from booster.errors import UserError
+
+from booster.evaluate.config import SGBMConfig
+
+
+class Predictor:
+    name: str = "predictor"
+    multiple: int = 1  # the runner pads inputs to this multiple and crops the output back
+    uses_gpu: bool = False
+    train_run_id: str | None = None
+
+    def bind(self, protocol) -> "Predictor":
+        """A copy configured for a benchmark (e.g. SGBM's search range). Default: self."""
+        return self
+
+    def setup(self) -> None:
+        """Load heavy state (weights, ...). Called once per worker before the first prediction."""
+
+    def predict(self, left: np.ndarray, right: np.ndarray) -> np.ndarray:
+        """(H, W, 3) uint8 left, right -> (H, W) float32 disparity of the left view, px."""
+        raise NotImplementedError
+
+    def predict_sample(self, sample: StereoSample) -> np.ndarray:
+        return self.predict(sample.left, sample.right)
+
+    def identity(self) -> dict[str, Any]:
+        """What makes two evaluations the same predictor (hashed into the MLflow reuse key)."""
+        return {"kind": type(self).__name__, "name": self.name}
+
+
+def sha256_file(path: str | Path, chunk: int = 1 << 20) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        while block := f.read(chunk):
+            h.update(block)
+    return h.hexdigest()
+
+
+def _torch_device(device: str | None) -> str:
+    import torch
+
+    if device:
+        return device
+    return "cuda" if torch.cuda.is_available() else "cpu"
+
+
+def _run_model(model, left: np.ndarray, right: np.ndarray, iters: int | None, device: str) -> np.ndarray:
+    import torch
+
+    l = torch.from_numpy(np.ascontiguousarray(left)).permute(2, 0, 1)[None].float().to(device)  # (1,3,H,W)
+    r = torch.from_numpy(np.ascontiguousarray(right)).permute(2, 0, 1)[None].float().to(device)
+    with torch.inference_mode():
+        out = model(l, r, iters=iters) if iters is not None else model(l, r)
+    disp = out["disp"] if isinstance(out, dict) else out  # (1,1,H,W)
+    return disp[0, 0].float().cpu().numpy().astype(np.float32)  # (H, W)
+
+
+TRAIN_RUN_KEYS = ("train_run_id", "mlflow_run_id", "run_id")
+
+
+def _run_id_in(scopes) -> str | None:
+    for scope in scopes:
+        if isinstance(scope, dict):
+            for key in TRAIN_RUN_KEYS:
+                if isinstance(scope.get(key), str) and scope[key]:
+                    return scope[key]
+    return None
+
+
+def read_train_run_id(ckpt_dir: str | Path) -> str | None:
+    """The MLflow run id of the training that wrote a checkpoint, if recorded: a key ``train_run_id`` /
+    ``mlflow_run_id`` / ``run_id`` at the top level or under ``metadata`` of ``model.json`` or
+    ``metadata.json``, else at the top level or under ``extra`` of ``state.pt`` (booster.train's training
+    checkpoint, read with ``weights_only=True``)."""
+    d = Path(ckpt_dir)
+    for name in ("model.json", "metadata.json"):
+        p = d / name
+        if not p.is_file():
+            continue
+        try:
+            data = json.loads(p.read_text())
+        except (OSError, json.JSONDecodeError):
+            continue
+        found = _run_id_in([data, data.get("metadata") if isinstance(data, dict) else None])
+        if found:
+            return found
+    state = d / "state.pt"
+    if state.is_file():
+        try:
+            import torch
+
+            st = torch.load(state, map_location="cpu", weights_only=True)
+        except Exception:  # unreadable training state: no link, the evaluation still runs
+            return None
+        if isinstance(st, dict):
+            return _run_id_in([st, st.get("extra")])
+    return None
+
+
+class CheckpointPredictor(Predictor):
+    """A checkpoint directory written by ``booster.models.save_checkpoint``."""
+
+    def __init__(self, ckpt_dir: str | Path, iters: int | None = None, device: str | None = None,
+                 name: str | None = None):
+        d = Path(ckpt_dir)
+        weights = d / "model.safetensors"
+        if not weights.is_file() or not (d / "model.json").is_file():
+            raise UserError(f"--checkpoint {d}: expected a directory with model.safetensors and model.json "
+                            f"(written by booster train / save_checkpoint)")
+        self.ckpt_dir = str(d)
+        self.iters = iters
+        self.device = device
+        self.weights_sha256 = sha256_file(weights)
+        self.train_run_id = read_train_run_id(d)
+        meta = json.loads((d / "model.json").read_text())
+        self.model_name = str(meta.get("name", "model"))
+        self.name = name or f"{self.model_name}:{d.name}"
+        self.uses_gpu = True
+        self._model = None
+
+    def __getstate__(self):
+        state = self.__dict__.copy()
+        state["_model"] = None  # weights are reloaded on the worker
+        return state
+
+    def setup(self) -> None:
+        if self._model is None:
+            from booster.models import load_checkpoint
+
+            self._device = _torch_device(self.device)
+            self._model = load_checkpoint(self.ckpt_dir, map_location=self._device).eval()
+
+    def predict(self, left, right):
+        self.setup()
+        return _run_model(self._model, left, right, self.iters, self._device)
+
+    def identity(self):
+        return {"kind": "checkpoint", "model": self.model_name, "weights_sha256": self.weights_sha256,
+                "iters": self.iters}
+
+
+class ModulePredictor(Predictor):
+    """An in-memory model (``model(left, right, iters) -> {"disp": (B,1,H,W)}``), e.g. a tiny test model."""
+
+    def __init__(self, model, name: str = "module", iters: int | None = None, device: str | None = None):
+        self.model, self.name, self.iters, self.device = model, name, iters, device
+        self.uses_gpu = True
+
+    def setup(self):
+        self._device = _torch_device(self.device)
+        self.model = self.model.to(self._device).eval()
+
+    def predict(self, left, right):
+        if not hasattr(self, "_device"):
+            self.setup()
+        return _run_model(self.model, left, right, self.iters, self._device)
+
+    def identity(self):
+        h = hashlib.sha256()
+        for k, v in sorted(self.model.state_dict().items()):
+            h.update(k.encode())
+            h.update(v.detach().cpu().contiguous().numpy().tobytes())
+        return {"kind": "module", "name": self.name, "weights_sha256": h.hexdigest(), "iters": self.iters}
+
+
+_SGBM_MODES = {"sgbm": "STEREO_SGBM_MODE_SGBM", "hh": "STEREO_SGBM_MODE_HH",
+               "3way": "STEREO_SGBM_MODE_SGBM_3WAY", "hh4": "STEREO_SGBM_MODE_HH4"}
+
+
+def fill_invalid_nearest_left(disp: np.ndarray, invalid: np.ndarray) -> np.ndarray:
+    """Each invalid pixel takes the nearest valid value to its left in the row (or to its right at the
+    row start); rows with no valid pixel become 0."""
+    h, w = disp.shape
+    cols = np.broadcast_to(np.arange(w), (h, w))
+    idx = np.where(~invalid, cols, -1)
+    idx = np.maximum.accumulate(idx, axis=1)  # last valid column at or left of x, -1 if none
+    first = np.where((~invalid).any(axis=1), np.argmax(~invalid, axis=1), 0)
+    idx = np.where(idx < 0, first[:, None], idx)
+    out = np.take_along_axis(disp, idx, axis=1)
+    out[~(~invalid).any(axis=1)] = 0.0
+    return out.astype(np.float32)
+
+
+class SGBMPredictor(Predictor):
+    """OpenCV StereoSGBM. Invalid outputs (SGBM's ``min_disparity - 1``) become 0 by default, so they count
+    as errors under every protocol (``invalid_fill="nearest"`` fills them from the left instead)."""
+
+    def __init__(self, cfg: SGBMConfig | None = None, search_range: int | None = None):
+        self.cfg = cfg or SGBMConfig()
+        self.search_range = search_range
+        self.name = "SGBM"
+
+    def num_disparities(self) -> int:
+        n = self.cfg.num_disparities or self.search_range or 128
+        return int(16 * math.ceil(n / 16))
+
+    def bind(self, protocol):
+        bound = copy.copy(self)
+        bound.search_range = protocol.search_range
+        return bound
+
+    def predict(self, left, right):
+        import cv2
+
+        c = self.cfg
+        ch = 1 if c.gray else 3
+        matcher = cv2.StereoSGBM_create(
+            minDisparity=c.min_disparity, numDisparities=self.num_disparities(), blockSize=c.block_size,
+            P1=c.p1_factor * ch * c.block_size ** 2, P2=c.p2_factor * ch * c.block_size ** 2,
+            disp12MaxDiff=c.disp12_max_diff, uniquenessRatio=c.uniqueness_ratio,
+            speckleWindowSize=c.speckle_window_size, speckleRange=c.speckle_range,
+            preFilterCap=c.pre_filter_cap, mode=getattr(cv2, _SGBM_MODES[c.mode]))
+        if c.gray:
+            l, r = cv2.cvtColor(left, cv2.COLOR_RGB2GRAY), cv2.cvtColor(right, cv2.COLOR_RGB2GRAY)
+        else:
+            l, r = np.ascontiguousarray(left), np.ascontiguousarray(right)
+        raw = matcher.compute(l, r)  # (H, W) int16, disparity * 16; invalid = (min_disparity - 1) * 16
+        invalid = raw < c.min_disparity * 16
+        disp = raw.astype(np.float32) / 16.0
+        if c.invalid_fill == "nearest":
+            return fill_invalid_nearest_left(disp, invalid)
+        disp[invalid] = 0.0
+        return disp
+
+    def identity(self):
+        return {"kind": "sgbm", "config": self.cfg.model_dump(mode="json"), "num_disparities": self.num_disparities()}
+
+
+class OraclePredictor(Predictor):
+    """Returns the ground truth, plus ``offset`` px everywhere, plus ``outlier_add`` px inside the box
+    ``outlier_box = (y0, y1, x0, x1)``: evaluations with numbers known in advance."""
+
+    def __init__(self, offset: float = 0.0, outlier_box: tuple[int, int, int, int] | None = None,
+                 outlier_add: float = 10.0, name: str = "oracle", multiple: int = 1):
+        self.offset, self.outlier_box, self.outlier_add = float(offset), outlier_box, float(outlier_add)
+        self.name, self.multiple = name, multiple
+
+    def predict_sample(self, sample):
+        if sample.disp is None:
+            raise UserError(f"oracle predictor needs ground truth; sample '{sample.id}' has none")
+        if self.multiple > 1 and (sample.shape[0] % self.multiple or sample.shape[1] % self.multiple):
+            raise AssertionError(f"oracle got {sample.shape}, not a multiple of {self.multiple}")
+        out = sample.disp.astype(np.float64) + self.offset
+        if self.outlier_box is not None:
+            y0, y1, x0, x1 = self.outlier_box
+            out[y0:y1, x0:x1] += self.outlier_add
+        return out.astype(np.float32)
+
+    def identity(self):
+        return {"kind": "oracle", "offset": self.offset, "outlier_box": self.outlier_box,
+                "outlier_add": self.outlier_add}
+
+
+class CallablePredictor(Predictor):
+    """Wraps ``fn(sample) -> (H, W) disparity``; ``fn`` must be picklable (module-level) for Ray."""
+
+    def __init__(self, fn: Callable[[StereoSample], np.ndarray], name: str = "callable", multiple: int = 1):
+        self.fn, self.name, self.multiple = fn, name, multiple
+
+    def predict_sample(self, sample):
+        return np.asarray(self.fn(sample), dtype=np.float32)
+
+    def identity(self):
+        return {"kind": "callable", "name": self.name, "fn": getattr(self.fn, "__qualname__", repr(self.fn))}

@@ -1,0 +1,284 @@
+"""The evaluation runner: predictor x benchmark -> per-image table + summary (+ files, figures, MLflow run).
+
+Pure pieces (:func:`predict_cropped`, :func:`evaluate_pair`, :func:`run_shard`) work without Ray; the Ray
+part is only :func:`run_pairs`: one actor per worker (a GPU each when CUDA is present, fractional CPUs
+otherwise) loads the predictor once, and shards of ``shard_size`` pairs are handed to the actors as they
+free up (``ray.util.ActorPool``), with a tqdm bar over pairs. ``EvalConfig.local`` runs the same shards
+in a plain loop in this process.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import time
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from booster.data.sample import StereoSample
+from booster.errors import UserError
+
+from booster.evaluate.config import EvalConfig
+from booster.evaluate.datasets import PairLoader, loader_for
+from booster.evaluate.metrics import AGGREGATIONS, error_histogram, image_stats
+from booster.evaluate.padding import crop_back, pad_image, pads_for
+from booster.evaluate.predictors import Predictor
+from booster.evaluate.protocols import Protocol, describe_protocols, get_protocol
+
+
+@dataclass
+class EvalResult:
+    benchmark: str
+    protocol: Protocol
+    predictor: str  # display name (a row of the summary table)
+    identity: dict[str, Any]
+    per_image: Any  # pandas.DataFrame, one row per pair (see evaluate_pair)
+    summary: dict[str, dict[str, float]]  # aggregation ('per_image' | 'pooled') -> metric -> value
+    hist_counts: np.ndarray  # (bins + 1,) pooled |error| histogram, last bin = overflow
+    hist_max_err: float
+    eval_key: str
+    out_dir: Path | None = None
+    figures: list[Path] = field(default_factory=list)
+    run_id: str | None = None
+    reused: bool = False
+    train_run_id: str | None = None
+
+    def metric(self, name: str, aggregation: str = "per_image") -> float:
+        return self.summary[aggregation][name]
+
+
+def safe_name(pair_id: str) -> str:
+    """A pair id as a file name ('kitti2015/000000_10' -> 'kitti2015__000000_10')."""
+    return "".join(c if c.isalnum() or c in "-_." else "_" for c in pair_id.replace("/", "__"))
+
+
+def _pad_sample(sample: StereoSample, multiple: int) -> tuple[StereoSample, tuple[int, int, int, int]]:
+    pads = pads_for(*sample.shape, multiple)
+    if not any(pads):
+        return sample, pads
+    pad = lambda a: None if a is None else pad_image(a, pads)  # noqa: E731
+    return replace(sample, left=pad(sample.left), right=pad(sample.right), disp=pad(sample.disp),
+                   valid=pad(sample.valid), nonocc=pad(sample.nonocc), mono=pad(sample.mono)), pads
+
+
+def predict_cropped(predictor: Predictor, sample: StereoSample) -> np.ndarray:
+    """(H, W) float32 prediction for ``sample``: inputs padded (edge) to ``predictor.multiple`` and the
+    output cropped back; non-finite predictions become 0 (so they count as errors)."""
+    padded, pads = _pad_sample(sample, int(getattr(predictor, "multiple", 1) or 1))
+    pred = np.asarray(predictor.predict_sample(padded), dtype=np.float32)
+    if pred.ndim == 3 and pred.shape[0] == 1:
+        pred = pred[0]
+    if pred.shape != padded.shape:
+        raise UserError(f"predictor {predictor.name} returned shape {pred.shape} for input {padded.shape}; "
+                        f"it must return an (H, W) disparity of the left view")
+    pred = crop_back(pred, pads)
+    return np.nan_to_num(pred, nan=0.0, posinf=0.0, neginf=0.0).astype(np.float32)
+
+
+def evaluate_pair(predictor: Predictor, sample: StereoSample, protocol: Protocol, cfg: EvalConfig
+                  ) -> tuple[dict[str, Any], np.ndarray, np.ndarray]:
+    """-> (row, histogram counts, prediction). The row holds id, size, sums/counts and this image's metrics."""
+    mask = protocol.mask_for(sample)  # (H, W) bool
+    t0 = time.perf_counter()
+    pred = predict_cropped(predictor, sample)
+    dt = time.perf_counter() - t0
+    stats = image_stats(pred, sample.disp, mask)
+    row: dict[str, Any] = {"id": sample.id, "height": sample.shape[0], "width": sample.shape[1]}
+    row.update(stats.to_row())
+    row["time_s"] = dt
+    hist = error_histogram(pred, sample.disp, mask, cfg.hist_max_err, cfg.hist_bins)
+    return row, hist, pred
+
+
+def run_shard(predictor: Predictor, loader: PairLoader, ids: list[str], protocol: Protocol, cfg: EvalConfig,
+              pred_dir: str | None) -> list[tuple[dict[str, Any], np.ndarray]]:
+    """Evaluate ``ids`` in order; predictions saved as ``pred_dir/<id>.npy`` when ``pred_dir`` is given."""
+    out = []
+    for pid in ids:
+        t0 = time.perf_counter()
+        sample = loader.load(pid)
+        load_s = time.perf_counter() - t0
+        row, hist, pred = evaluate_pair(predictor, sample, protocol, cfg)
+        row["id"] = pid  # the loader's id (a reader may name its sample differently)
+        row["load_s"] = load_s
+        if pred_dir:
+            np.save(Path(pred_dir) / f"{safe_name(pid)}.npy", pred)
+        out.append((row, hist))
+    return out
+
+
+class _ShardWorker:
+    """Ray actor body: holds one ready predictor and evaluates shards."""
+
+    def __init__(self, predictor, loader, protocol, cfg, pred_dir):
+        self.args = (loader, protocol, cfg, pred_dir)
+        self.predictor = predictor
+        self.predictor.setup()
+
+    def run(self, ids):
+        loader, protocol, cfg, pred_dir = self.args
+        return run_shard(self.predictor, loader, ids, protocol, cfg, pred_dir)
+
+
+def _gpus_per_worker(predictor: Predictor, cfg: EvalConfig) -> float:
+    if cfg.gpus_per_worker is not None:
+        return cfg.gpus_per_worker
+    if not predictor.uses_gpu:
+        return 0.0
+    import torch
+
+    return 1.0 if torch.cuda.is_available() else 0.0
+
+
+def ensure_ray() -> None:
+    import os
+
+    import ray
+
+    if not ray.is_initialized():
+        ray.init(num_cpus=max(2, os.cpu_count() or 2), include_dashboard=False, log_to_driver=False,
+                 configure_logging=False)
+
+
+def run_pairs(predictor: Predictor, loader: PairLoader, ids: list[str], protocol: Protocol, cfg: EvalConfig,
+              pred_dir: str | None = None, desc: str = "evaluate") -> list[tuple[dict[str, Any], np.ndarray]]:
+    """All ``ids`` through :func:`run_shard`, in shards; results in the order of ``ids``."""
+    from tqdm.auto import tqdm
+
+    shards = [ids[i:i + cfg.shard_size] for i in range(0, len(ids), cfg.shard_size)]
+    results: list[tuple[dict[str, Any], np.ndarray]] = []
+    bar = tqdm(total=len(ids), desc=desc, unit="pair", leave=False)
+    try:
+        if cfg.local:
+            predictor.setup()
+            for shard in shards:
+                results.extend(run_shard(predictor, loader, shard, protocol, cfg, pred_dir))
+                bar.update(len(shard))
+        else:
+            import ray
+            from ray.util import ActorPool
+
+            ensure_ray()
+            worker_cls = ray.remote(num_cpus=cfg.cpus_per_worker, num_gpus=_gpus_per_worker(predictor, cfg))(
+                _ShardWorker)
+            refs = [ray.put(x) for x in (predictor, loader, protocol, cfg)]
+            actors = [worker_cls.remote(*refs, pred_dir) for _ in range(min(cfg.num_workers, len(shards)))]
+            try:
+                pool = ActorPool(actors)
+                for part in pool.map_unordered(lambda a, s: a.run.remote(s), shards):
+                    results.extend(part)
+                    bar.update(len(part))
+            finally:
+                for a in actors:
+                    ray.kill(a)
+    finally:
+        bar.close()
+    order = {pid: i for i, pid in enumerate(ids)}
+    return sorted(results, key=lambda rh: order[rh[0]["id"]])
+
+
+def eval_key(predictor: Predictor, protocol: Protocol, ids: list[str]) -> str:
+    """What makes two evaluations identical: predictor identity (weights hash, iters, SGBM settings),
+    protocol, and the exact pair list. sha256, 24 hex digits."""
+    payload = {"predictor": predictor.identity(), "protocol": protocol.config_hash(),
+               "pairs": hashlib.sha256("\n".join(ids).encode()).hexdigest()}
+    return hashlib.sha256(json.dumps(payload, sort_keys=True, default=str).encode()).hexdigest()[:24]
+
+
+def summarize(rows: list[dict[str, Any]]) -> dict[str, dict[str, float]]:
+    return {agg: fn(rows) for agg, fn in AGGREGATIONS.items()}
+
+
+def write_result_files(result: EvalResult, out_dir: Path) -> list[Path]:
+    """per_image.csv / per_image.parquet / summary.json / protocol.json under ``out_dir``."""
+    out_dir.mkdir(parents=True, exist_ok=True)
+    paths = [out_dir / "per_image.csv", out_dir / "per_image.parquet", out_dir / "summary.json",
+             out_dir / "protocol.json"]
+    result.per_image.to_csv(paths[0], index=False)
+    result.per_image.to_parquet(paths[1], index=False)
+
+    def clean(d):  # JSON has no NaN
+        return {a: {k: (None if isinstance(v, float) and math.isnan(v) else v) for k, v in m.items()}
+                for a, m in d.items()}
+
+    paths[2].write_text(json.dumps({"benchmark": result.benchmark, "predictor": result.predictor,
+                                    "identity": result.identity, "eval_key": result.eval_key,
+                                    "summary": clean(result.summary),
+                                    "hist_counts": result.hist_counts.tolist(),
+                                    "hist_max_err": result.hist_max_err}, indent=2, default=str))
+    paths[3].write_text(result.protocol.model_dump_json(indent=2))
+    return paths
+
+
+def evaluate_model(predictor: Predictor, benchmark: str | Protocol, cfg: EvalConfig | None = None,
+                   root: str | Path | None = None, out_dir: str | Path | None = None,
+                   loader: PairLoader | None = None, tracking_uri: str | None = None) -> EvalResult:
+    """Evaluate ``predictor`` on one benchmark under its protocol.
+
+    ``out_dir``: where ``<benchmark>/`` (tables, predictions, figures) goes; None = nothing written.
+    ``loader``: override where pairs come from (default: the protocol's source under ``root``).
+    With ``cfg.mlflow`` an identical earlier evaluation (same :func:`eval_key`) is reused unless
+    ``cfg.force``; otherwise the evaluation is logged as a new run (see ``booster.evaluate.tracking``).
+    """
+    import pandas as pd
+
+    cfg = cfg or EvalConfig()
+    protocol = get_protocol(benchmark)
+    bound = predictor.bind(protocol)
+    loader = loader or loader_for(protocol, root)
+    ids = loader.ids()[: cfg.limit] if cfg.limit else loader.ids()
+    if not ids:
+        raise UserError(f"benchmark '{protocol.name}' has no pairs to evaluate")
+    key = eval_key(bound, protocol, ids)
+    bench_dir = Path(out_dir) / protocol.name / safe_name(bound.name) if out_dir is not None else None
+
+    if cfg.mlflow and not cfg.force:
+        from booster.evaluate.tracking import find_evaluation, load_evaluation
+
+        run = find_evaluation(key, tracking_uri)
+        if run is not None:
+            reused = load_evaluation(run, protocol, tracking_uri, figures_to=bench_dir)
+            if bench_dir is not None:
+                reused.out_dir = bench_dir
+                write_result_files(reused, bench_dir)
+            return reused
+
+    pred_dir = None
+    if bench_dir is not None and cfg.keep_predictions:
+        pred_dir = bench_dir / "pred"
+        pred_dir.mkdir(parents=True, exist_ok=True)
+    outcomes = run_pairs(bound, loader, ids, protocol, cfg, str(pred_dir) if pred_dir else None,
+                         desc=f"{protocol.name} [{bound.name}]")
+    rows = [r for r, _ in outcomes]
+    hist = np.sum([h for _, h in outcomes], axis=0).astype(np.int64)
+    result = EvalResult(benchmark=protocol.name, protocol=protocol, predictor=bound.name, identity=bound.identity(),
+                        per_image=pd.DataFrame(rows), summary=summarize(rows), hist_counts=hist,
+                        hist_max_err=cfg.hist_max_err, eval_key=key, out_dir=bench_dir,
+                        train_run_id=getattr(bound, "train_run_id", None))
+    if bench_dir is not None:
+        write_result_files(result, bench_dir)
+        if cfg.figures:
+            from booster.evaluate.figures import write_figures
+
+            result.figures = write_figures(result, loader, bound, pred_dir)
+    if cfg.mlflow:
+        from booster.evaluate.tracking import log_evaluation
+
+        result.run_id = log_evaluation(result, tracking_uri, experiment=cfg.experiment)
+    return result
+
+
+def evaluate_benchmarks(predictor: Predictor, benchmarks: list[str | Protocol], cfg: EvalConfig | None = None,
+                        root: str | Path | None = None, out_dir: str | Path | None = None,
+                        tracking_uri: str | None = None) -> list[EvalResult]:
+    """:func:`evaluate_model` for each benchmark in turn (each one MLflow run)."""
+    return [evaluate_model(predictor, b, cfg, root=root, out_dir=out_dir, tracking_uri=tracking_uri)
+            for b in benchmarks]
+
+
+__all__ = ["EvalResult", "evaluate_model", "evaluate_benchmarks", "evaluate_pair", "run_shard", "run_pairs",
+           "predict_cropped", "eval_key", "describe_protocols"]

@@ -1,0 +1,60 @@
+"""Configuration of the DiffMFS generator (``booster generate --config gen.yaml``)."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import Field, model_validator
+
+from booster.config import Config
+
+
+class GenerateConfig(Config):
+    """Every setting of single-view -> stereo generation. Defaults follow the paper where it says.
+
+    Scaling: D' = alpha * D_mono, alpha ~ U(dmin, dmax); ``unit="width"`` means dmin/dmax are fractions
+    of the image width (0.02-0.15 of a 640 px image is 13-96 px), ``"px"`` means pixels.
+    """
+
+    # mono depth
+    depth: Literal["given", "depth_anything"] = "depth_anything"
+    depth_model: str = "depth-anything/Depth-Anything-V2-Small-hf"
+    depth_short_side: int = Field(518, ge=14)
+    depth_batch_size: int = Field(4, ge=1)
+    # random scaling
+    dmin: float = Field(0.02, ge=0.0)
+    dmax: float = Field(0.15, gt=0.0)
+    unit: Literal["px", "width"] = "width"
+    # edge-aware module
+    ea: bool = True
+    tau: float = Field(1.0, gt=0.0, description="edge threshold on D'(x)-D'(x+1), px")
+    ea_width: int = Field(3, ge=0, description="background pixels carried with the foreground per edge")
+    zbuffer_eps: float = Field(0.5, ge=0.0, description="contributions within eps px of the z-buffer winner blend")
+    # inpainting
+    inpaint: Literal["none", "background", "telea", "ns", "sd"] = "sd"
+    inpaint_radius: int = Field(3, ge=1)
+    sd_model: str = "stabilityai/stable-diffusion-2-inpainting"
+    sd_steps: int = Field(25, ge=1)
+    sd_guidance: float = 7.5
+    sd_prompt: str = ""
+    sd_batch_size: int = Field(4, ge=1)
+    device: str = "auto"
+    dtype: Literal["auto", "float32", "float16", "bfloat16"] = "auto"
+    # reproducibility, inputs, output
+    seed: int = 0
+    source: str = "diffmfs"
+    min_side: int = Field(32, ge=8, description="smaller images are rejected")
+    max_side: int = Field(1600, ge=32, description="larger images are downscaled to this long side")
+    shard_size: int = Field(64, ge=1)
+    # Ray fan-out
+    depth_workers: int = Field(1, ge=1)
+    inpaint_workers: int = Field(1, ge=1)
+    cpus_per_worker: float = Field(0.5, gt=0.0)
+    gpus_per_worker: float | None = Field(None, ge=0.0, description="None: 1 if the cluster has GPUs, else 0")
+    batch_size: int = Field(4, ge=1, description="rows per Ray Data batch")
+
+    @model_validator(mode="after")
+    def _check_range(self) -> "GenerateConfig":
+        if self.dmin > self.dmax:
+            raise ValueError(f"dmin ({self.dmin}) must be <= dmax ({self.dmax})")
+        return self

@@ -1,0 +1,129 @@
+"""Ray Data fan-out of the generator: read -> mono depth -> scale/mask/warp -> inpaint -> Parquet store.
+
+::
+
+    from_items(todo) -> map_batches(read_batch)                       CPU tasks (fractional CPUs)
+                     -> map_batches(DepthStage, ActorPoolStrategy)     actors, a GPU each where there is one
+                     -> map_batches(warp_batch)                        CPU tasks
+                     -> map_batches(InpaintStage, ActorPoolStrategy)   actors (GPU for SD)
+                     -> driver: StoreWriter.add / .reject              shards + manifest
+
+Resumable: the writer reopens the store (same job hash), ``done_ids`` are skipped, and because every
+sample depends only on (config, seed, id) and the order is preserved, finishing after a kill gives the
+same samples as an uninterrupted run. The same code runs on local Ray and on a cluster (``ray job
+submit``): the driver connects to ``RAY_ADDRESS`` when set.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import pickle
+import time
+from pathlib import Path
+
+from booster.generate.config import GenerateConfig
+
+
+def job_hash(cfg: GenerateConfig, inputs_desc: dict) -> str:
+    """Store hash: the generator config plus what the inputs are (root / procedural count and shape)."""
+    payload = json.dumps({"gen": cfg.config_hash(), "inputs": inputs_desc}, sort_keys=True).encode()
+    return hashlib.sha256(payload).hexdigest()[:16]
+
+
+def _gpus_per_worker(cfg: GenerateConfig) -> float:
+    import ray
+
+    if cfg.gpus_per_worker is not None:
+        return float(cfg.gpus_per_worker)
+    return 1.0 if ray.cluster_resources().get("GPU", 0) > 0 else 0.0
+
+
+def build_dataset(todo: list[dict], cfg: GenerateConfig, donor_items: list[dict], proc_shape=(256, 512)):
+    """The lazy Ray Data pipeline for ``todo`` items (rows: id, payload = pickled sample, error)."""
+    import ray
+
+    ctx = ray.data.DataContext.get_current()
+    ctx.execution_options.preserve_order = True
+    cj = cfg.model_dump_json()
+    gpus = _gpus_per_worker(cfg)
+    bs = cfg.batch_size
+    light = min(0.25, cfg.cpus_per_worker)
+    ds = ray.data.from_items(todo, override_num_blocks=max(1, min(len(todo), (len(todo) + bs - 1) // bs)))
+    ds = ds.map_batches(read_batch_fn, batch_size=bs, num_cpus=light, fn_kwargs={"cfg_json": cj, "proc_shape": proc_shape})
+    if cfg.depth == "depth_anything":
+        ds = ds.map_batches(DepthStage, batch_size=bs, compute=ray.data.ActorPoolStrategy(size=cfg.depth_workers),
+                            num_cpus=cfg.cpus_per_worker, num_gpus=gpus, fn_constructor_kwargs={"cfg_json": cj})
+    else:
+        ds = ds.map_batches(given_depth_fn, batch_size=bs, num_cpus=light, fn_kwargs={"cfg_json": cj})
+    ds = ds.map_batches(warp_batch_fn, batch_size=bs, num_cpus=cfg.cpus_per_worker, fn_kwargs={"cfg_json": cj})
+    inpaint_gpus = gpus if cfg.inpaint == "sd" else 0.0
+    ds = ds.map_batches(InpaintStage, batch_size=bs, compute=ray.data.ActorPoolStrategy(size=cfg.inpaint_workers),
+                        num_cpus=cfg.cpus_per_worker, num_gpus=inpaint_gpus,
+                        fn_constructor_kwargs={"cfg_json": cj, "donor_items": donor_items, "proc_shape": proc_shape})
+    return ds
+
+
+# module-level wrappers so Ray pickles small references
+def read_batch_fn(batch, cfg_json, proc_shape):
+    from booster.generate.stages import read_batch
+
+    return read_batch(batch, cfg_json, proc_shape)
+
+
+def given_depth_fn(batch, cfg_json):
+    from booster.generate.stages import DepthStage
+
+    return DepthStage(cfg_json)(batch)
+
+
+def warp_batch_fn(batch, cfg_json):
+    from booster.generate.stages import warp_batch
+
+    return warp_batch(batch, cfg_json)
+
+
+from booster.generate.stages import DepthStage, InpaintStage  # noqa: E402  (actor classes)
+
+
+def run_generate(items: list[dict], out: str | Path, cfg: GenerateConfig, inputs_desc: dict,
+                 proc_shape=(256, 512), progress: bool = True, fail_after: int | None = None):
+    """Generate every item into the store at ``out`` (resuming it if present). Returns the Manifest.
+
+    ``fail_after``: raise after that many new samples were handed to the writer (crash tests).
+    """
+    import ray
+    from tqdm import tqdm
+
+    from booster.data.store import StoreWriter
+
+    if not ray.is_initialized():
+        ray.init(configure_logging=False, log_to_driver=False)
+    ids = [it["id"] for it in items]
+    if len(set(ids)) != len(ids):
+        from booster.errors import DataError
+
+        raise DataError("input ids are not unique (two inputs with the same relative path?)")
+    with StoreWriter(out, job_hash(cfg, inputs_desc), shard_size=cfg.shard_size, resume=True) as writer:
+        done = writer.done_ids
+        todo = [it for it in items if it["id"] not in done]
+        if todo:
+            ds = build_dataset(todo, cfg, items, proc_shape)
+            bar = tqdm(total=len(todo), unit="img", desc="generate", disable=not progress, smoothing=0.1)
+            t0, n = time.perf_counter(), 0
+            for batch in ds.iter_batches(batch_size=None, batch_format="numpy", prefetch_batches=1):
+                for sid, pay, err in zip(batch["id"], batch["payload"], batch["error"]):
+                    if err:
+                        writer.reject(str(sid), str(err))
+                    else:
+                        writer.add(pickle.loads(pay))
+                    n += 1
+                    bar.update(1)
+                    if fail_after is not None and n >= fail_after:
+                        raise RuntimeError(f"fail_after={fail_after}: simulated crash")
+            bar.close()
+            rate = n / max(time.perf_counter() - t0, 1e-9)
+            if progress:
+                print(f"generated {n} inputs at {rate:.2f} images/s")
+        manifest = writer.close()
+    return manifest

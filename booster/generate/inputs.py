@@ -1,0 +1,118 @@
+"""Inputs of the generator: image files (hostile ones converted or rejected) or procedural single views.
+
+An input item is a plain dict ``{"id": str, "path": str, "proc_seed": int}`` (``proc_seed >= 0`` means a
+procedural image, ``path`` empty). :func:`load_item` turns it into ``(image, depth or None, provenance)``
+or raises :class:`InputRejected` with a reason that goes into the store manifest.
+
+* corrupt / truncated / not an image / empty file -> rejected, reason names the decoder error
+* smaller than ``min_side`` on either side -> rejected
+* larger than ``max_side`` on the long side -> downscaled (area filter), noted in provenance
+* grayscale, 16-bit, CMYK, alpha -> converted to 8-bit RGB by :func:`booster.io.read_image`
+* ``depth: given`` for files: the depth is a sibling ``<name>.depth.npy`` / ``.depth.pfm`` / ``.depth.exr`` /
+  ``.depth.png`` (relative inverse depth, larger = nearer); missing -> rejected
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from booster.generate.config import GenerateConfig
+
+DEPTH_SUFFIXES = (".depth.npy", ".depth.pfm", ".depth.exr", ".depth.png")
+
+
+class InputRejected(Exception):
+    """The input cannot become a sample; ``str(err)`` is the reason recorded in the manifest."""
+
+
+def is_depth_file(path: Path) -> bool:
+    return any(path.name.lower().endswith(s) for s in DEPTH_SUFFIXES)
+
+
+def file_items(root: str | Path) -> list[dict]:
+    """One item per image under ``root`` (sorted); the id is the path relative to root."""
+    from booster.data.sources.single_view import list_images
+
+    base = Path(root)
+    return [{"id": p.relative_to(base).as_posix(), "path": str(p), "proc_seed": -1}
+            for p in list_images(base) if not is_depth_file(p)]
+
+
+def procedural_items(n: int, seed: int = 0) -> list[dict]:
+    """``n`` procedural single-view inputs; scene seeds derived from (seed, index)."""
+    return [{"id": f"procedural-sv-{i:06d}", "path": "", "proc_seed": int(seed) * 1_000_003 + i} for i in range(int(n))]
+
+
+def find_depth(path: Path) -> Path | None:
+    for suf in DEPTH_SUFFIXES:
+        cand = path.with_name(path.stem + suf)
+        if cand.is_file():
+            return cand
+    return None
+
+
+def _read_depth(path: Path) -> np.ndarray:
+    if path.name.endswith(".npy"):
+        return np.load(path).astype(np.float32)
+    from booster.io import read_disparity
+
+    return read_disparity(path)
+
+
+def _resize(a: np.ndarray, h: int, w: int, interp) -> np.ndarray:
+    import cv2
+
+    return cv2.resize(a, (w, h), interpolation=interp)
+
+
+def load_item(item: dict, cfg: GenerateConfig, proc_shape: tuple[int, int] = (256, 512)):
+    """-> (image (H, W, 3) uint8, depth (H, W) float32 or None, provenance dict); InputRejected if unusable."""
+    import cv2
+
+    if int(item.get("proc_seed", -1)) >= 0:
+        from booster.data.procedural import ProceduralConfig, single_view_image
+
+        pc = ProceduralConfig(height=proc_shape[0], width=proc_shape[1])
+        img, mono = single_view_image(int(item["proc_seed"]), pc)
+        return img, mono, {"input": "procedural", "proc_seed": int(item["proc_seed"])}
+
+    path = Path(item["path"])
+    prov: dict = {"input": item["id"]}
+    try:
+        size = path.stat().st_size
+    except OSError as err:
+        raise InputRejected(f"cannot open: {err.strerror or err}") from None
+    if size == 0:
+        raise InputRejected("empty file (0 bytes)")
+    from booster.io import read_image
+
+    try:
+        img = read_image(path)
+    except Exception as err:  # noqa: BLE001 - any decoder failure quarantines the input
+        msg = str(err).splitlines()[0] if str(err) else type(err).__name__
+        raise InputRejected(f"cannot decode image: {msg}") from None
+    h, w = img.shape[:2]
+    if min(h, w) < cfg.min_side:
+        raise InputRejected(f"too small: {h}x{w} px, need at least {cfg.min_side} px on each side (min_side)")
+    depth = None
+    if cfg.depth == "given":
+        dp = find_depth(path)
+        if dp is None:
+            raise InputRejected(f"depth: given, but no {' / '.join(DEPTH_SUFFIXES)} file beside the image")
+        try:
+            depth = _read_depth(dp)
+        except Exception as err:  # noqa: BLE001
+            raise InputRejected(f"cannot read depth {dp.name}: {str(err).splitlines()[0] if str(err) else err}") from None
+        if depth.shape[:2] != (h, w):
+            raise InputRejected(f"depth {dp.name} is {depth.shape[:2]}, image is {(h, w)}")
+        depth = depth if depth.ndim == 2 else depth[..., 0]
+    if max(h, w) > cfg.max_side:
+        s = cfg.max_side / max(h, w)
+        nh, nw = max(1, int(round(h * s))), max(1, int(round(w * s)))
+        img = _resize(img, nh, nw, cv2.INTER_AREA)
+        if depth is not None:
+            depth = _resize(depth.astype(np.float32), nh, nw, cv2.INTER_NEAREST)
+        prov["resized_from"] = [h, w]
+    return np.ascontiguousarray(img), depth, prov

@@ -1,0 +1,247 @@
+"""Training losses: the GRU sequence L1 on (sparse) ground truth and the DSSI loss on mono pseudo-labels.
+
+Paper, "Learning from Sparse Images":
+
+* ``L_sparse`` — L1 between prediction and ground truth on the valid pixels only (``gt > 0`` and
+  ``gt < max_disp``, AND the sample's ``valid`` mask). Dense synthetic/generated ground truth is the
+  same loss with (almost) every pixel valid. As in IGEV / StereoBase it is applied to every GRU
+  prediction ``i = 0..N-1`` with weight ``gamma ** (N - i - 1)`` (the last prediction has weight 1),
+  plus a smooth-L1 term on the initial disparity ``init_disp``.
+* ``L_DSSI`` — per image, the closed-form least-squares ``(a, b)`` minimising
+  ``sum (a * D_pred + b - D_mono)^2`` over the fit pixels; pixels whose squared residual is above the
+  ``quantile``-quantile are dropped (the paper's ``M_l`` with ``tau_l = Q(.)``); ``(a', b')`` is refit on
+  the rest and the loss is ``mean (a' * D_pred + b' - D_mono)^2`` over those kept pixels.
+* ``L = L_sparse + beta * L_DSSI``, DSSI only for the samples that carry a mono label (``has_mono``).
+
+Reductions. Every term is first computed **per sample** (a masked mean over that sample's pixels) and
+the batch loss is the mean over the batch of the per-sample totals: each image weighs the same whatever
+its number of valid pixels, a sample with no valid ground truth (or no mono label) contributes 0 for that
+term, and the value does not depend on how a global batch is split over workers / accumulation steps.
+
+DSSI details (choices the paper leaves open, made here):
+
+* ``quantile`` default **0.9**: keep the 90 % of fit pixels with the smallest squared residual. The
+  paper does not give the value. Disagreements between a mono network and stereo geometry (sky,
+  thin structures, depth edges, reflective surfaces) are a small fraction of an image, so trimming the
+  worst 10 % removes them while keeping the fit well-conditioned; MiDaS's trimmed loss trims 20 %,
+  which is available as ``quantile=0.8``. Pixels with a squared residual ``<=`` the threshold are kept
+  (``<=``, not ``<``, so an exact fit — all residuals 0 — keeps every pixel).
+* Fit pixels: where ``mono`` is finite AND the given ``valid`` mask (the mono label is dense, so the
+  training loop passes all pixels of a has_mono sample).
+* The final MSE is over the kept (inlier) pixels, the same set the refit used. Since ``(a', b')`` is
+  the argmin of that objective its gradient w.r.t. ``(a', b')`` is zero, so keeping ``(a', b')`` in the
+  autograd graph (we do) gives the same gradient as detaching them; the mask itself is a constant.
+* Degenerate input: if ``D_pred`` is constant on the fit pixels (variance <= ``1e-10 * mean^2 + 1e-20``)
+  the slope is taken as 0 and the shift as ``mean(D_mono)`` — the best constant fit — so the loss is
+  the variance of ``D_mono`` over the kept pixels, finite, with finite (zero) gradient. A sample with
+  fewer than 2 fit pixels returns loss 0 and counts as "not used".
+* Computed in float32 even under autocast.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Mapping
+
+import torch
+import torch.nn.functional as F
+
+DEFAULT_GAMMA = 0.9
+DEFAULT_MAX_DISP = 192.0
+DEFAULT_DSSI_QUANTILE = 0.9
+_VAR_REL_EPS = 1e-10
+_VAR_ABS_EPS = 1e-20
+
+
+# ----------------------------------------------------------------------------------------- helpers
+def _masked_mean_per_sample(x: torch.Tensor, mask: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    """x, mask: (B, ...) -> (mean over masked elements per sample (B,), count (B,)); 0 where count == 0."""
+    b = x.shape[0]
+    m = mask.reshape(b, -1).to(x.dtype)
+    s = (x.reshape(b, -1) * m).sum(dim=1)
+    n = m.sum(dim=1)
+    return s / n.clamp_min(1.0), n
+
+
+def gt_mask(gt: torch.Tensor, valid: torch.Tensor | None, max_disp: float) -> torch.Tensor:
+    """(B,1,H,W) bool: ``valid`` (if given) AND ``gt > 0`` AND ``gt < max_disp`` AND finite."""
+    m = torch.isfinite(gt) & (gt > 0) & (gt < max_disp)
+    if valid is not None:
+        m &= valid > 0.5
+    return m
+
+
+# --------------------------------------------------------------------------------- sequence loss
+def sequence_loss_per_sample(
+    outputs: Mapping[str, Any],
+    gt: torch.Tensor,
+    valid: torch.Tensor | None,
+    gamma: float = DEFAULT_GAMMA,
+    max_disp: float = DEFAULT_MAX_DISP,
+    init_weight: float = 1.0,
+) -> dict[str, torch.Tensor]:
+    """Per-sample terms, each (B,): ``sequence`` (weighted L1 over ``disp_preds``), ``init`` (smooth L1 of
+    ``init_disp``, 0 if absent), ``epe`` (L1 of the last prediction, for logging), ``valid_px`` (count).
+
+    outputs: ``disp_preds`` list of (B,1,H,W) (or just ``disp``), optional ``init_disp`` (B,1,H,W).
+    gt: (B,1,H,W) px; valid: (B,1,H,W) float/bool or None.
+    """
+    preds = list(outputs.get("disp_preds") or [outputs["disp"]])
+    mask = gt_mask(gt.float(), valid, max_disp)  # (B,1,H,W)
+    gt = torch.where(mask, gt.float(), torch.zeros_like(gt, dtype=torch.float32))  # no inf/nan reach grads
+    n_pred = len(preds)
+    seq = gt.new_zeros(gt.shape[0])
+    last = None
+    count = None
+    for i, pred in enumerate(preds):
+        weight = gamma ** (n_pred - i - 1)
+        l1, count = _masked_mean_per_sample((pred.float() - gt).abs(), mask)
+        seq = seq + weight * l1
+        last = l1
+    init = gt.new_zeros(gt.shape[0])
+    if outputs.get("init_disp") is not None and init_weight != 0:
+        sl1 = F.smooth_l1_loss(outputs["init_disp"].float(), gt, reduction="none")
+        init = init_weight * _masked_mean_per_sample(sl1, mask)[0]
+    return {"sequence": seq, "init": init, "epe": last, "valid_px": count}
+
+
+def sequence_loss(
+    outputs: Mapping[str, Any],
+    gt: torch.Tensor,
+    valid: torch.Tensor | None,
+    gamma: float = DEFAULT_GAMMA,
+    max_disp: float = DEFAULT_MAX_DISP,
+    init_weight: float = 1.0,
+) -> torch.Tensor:
+    """Scalar: batch mean of per-sample (sequence + init) — see :func:`sequence_loss_per_sample`."""
+    t = sequence_loss_per_sample(outputs, gt, valid, gamma, max_disp, init_weight)
+    return (t["sequence"] + t["init"]).mean()
+
+
+# ------------------------------------------------------------------------------------------ DSSI
+def _affine_fit(p: torch.Tensor, y: torch.Tensor, m: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    """Weighted least squares ``y ~ a p + b`` per row. p, y, m: (B, N), m in {0,1}. -> a, b, n: (B,)."""
+    n = m.sum(dim=1)
+    nc = n.clamp_min(1.0)
+    mp = (p * m).sum(dim=1) / nc
+    my = (y * m).sum(dim=1) / nc
+    dp = (p - mp[:, None]) * m
+    var = (dp * dp).sum(dim=1) / nc
+    cov = (dp * (y - my[:, None])).sum(dim=1) / nc
+    ok = var > _VAR_REL_EPS * mp * mp + _VAR_ABS_EPS
+    a = torch.where(ok, cov / torch.where(ok, var, torch.ones_like(var)), torch.zeros_like(var))
+    b = my - a * mp
+    return a, b, n
+
+
+def _masked_quantile_threshold(r2: torch.Tensor, m: torch.Tensor, q: float) -> torch.Tensor:
+    """Per row, the q-quantile (lower order statistic ``ceil(q*n)-th`` smallest) of r2 over m. -> (B,)."""
+    big = torch.finfo(r2.dtype).max
+    vals = torch.where(m > 0, r2, torch.full_like(r2, big))
+    srt, _ = torch.sort(vals, dim=1)  # (B, N), masked-out entries at the end
+    n = m.sum(dim=1)
+    k = torch.ceil(q * n).long().clamp(min=1) - 1  # (B,) index of the order statistic
+    k = torch.minimum(k, (n.long() - 1).clamp(min=0))
+    return srt.gather(1, k[:, None]).squeeze(1)
+
+
+def dssi_loss_per_sample(
+    pred: torch.Tensor,
+    mono: torch.Tensor,
+    valid: torch.Tensor | None = None,
+    quantile: float = DEFAULT_DSSI_QUANTILE,
+) -> tuple[torch.Tensor, torch.Tensor]:
+    """DSSI per sample. pred, mono: (B,1,H,W) (or (B,H,W)); valid: same shape or None (all pixels).
+
+    Returns ``(loss (B,), used (B,) bool)``; ``used`` is False (and loss 0) for samples with < 2 fit pixels.
+    """
+    if not 0.0 < quantile <= 1.0:
+        raise ValueError(f"dssi quantile must be in (0, 1], got {quantile}")
+    b = pred.shape[0]
+    p = pred.float().reshape(b, -1)
+    y = mono.float().reshape(b, -1)
+    fin = torch.isfinite(y) & torch.isfinite(p.detach())
+    m = fin if valid is None else fin & (valid.reshape(b, -1) > 0.5)
+    m = m.float()
+    y = torch.where(m > 0, y, torch.zeros_like(y))
+    p = torch.where(m > 0, p, torch.zeros_like(p))
+
+    # 1) first fit on all fit pixels; the outlier mask is a constant (no gradient through it).
+    with torch.no_grad():
+        a, b0, _ = _affine_fit(p.detach(), y, m)
+        r2 = (a[:, None] * p.detach() + b0[:, None] - y) ** 2
+        tau = _masked_quantile_threshold(r2, m, quantile)
+        keep = m * (r2 <= tau[:, None]).float()
+    # 2) refit on the inliers (differentiable in pred) and MSE over the inliers.
+    a2, b2, n2 = _affine_fit(p, y, keep)
+    res = (a2[:, None] * p + b2[:, None] - y) * keep
+    loss = (res * res).sum(dim=1) / n2.clamp_min(1.0)
+    used = m.sum(dim=1) >= 2
+    loss = torch.where(used, loss, torch.zeros_like(loss))
+    return loss, used
+
+
+def dssi_loss(
+    pred: torch.Tensor,
+    mono: torch.Tensor,
+    valid: torch.Tensor | None = None,
+    quantile: float = DEFAULT_DSSI_QUANTILE,
+) -> torch.Tensor:
+    """Scalar: mean DSSI over the samples that have >= 2 fit pixels (0 if none)."""
+    loss, used = dssi_loss_per_sample(pred, mono, valid, quantile)
+    u = used.float()
+    return (loss * u).sum() / u.sum().clamp_min(1.0)
+
+
+# ----------------------------------------------------------------------------------------- total
+def _cfg_get(cfg: Any, name: str, default: Any) -> Any:
+    if cfg is None:
+        return default
+    if isinstance(cfg, Mapping):
+        return cfg.get(name, default)
+    return getattr(cfg, name, default)
+
+
+def loss_per_sample(outputs: Mapping[str, Any], batch: Mapping[str, Any], cfg: Any = None) -> dict[str, torch.Tensor]:
+    """Per-sample terms (B,): ``sequence``, ``init``, ``dssi`` (0 without mono), ``total``, ``epe``.
+
+    batch: ``disp`` (B,1,H,W), ``valid`` (B,1,H,W), optional ``mono`` (B,1,H,W) and ``has_mono`` (B,) bool.
+    cfg: a :class:`booster.train.config.LossConfig`, a mapping with the same names, or None (defaults).
+    """
+    gamma = _cfg_get(cfg, "gamma", DEFAULT_GAMMA)
+    max_disp = _cfg_get(cfg, "max_disp", DEFAULT_MAX_DISP)
+    init_weight = _cfg_get(cfg, "init_weight", 1.0)
+    beta = _cfg_get(cfg, "beta", 1.0)
+    q = _cfg_get(cfg, "dssi_quantile", DEFAULT_DSSI_QUANTILE)
+    terms = sequence_loss_per_sample(outputs, batch["disp"], batch.get("valid"), gamma, max_disp, init_weight)
+    total = terms["sequence"] + terms["init"]
+    pred = outputs["disp"]
+    dssi = torch.zeros_like(total)
+    has_mono = batch.get("has_mono")
+    if beta != 0 and has_mono is not None and batch.get("mono") is not None:
+        hm = torch.as_tensor(has_mono, device=pred.device).bool().reshape(-1)
+        if bool(hm.any()):
+            d, used = dssi_loss_per_sample(pred, batch["mono"], None, q)
+            dssi = torch.where(hm & used, d, torch.zeros_like(d))
+            total = total + beta * dssi
+    return {"sequence": terms["sequence"], "init": terms["init"], "dssi": dssi, "total": total, "epe": terms["epe"]}
+
+
+def total_loss(outputs: Mapping[str, Any], batch: Mapping[str, Any], cfg: Any = None) -> tuple[torch.Tensor, dict[str, Any]]:
+    """``(loss, terms)``: loss = batch mean of ``sequence + init + beta * has_mono * dssi`` (scalar, grad).
+
+    ``terms`` (all detached): scalars ``sequence``, ``init``, ``dssi`` (mean over has_mono samples),
+    ``epe``, ``total``; and ``per_sample`` — the (B,) per-sample totals, for losses by source.
+    """
+    ps = loss_per_sample(outputs, batch, cfg)
+    loss = ps["total"].mean()
+    hm = batch.get("has_mono")
+    n_mono = torch.as_tensor(hm).bool().sum().item() if hm is not None else 0
+    terms: dict[str, Any] = {
+        "sequence": ps["sequence"].detach().mean(),
+        "init": ps["init"].detach().mean(),
+        "dssi": ps["dssi"].detach().sum() / max(n_mono, 1),
+        "epe": ps["epe"].detach().mean(),
+        "total": loss.detach(),
+        "per_sample": ps["total"].detach(),
+    }
+    return loss, terms

@@ -1,0 +1,113 @@
+"""Training configuration (YAML -> :class:`TrainConfig`).
+
+Paper defaults ("Implementation Details"): AdamW, weight decay 0.05, gradient norm clipped at 0.1,
+600K iterations, batch size 8, mixed SceneFlow : DiffMFS : DrivingStereo = 5 : 6 : 1. What the paper
+leaves open follows IGEV / StereoBase (the refinement it builds on): lr 2e-4 with a linear OneCycle
+schedule (1 % warm-up), 22 GRU iterations in training, gamma 0.9, max disparity 192, crop 320x736.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Literal
+
+from pydantic import Field, model_validator
+
+from booster.config import Config
+from booster.data.augment import AugmentConfig
+from booster.losses import DEFAULT_DSSI_QUANTILE, DEFAULT_GAMMA, DEFAULT_MAX_DISP
+
+
+class ModelSpec(Config):
+    name: Literal["booster", "stereobase"] = Field("booster", description="model registry name")
+    config: dict[str, Any] = Field(default_factory=lambda: {"size": "full"}, description="model config")
+
+
+class StoreSpec(Config):
+    path: str = Field(..., description="directory of a Parquet stereo store (manifest.json + shards)")
+    ratio: float = Field(1.0, description="sampling weight relative to the other stores (>= 0)")
+    name: str | None = Field(None, description="name used in logs (default: the directory name)")
+    dssi: bool = Field(True, description="apply the DSSI loss to this store's samples that carry a mono label")
+
+
+class LossConfig(Config):
+    gamma: float = Field(DEFAULT_GAMMA, gt=0, le=1, description="sequence weight gamma^(N-i-1)")
+    max_disp: float = Field(DEFAULT_MAX_DISP, gt=0, description="ground truth >= this is ignored")
+    init_weight: float = Field(1.0, ge=0, description="weight of the smooth-L1 init_disp term")
+    beta: float = Field(1.0, ge=0, description="DSSI factor: L = L_sparse + beta * L_DSSI (not given in the paper)")
+    dssi_quantile: float = Field(DEFAULT_DSSI_QUANTILE, gt=0, le=1, description="DSSI keep quantile")
+
+
+class MlflowSpec(Config):
+    tracking_uri: str | None = Field(None, description="default $MLFLOW_TRACKING_URI, else runs/mlflow.db")
+    experiment: str = Field("booster-train", description="MLflow experiment name")
+    run_name: str | None = Field(None, description="MLflow run name (default: the Ray run name)")
+    parent_run_id: str | None = Field(None, description="nest the training run under this run (workflows)")
+    log_every: int = Field(50, ge=1, description="log metrics every N steps")
+    enabled: bool = Field(True, description="turn MLflow logging off")
+
+
+class TrainConfig(Config):
+    model: ModelSpec = Field(default_factory=ModelSpec)
+    stores: list[StoreSpec] = Field(..., min_length=1, description="training stores with ratios")
+    validation_store: str | None = Field(None, description="store for periodic validation EPE")
+    val_every: int = Field(5000, ge=1, description="validate every N steps (if a validation store is given)")
+    val_samples: int = Field(16, ge=1, description="validation samples per evaluation")
+    val_crop: tuple[int, int] | None = Field(None, description="centre crop for validation (default: full image)")
+    epoch_length: int | None = Field(None, ge=1, description="draws per epoch (default: all samples of all stores)")
+    augment: AugmentConfig = Field(default_factory=AugmentConfig)
+
+    batch_size: int = Field(8, ge=1, description="global batch size (all workers, all accumulation steps)")
+    grad_accum: int = Field(1, ge=1, description="micro-batches accumulated per optimizer step")
+    steps: int = Field(600_000, ge=1, description="optimizer steps")
+    lr: float = Field(2e-4, gt=0, description="peak learning rate of the OneCycle schedule")
+    weight_decay: float = Field(0.05, ge=0)
+    grad_clip: float = Field(0.1, gt=0, description="clip the global gradient norm at this value")
+    pct_start: float = Field(0.01, gt=0, lt=1, description="OneCycle warm-up fraction")
+    freeze_bn: bool = Field(False, description="keep BatchNorm layers in eval mode (running stats frozen)")
+    amp: Literal["auto", "bf16", "off"] = Field("auto", description="autocast: bf16 on GPU when auto/bf16")
+    iters: int = Field(22, ge=1, description="GRU iterations in training")
+    valid_iters: int = Field(32, ge=1, description="GRU iterations in validation")
+    loss: LossConfig = Field(default_factory=LossConfig)
+
+    checkpoint_every: int = Field(1000, ge=1, description="save a checkpoint every N steps (and at the end)")
+    keep_checkpoints: int = Field(3, ge=1, description="checkpoints Ray keeps")
+    num_workers: int = Field(2, ge=0, description="data-loader processes per training worker")
+    workers: int = Field(1, ge=1, description="Ray Train workers (data-parallel)")
+    use_gpu: bool = Field(False, description="one GPU per worker, NCCL backend")
+    cpus_per_worker: float = Field(1.0, gt=0, description="Ray CPUs per worker (fractional on small machines)")
+    max_failures: int = Field(1, ge=0, description="restarts from the last checkpoint after a worker dies")
+    mlflow: MlflowSpec = Field(default_factory=MlflowSpec)
+    seed: int = Field(0, description="model init, sampler order and augmentation")
+    output_dir: str = Field("runs/train", description="Ray storage path (run dir = output_dir/name)")
+    name: str | None = Field(None, description="run name (default: train-<config hash>)")
+
+    fail_at_step: int | None = Field(None, ge=1, description="fault injection: a worker dies at this step (once)")
+    fail_rank: int = Field(1, ge=0, description="fault injection: which rank dies")
+    fail_mode: Literal["exit", "raise"] = Field("exit", description="fault injection: os._exit or exception")
+
+    @model_validator(mode="after")
+    def _check(self) -> "TrainConfig":
+        from booster.data.mixing import validate_ratios
+
+        validate_ratios({self.store_name(i): s.ratio for i, s in enumerate(self.stores)}, field="stores")
+        if self.batch_size % (self.workers * self.grad_accum):
+            raise ValueError(
+                f"batch_size {self.batch_size} must be divisible by workers x grad_accum "
+                f"= {self.workers} x {self.grad_accum}"
+            )
+        return self
+
+    def store_name(self, i: int) -> str:
+        s = self.stores[i]
+        if s.name:
+            return s.name
+        return s.path.rstrip("/").split("/")[-1] or f"store{i}"
+
+    @property
+    def micro_batch(self) -> int:
+        """Samples per worker per forward pass."""
+        return self.batch_size // (self.workers * self.grad_accum)
+
+    def run_name(self) -> str:
+        return self.name or f"train-{self.config_hash(10)}"
+

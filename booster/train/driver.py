@@ -1,0 +1,166 @@
+"""Ray Train driver: ``run_training(cfg) -> TrainResult``.
+
+One code path for a laptop and a cluster: a ``TorchTrainer`` with ``cfg.workers`` workers (gloo on
+CPU, NCCL with one GPU each when ``use_gpu``), each running :func:`train_loop` = the plain
+:func:`booster.train.loop.train_worker` with Ray's rank, device, checkpoint and report wired in.
+
+Runs live in ``<output_dir>/<name>`` (Ray's ``storage_path``/``name``). Checkpoints are reported
+through ``ray.train.report(checkpoint=...)`` and kept by Ray (``keep_checkpoints``).
+``FailureConfig(max_failures)`` restarts a worker group that lost a worker from the last reported
+checkpoint; ``run_training(cfg, resume=run_dir)`` (CLI ``--resume``) re-runs the same
+``RunConfig(name, storage_path)``, which makes Ray hand the workers the latest checkpoint. The
+MLflow run id is stored in ``<run_dir>/booster_run.json`` so a resumed run logs into the same run.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import os
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from booster.errors import ConfigError, UserError
+from booster.train.config import TrainConfig
+
+log = logging.getLogger(__name__)
+
+RUN_FILE = "booster_run.json"
+
+
+@dataclass
+class TrainResult:
+    run_dir: str
+    checkpoint_dir: str | None  # the last checkpoint (in Ray's storage)
+    mlflow_run_id: str | None
+    metrics: dict[str, Any] = field(default_factory=dict)
+
+
+def train_loop(config: dict[str, Any]) -> None:
+    """Ray Train per-worker entry point (``train_loop_per_worker``)."""
+    import ray.train
+    import torch
+
+    from booster.train.loop import WorkerContext, train_worker
+    from booster.train.tracking import MetricSink
+
+    cfg = TrainConfig.model_validate(config["config"])
+    rctx = ray.train.get_context()
+    rank, world = rctx.get_world_rank(), rctx.get_world_size()
+    if cfg.use_gpu:
+        import ray.train.torch
+
+        device = ray.train.torch.get_device()
+    else:
+        device = torch.device("cpu")
+        torch.set_num_threads(max(1, int(cfg.cpus_per_worker)))
+
+    def report(metrics: dict[str, Any], path: str | None) -> None:
+        if path is None:
+            ray.train.report(metrics)
+        else:
+            ray.train.report(metrics, checkpoint=ray.train.Checkpoint.from_directory(path),
+                             checkpoint_dir_name=os.path.basename(path))
+
+    sink = None
+    if rank == 0 and config.get("mlflow_run_id"):
+        sink = MetricSink(config["mlflow_run_id"], config["tracking_uri"])
+
+    with tempfile.TemporaryDirectory(prefix="booster-train-") as tmp:
+        restore = None
+        ckpt = ray.train.get_checkpoint()
+        if ckpt is not None:
+            restore = ckpt.to_directory(os.path.join(tmp, "restore"))
+        ctx = WorkerContext(rank=rank, world_size=world, device=device, restore_dir=restore, report=report,
+                            log_metrics=sink, checkpoint_root=os.path.join(tmp, "out"))
+        train_worker(cfg, ctx)
+
+
+def _read_run_file(run_dir: Path) -> dict[str, Any]:
+    p = run_dir / RUN_FILE
+    if not p.is_file():
+        raise UserError(f"{run_dir}: not a training run directory (no {RUN_FILE}); pass the run dir "
+                        "<output_dir>/<name> of an earlier `booster train`")
+    return json.loads(p.read_text())
+
+
+def run_training(
+    cfg: TrainConfig,
+    resume: str | Path | None = None,
+    config_path: str | None = None,
+    overrides: list[str] | None = None,
+) -> TrainResult:
+    """Train with Ray Train (see the module docstring). ``resume``: a run directory to continue.
+
+    On resume the run's saved config is used (``overrides`` applied on top, e.g. ``steps=...``); ``cfg``
+    may then be None.
+    """
+    import ray
+    from ray.train import CheckpointConfig, FailureConfig, RunConfig, ScalingConfig
+    from ray.train.torch import TorchConfig, TorchTrainer
+
+    from booster.config import apply_overrides, parse_config
+    from booster.train import tracking as ttrack
+
+    run_id = uri = None
+    if resume is not None:
+        run_dir = Path(resume).resolve()
+        info = _read_run_file(run_dir)
+        data = apply_overrides(info["config"], overrides or [])
+        # the run dir fixes where the run lives, whatever the saved paths said
+        data.update(name=run_dir.name, output_dir=str(run_dir.parent))
+        cfg = parse_config(TrainConfig, data, source=str(run_dir / RUN_FILE))
+        run_id, uri = info.get("mlflow_run_id"), info.get("tracking_uri")
+        if run_id:
+            from booster import tracking
+
+            tracking.get_client(uri).update_run(run_id, status="RUNNING")
+    elif cfg is None:
+        raise ConfigError("run_training needs a TrainConfig or resume=<run dir>")
+
+    storage = Path(cfg.output_dir).resolve()
+    name = cfg.run_name()
+    run_dir = storage / name
+    if resume is None:
+        if (run_dir / RUN_FILE).exists():
+            raise UserError(f"run directory {run_dir} already exists: continue it with --resume {run_dir}, "
+                            "or set a different `name`")
+        if cfg.mlflow.enabled:
+            run_id, uri = ttrack.start_training_run(cfg, config_path)
+        run_dir.mkdir(parents=True, exist_ok=True)
+        (run_dir / RUN_FILE).write_text(json.dumps(
+            {"config": cfg.model_dump(mode="json"), "mlflow_run_id": run_id, "tracking_uri": uri}, indent=2))
+
+    if not ray.is_initialized():
+        ray.init(log_to_driver=True)
+
+    resources = {"CPU": cfg.cpus_per_worker}
+    if cfg.use_gpu:
+        resources["GPU"] = 1
+    trainer = TorchTrainer(
+        train_loop,
+        train_loop_config={"config": cfg.model_dump(mode="json"), "mlflow_run_id": run_id, "tracking_uri": uri},
+        torch_config=TorchConfig(backend="nccl" if cfg.use_gpu else "gloo"),
+        scaling_config=ScalingConfig(num_workers=cfg.workers, use_gpu=cfg.use_gpu, resources_per_worker=resources),
+        run_config=RunConfig(
+            name=name,
+            storage_path=str(storage),
+            failure_config=FailureConfig(max_failures=cfg.max_failures),
+            checkpoint_config=CheckpointConfig(num_to_keep=cfg.keep_checkpoints),
+        ),
+    )
+    try:
+        result = trainer.fit()
+    except Exception:
+        if run_id:
+            ttrack.finish(run_id, uri, "FAILED")
+        raise
+    ckpt_dir = result.checkpoint.path if result.checkpoint is not None else None
+    metrics = dict(result.metrics or {})
+    if run_id and ckpt_dir:
+        ttrack.log_final_model(run_id, uri, ckpt_dir, metrics)
+    if run_id:
+        ttrack.finish(run_id, uri, "FINISHED")
+    return TrainResult(run_dir=str(run_dir), checkpoint_dir=ckpt_dir, mlflow_run_id=run_id, metrics=metrics)

@@ -1,0 +1,299 @@
+"""The per-worker training loop: a plain function (no Ray inside), run by every data-parallel worker.
+
+``train_worker(cfg, ctx)`` builds the model, optimizer (AdamW), schedule (OneCycle, linear), the mixed
+batch stream of this worker's shard, and runs ``cfg.steps`` optimizer steps:
+
+    for each step:  grad_accum micro-batches (forward [bf16 autocast on GPU], loss, backward)
+                    -> average gradients over workers (one all-reduce, if distributed)
+                    -> clip the global norm at cfg.grad_clip -> AdamW step -> schedule step
+                    -> every log_every: metrics to ctx.log_metrics (rank 0: MLflow)
+                    -> every checkpoint_every and at the end: checkpoint -> ctx.report
+
+Distribution is whatever ``torch.distributed`` process group exists (Ray Train sets up gloo/NCCL);
+gradients are averaged with a single coalesced all-reduce instead of DDP so parameters that a forward
+pass does not touch (e.g. DINOv2's mask token) need no special handling. Rank 0's parameters and
+buffers are broadcast at the start, so all workers start identical.
+
+Resume: ``ctx.restore_dir`` (a checkpoint directory) restores weights, optimizer, schedule, sampler
+position and RNG states, and the loop continues at ``step + 1`` exactly as an uninterrupted run would
+(the augmentation of every draw is seeded by the sampler, not by process state).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import logging
+import math
+import os
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable
+
+import torch
+import torch.distributed as dist
+
+from booster.losses import total_loss
+from booster.train.checkpoint import load_training_checkpoint, save_training_checkpoint
+from booster.train.config import TrainConfig
+
+log = logging.getLogger(__name__)
+
+ReportFn = Callable[[dict[str, Any], "str | None"], None]
+
+
+@dataclass
+class WorkerContext:
+    """What the loop needs from its environment (Ray, a test, a script)."""
+
+    rank: int = 0
+    world_size: int = 1
+    device: torch.device = field(default_factory=lambda: torch.device("cpu"))
+    restore_dir: str | None = None  # checkpoint to resume from
+    #: called at every checkpoint and at the end with (metrics, checkpoint dir or None); every rank calls it
+    report: ReportFn | None = None
+    #: rank-0 metric sink, e.g. MLflow (metrics, step)
+    log_metrics: Callable[[dict[str, float], int], None] | None = None
+    checkpoint_root: str | None = None  # where local checkpoint dirs are written (default: a temp dir)
+    model_fn: Callable[[TrainConfig], torch.nn.Module] | None = None  # default: booster.models.build_model
+    stores: list[Any] | None = None  # already-open stores (tests); default: open cfg.stores
+    on_step: Callable[[int, dict[str, float]], None] | None = None  # every step (tests, progress)
+
+
+@dataclass
+class TrainState:
+    step: int = 0
+    history: list[dict[str, float]] = field(default_factory=list)
+
+
+def build_optimizer(model: torch.nn.Module, cfg: TrainConfig):
+    params = [p for p in model.parameters() if p.requires_grad]
+    opt = torch.optim.AdamW(params, lr=cfg.lr, weight_decay=cfg.weight_decay, eps=1e-8)
+    total = cfg.steps + 100  # as IGEV/RAFT-Stereo: the schedule ends a little after the last step
+    pct = min(max(cfg.pct_start, 2.0 / total), 0.5)  # >= 2 warm-up steps (OneCycle divides by it)
+    sched = torch.optim.lr_scheduler.OneCycleLR(
+        opt, max_lr=cfg.lr, total_steps=total, pct_start=pct, cycle_momentum=False, anneal_strategy="linear"
+    )
+    return opt, sched
+
+
+def _autocast(cfg: TrainConfig, device: torch.device):
+    if device.type == "cuda" and cfg.amp in ("auto", "bf16"):
+        return torch.autocast(device_type="cuda", dtype=torch.bfloat16)
+    return contextlib.nullcontext()
+
+
+def _set_train_mode(model: torch.nn.Module, freeze_bn: bool) -> None:
+    model.train()
+    if freeze_bn:
+        for m in model.modules():
+            if isinstance(m, torch.nn.modules.batchnorm._BatchNorm):
+                m.eval()
+
+
+def _distributed(world_size: int) -> bool:
+    return world_size > 1 and dist.is_available() and dist.is_initialized()
+
+
+def _broadcast_model(model: torch.nn.Module) -> None:
+    with torch.no_grad():
+        for t in list(model.parameters()) + list(model.buffers()):
+            dist.broadcast(t.data, src=0)
+
+
+def _average_gradients(params: list[torch.nn.Parameter], world_size: int) -> None:
+    """One coalesced all-reduce of all gradients (missing grads count as zeros), then / world_size."""
+    for p in params:
+        if p.grad is None:
+            p.grad = torch.zeros_like(p)
+    flat = torch.cat([p.grad.reshape(-1) for p in params])
+    dist.all_reduce(flat)
+    flat /= world_size
+    offset = 0
+    for p in params:
+        n = p.numel()
+        p.grad.copy_(flat[offset : offset + n].view_as(p.grad))
+        offset += n
+
+
+def _to_device(batch: dict[str, Any], device: torch.device) -> dict[str, Any]:
+    return {k: (v.to(device, non_blocking=True) if torch.is_tensor(v) else v) for k, v in batch.items()}
+
+
+def _source_sums(terms: dict[str, Any], batch: dict[str, Any], n_sources: int) -> torch.Tensor:
+    """(2, S): per store, sum of per-sample losses and sample count of this micro-batch."""
+    out = torch.zeros(2, n_sources, dtype=torch.float64)
+    st = batch["store"].cpu().long()
+    out[0].index_add_(0, st, terms["per_sample"].cpu().double())
+    out[1].index_add_(0, st, torch.ones_like(st, dtype=torch.float64))
+    return out
+
+
+@torch.no_grad()
+def validate(model: torch.nn.Module, items: list[dict[str, Any]], cfg: TrainConfig, device: torch.device) -> dict[str, float]:
+    """EPE and >3px rate over the valid pixels of ``items`` (single-sample items)."""
+    from booster.losses import gt_mask
+
+    was_training = model.training
+    model.eval()
+    err_sum, n_px, bad = 0.0, 0, 0
+    for it in items:
+        left = it["left"][None].to(device)
+        right = it["right"][None].to(device)
+        gt = it["disp"][None].to(device)
+        with _autocast(cfg, device):
+            out = model(left, right, iters=cfg.valid_iters)
+        m = gt_mask(gt, it["valid"][None].to(device), cfg.loss.max_disp)
+        e = (out["disp"].float() - gt).abs()[m]
+        err_sum += float(e.sum())
+        n_px += int(m.sum())
+        bad += int((e > 3.0).sum())
+    if was_training:
+        _set_train_mode(model, cfg.freeze_bn)
+    return {"val/epe": err_sum / max(n_px, 1), "val/bad3": 100.0 * bad / max(n_px, 1)}
+
+
+def _maybe_inject_fault(cfg: TrainConfig, step: int, rank: int) -> None:
+    """Fault injection for tests: rank ``fail_rank`` dies once at ``fail_at_step`` (marker file)."""
+    if cfg.fail_at_step is None or step != cfg.fail_at_step or rank != cfg.fail_rank:
+        return
+    marker = Path(cfg.output_dir) / f".fault-injected-{cfg.run_name()}-step{step}"
+    if marker.exists():
+        return
+    marker.parent.mkdir(parents=True, exist_ok=True)
+    marker.write_text(str(os.getpid()))
+    log.warning("fault injection: rank %d dies at step %d (%s)", rank, step, cfg.fail_mode)
+    if cfg.fail_mode == "exit":
+        os._exit(17)
+    raise RuntimeError(f"injected failure at step {step} on rank {rank}")
+
+
+def train_worker(cfg: TrainConfig, ctx: WorkerContext | None = None) -> TrainState:
+    """Run (or resume) training on this worker. Returns the final step and the logged history."""
+    from booster.train.data import BatchStream, validation_items
+
+    ctx = ctx or WorkerContext()
+    device = ctx.device
+    rank, world = ctx.rank, ctx.world_size
+    distributed = _distributed(world)
+    torch.manual_seed(cfg.seed)
+
+    if ctx.model_fn is not None:
+        model = ctx.model_fn(cfg)
+    else:
+        from booster.models import build_model
+
+        model = build_model(cfg.model.name, cfg.model.config)
+    model.to(device)
+    if distributed:
+        _broadcast_model(model)
+    optimizer, scheduler = build_optimizer(model, cfg)
+    params = [p for p in model.parameters() if p.requires_grad]
+    stream = BatchStream(cfg, rank, world, stores=ctx.stores)
+    n_sources = len(cfg.stores)
+    source_names = [cfg.store_name(i) for i in range(n_sources)]
+
+    state = TrainState()
+    extra: dict[str, Any] = {}
+    if ctx.restore_dir:
+        ck = load_training_checkpoint(ctx.restore_dir, model, optimizer, scheduler, restore_rng=True)
+        state.step = int(ck["step"])
+        samplers = (ck.get("extra") or {}).get("samplers") or [ck["sampler"]]
+        if len(samplers) != world:
+            from booster.errors import ConfigError
+
+            raise ConfigError(f"checkpoint {ctx.restore_dir} was written by {len(samplers)} workers; "
+                              f"resume it with workers={len(samplers)} (this run has {world})")
+        stream.load_state_dict(samplers[rank])
+        extra = dict(ck.get("extra") or {})
+        if rank == 0:
+            log.info("resumed from %s at step %d", ctx.restore_dir, state.step)
+
+    val_items = None
+    if cfg.validation_store and rank == 0:
+        val_items = validation_items(cfg.validation_store, cfg.val_samples, cfg.val_crop)
+
+    ckpt_root = Path(ctx.checkpoint_root or tempfile.mkdtemp(prefix="booster-ckpt-"))
+    config_json = cfg.model_dump_json(indent=2)
+    window: dict[str, float] = {}
+    window_src = torch.zeros(2, n_sources, dtype=torch.float64)
+    window_steps, t_window = 0, time.perf_counter()
+    _set_train_mode(model, cfg.freeze_bn)
+
+    while state.step < cfg.steps:
+        step = state.step + 1
+        _maybe_inject_fault(cfg, step, rank)
+        optimizer.zero_grad(set_to_none=True)
+        sums: dict[str, float] = {}
+        for micro in range(cfg.grad_accum):
+            batch = _to_device(stream.next(), device)
+            with _autocast(cfg, device):
+                outputs = model(batch["left"], batch["right"], iters=cfg.iters)
+            outputs = {k: ([t.float() for t in v] if isinstance(v, list) else v.float()) for k, v in outputs.items()}
+            loss, terms = total_loss(outputs, batch, cfg.loss)
+            (loss / cfg.grad_accum).backward()
+            for k in ("total", "sequence", "init", "dssi", "epe"):
+                sums[k] = sums.get(k, 0.0) + float(terms[k]) / cfg.grad_accum
+            window_src += _source_sums(terms, batch, n_sources)
+        if distributed:
+            _average_gradients(params, world)
+        grad_norm = float(torch.nn.utils.clip_grad_norm_(params, cfg.grad_clip))
+        if not math.isfinite(sums["total"]) or not math.isfinite(grad_norm):
+            raise FloatingPointError(f"non-finite loss {sums['total']} / grad norm {grad_norm} at step {step}")
+        optimizer.step()
+        scheduler.step()
+        state.step = step
+
+        metrics = {f"loss/{k}": v for k, v in sums.items()}
+        metrics["grad_norm"] = grad_norm
+        metrics["lr"] = float(optimizer.param_groups[0]["lr"])
+        for k, v in metrics.items():
+            window[k] = window.get(k, 0.0) + v
+        window_steps += 1
+        if ctx.on_step is not None:
+            ctx.on_step(step, metrics)
+
+        last = step == cfg.steps
+        if step % cfg.mlflow.log_every == 0 or last:
+            src = window_src.clone()
+            if distributed:
+                dist.all_reduce(src)
+            dt = time.perf_counter() - t_window
+            logged = {k: v / window_steps for k, v in window.items()}
+            logged["samples_per_s"] = window_steps * cfg.batch_size / max(dt, 1e-9)
+            for i, name in enumerate(source_names):
+                if src[1, i] > 0:
+                    logged[f"loss/source/{name}"] = float(src[0, i] / src[1, i])
+                    logged[f"share/source/{name}"] = float(src[1, i] / src[1].sum())
+            if val_items is not None and (step % cfg.val_every == 0 or last):
+                logged.update(validate(model, val_items, cfg, device))
+            if rank == 0:
+                state.history.append({"step": step, **logged})
+                if ctx.log_metrics is not None:
+                    ctx.log_metrics(logged, step)
+            window, window_src, window_steps, t_window = {}, torch.zeros_like(window_src), 0, time.perf_counter()
+
+        if step % cfg.checkpoint_every == 0 or last:
+            _checkpoint(cfg, ctx, model, optimizer, scheduler, stream, state, extra, ckpt_root, config_json,
+                        distributed, metrics)
+    return state
+
+
+def _checkpoint(cfg, ctx, model, optimizer, scheduler, stream, state, extra, ckpt_root, config_json,
+                distributed, metrics) -> None:
+    """Rank 0 writes the checkpoint (with every rank's sampler position); every rank reports."""
+    samplers = [stream.state_dict()]
+    if distributed:
+        gathered: list[Any] = [None] * ctx.world_size
+        dist.all_gather_object(gathered, stream.state_dict())
+        samplers = gathered
+    path = None
+    if ctx.rank == 0:
+        path = str(ckpt_root / f"checkpoint_{state.step:08d}")
+        save_training_checkpoint(
+            path, model, optimizer, scheduler, state.step, samplers[0], config_json,
+            extra={**extra, "samplers": samplers},
+        )
+    if ctx.report is not None:
+        ctx.report({"step": state.step, **{k: float(v) for k, v in metrics.items()}}, path)

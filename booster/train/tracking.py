@@ -1,0 +1,82 @@
+"""MLflow for training runs (driver side + the rank-0 metric sink), on top of :mod:`booster.tracking`.
+
+The driver creates the run before the workers start (so a restarted worker group, or ``--resume``,
+keeps logging into the same run), and logs:
+
+* tags ``booster.stage=train``, ``booster.config_hash``, ``booster.model`` (and ``mlflow.parentRunId``
+  when ``mlflow.parent_run_id`` is set, e.g. by a workflow);
+* params: the whole TrainConfig, flattened (``optimizer``-style dotted keys);
+* artifacts: ``config/train.yaml`` (the resolved config) and the original config file if given;
+* dataset inputs: one metadata-only MLflow dataset per store (digest = manifest hash; context
+  ``train`` / ``validation``);
+* at the end: ``model/model.safetensors`` + ``model/model.json`` of the final checkpoint.
+
+Rank 0 logs metrics through :class:`MetricSink` (an ``MlflowClient`` bound to the run id).
+"""
+
+from __future__ import annotations
+
+import tempfile
+from pathlib import Path
+from typing import Any
+
+from booster import tracking
+from booster.train.config import TrainConfig
+
+
+def start_training_run(cfg: TrainConfig, config_path: str | None = None) -> tuple[str, str]:
+    """Create the MLflow run of a training; return ``(run_id, tracking_uri)``."""
+    client = tracking.get_client(cfg.mlflow.tracking_uri)
+    uri = tracking.resolve_tracking_uri(cfg.mlflow.tracking_uri)
+    exp_id = tracking.experiment_id(client, cfg.mlflow.experiment)
+    tags = {
+        tracking.TAG_STAGE: "train",
+        tracking.TAG_CONFIG_HASH: cfg.config_hash(),
+        tracking.TAG_MODEL: cfg.model.name,
+    }
+    if cfg.mlflow.parent_run_id:
+        tags[tracking.PARENT_RUN_TAG] = cfg.mlflow.parent_run_id
+    run = client.create_run(exp_id, run_name=cfg.mlflow.run_name or cfg.run_name(), tags=tags)
+    run_id = run.info.run_id
+    tracking.log_params(client, run_id, cfg.model_dump(mode="json"))
+    with tempfile.TemporaryDirectory() as tmp:
+        p = Path(tmp) / "train.yaml"
+        cfg.to_yaml(p)
+        client.log_artifact(run_id, str(p), artifact_path="config")
+    if config_path:
+        client.log_artifact(run_id, str(config_path), artifact_path="config/original")
+    for i, s in enumerate(cfg.stores):
+        tracking.log_dataset(client, run_id, s.path, cfg.store_name(i), context="train")
+    if cfg.validation_store:
+        tracking.log_dataset(client, run_id, cfg.validation_store, Path(cfg.validation_store).name, "validation")
+    return run_id, uri
+
+
+def log_final_model(run_id: str, uri: str, checkpoint_dir: str | Path, metrics: dict[str, Any]) -> None:
+    """Final weights + model.json as artifacts under ``model/``, final metrics with the ``final/`` prefix."""
+    client = tracking.get_client(uri)
+    d = Path(checkpoint_dir)
+    for name in ("model.safetensors", "model.json"):
+        client.log_artifact(run_id, str(d / name), artifact_path="model")
+    numeric = {f"final/{k}": float(v) for k, v in metrics.items() if isinstance(v, (int, float))}
+    if numeric:
+        tracking.log_metrics(client, run_id, numeric, step=int(metrics.get("step", 0)))
+    client.set_tag(run_id, "booster.checkpoint", str(d))
+
+
+def finish(run_id: str, uri: str, status: str = "FINISHED") -> None:
+    tracking.finish_run(tracking.get_client(uri), run_id, status)
+
+
+class MetricSink:
+    """``sink(metrics, step)``: log a dict of floats to one MLflow run (used on rank 0)."""
+
+    def __init__(self, run_id: str, uri: str) -> None:
+        self.run_id = run_id
+        self.uri = uri
+        self._client = None
+
+    def __call__(self, metrics: dict[str, float], step: int) -> None:
+        if self._client is None:
+            self._client = tracking.get_client(self.uri)
+        tracking.log_metrics(self._client, self.run_id, metrics, step=step)

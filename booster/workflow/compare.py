@@ -1,0 +1,203 @@
+"""`booster compare`: the paper's tables from MLflow runs, with each arm's delta against its baseline.
+
+Where the numbers come from (``collect_records``): the newest workflow run of the experiment (a parent
+run tagged ``booster.workflow``); its evaluation stages (``booster.kind`` = ``evaluate``) carry the tags
+``booster.arm``, ``booster.group`` and ``booster.baseline`` from the workflow file, and metrics named
+``<benchmark>/<metric>``. A stage served from cache has no metrics of its own: they are read from the run
+named by its ``booster.cached_from`` tag. Everything goes through ``MlflowClient.search_runs`` /
+``get_run``, so a SQLite store and a tracking server behave the same.
+
+Pure part (``records_frame``, ``group_tables``, ``to_markdown``, ``bar_charts``) works on plain rows.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from booster import tracking as T
+from booster.errors import UserError
+
+#: metrics where larger is better (everything else, errors, is lower-is-better)
+HIGHER_IS_BETTER: set[str] = set()
+
+
+@dataclass
+class Record:
+    group: str
+    arm: str
+    baseline: str | None
+    benchmark: str
+    metric: str
+    value: float
+    run_id: str
+
+
+def latest_workflow_run(client, experiment: str, workflow_run_id: str | None = None):
+    exp = client.get_experiment_by_name(experiment)
+    if exp is None:
+        names = ", ".join(e.name for e in client.search_experiments()) or "none"
+        raise UserError(f"no MLflow experiment '{experiment}' in this store (experiments: {names})")
+    if workflow_run_id:
+        return exp, client.get_run(workflow_run_id)
+    runs = client.search_runs(
+        [exp.experiment_id], f"tags.`{T.TAG_WORKFLOW}` != ''", order_by=["attributes.start_time DESC"], max_results=200
+    )
+    parents = [r for r in runs if T.PARENT_RUN_TAG not in r.data.tags]
+    if not parents:
+        raise UserError(f"experiment '{experiment}' has no workflow runs (run `booster workflow run FILE` first)")
+    return exp, parents[0]
+
+
+def collect_records(client, experiment: str, workflow_run_id: str | None = None) -> tuple[list[Record], Any]:
+    exp, parent = latest_workflow_run(client, experiment, workflow_run_id)
+    kids = client.search_runs(
+        [exp.experiment_id],
+        f"tags.`{T.PARENT_RUN_TAG}` = '{parent.info.run_id}' and tags.`{T.TAG_KIND}` = 'evaluate'",
+        max_results=5000,
+    )
+    records: list[Record] = []
+    for r in kids:
+        tags = r.data.tags
+        src = r
+        if tags.get(T.TAG_CACHED_FROM):
+            src = client.get_run(tags[T.TAG_CACHED_FROM])
+        arm = tags.get(T.TAG_ARM) or tags.get(T.TAG_STAGE_ID, r.info.run_name)
+        for name, value in src.data.metrics.items():
+            if "/" not in name:
+                continue
+            bench, metric = name.split("/", 1)
+            records.append(
+                Record(tags.get(T.TAG_GROUP, "results"), arm, tags.get(T.TAG_BASELINE), bench, metric, float(value), src.info.run_id)
+            )
+    if not records:
+        raise UserError(
+            f"workflow run {parent.info.run_id} of '{experiment}' has no evaluation metrics "
+            "(did its evaluate stages finish? see `booster workflow status`)"
+        )
+    return records, parent
+
+
+def records_frame(records: list[Record]):
+    """Long table: group, arm, baseline, benchmark, metric, value, delta (vs the arm's baseline), run_id."""
+    import pandas as pd
+
+    df = pd.DataFrame([r.__dict__ for r in records])
+    base = df.set_index(["group", "arm", "benchmark", "metric"])["value"]
+    base = base[~base.index.duplicated(keep="first")]
+
+    def delta(row) -> float:
+        if not row["baseline"] or row["baseline"] == row["arm"]:
+            return 0.0 if row["baseline"] == row["arm"] else math.nan
+        return row["value"] - base.get((row["group"], row["baseline"], row["benchmark"], row["metric"]), math.nan)
+
+    df["delta"] = df.apply(delta, axis=1) if len(df) else []
+    return df.sort_values(["group", "benchmark", "metric", "arm"]).reset_index(drop=True)
+
+
+def _arm_order(sub) -> list[str]:
+    """Baselines first, then arms in the order they appear."""
+    arms = list(dict.fromkeys(sub["arm"]))
+    bases = [a for a in dict.fromkeys(sub["baseline"].dropna()) if a in arms]
+    return bases + [a for a in arms if a not in bases]
+
+
+def group_tables(df) -> dict[str, Any]:
+    """Per group: rows = arms, columns = (benchmark, metric) values and deltas."""
+    import pandas as pd
+
+    out = {}
+    for group, sub in df.groupby("group", sort=False):
+        arms = _arm_order(sub)
+        wide = sub.pivot_table(index="arm", columns=["benchmark", "metric"], values=["value", "delta"], aggfunc="first")
+        wide = wide.reindex(arms)
+        out[group] = (wide, sub.drop_duplicates("arm").set_index("arm")["baseline"].reindex(arms))
+    return out
+
+
+def _fmt(v: float, signed: bool = False) -> str:
+    if v is None or (isinstance(v, float) and math.isnan(v)):
+        return "–"
+    return f"{v:+.3f}" if signed else f"{v:.3f}"
+
+
+def to_markdown(df, title: str) -> str:
+    lines = [f"# {title}", ""]
+    for group, (wide, baselines) in group_tables(df).items():
+        cols = sorted({(b, m) for (_, b, m) in wide.columns})
+        lines.append(f"## {group}")
+        lines.append("")
+        header = "| arm | baseline | " + " | ".join(f"{b} {m}" for b, m in cols) + " |"
+        lines += [header, "|" + "---|" * (2 + len(cols))]
+        for arm in wide.index:
+            cells = []
+            for b, m in cols:
+                v = wide.get(("value", b, m), {}).get(arm, math.nan) if ("value", b, m) in wide.columns else math.nan
+                d = wide[("delta", b, m)].get(arm, math.nan) if ("delta", b, m) in wide.columns else math.nan
+                is_base = baselines.get(arm) in (None, arm) or (isinstance(baselines.get(arm), float))
+                cells.append(_fmt(v) if is_base or math.isnan(d) else f"{_fmt(v)} ({_fmt(d, True)})")
+            base = baselines.get(arm)
+            base_s = "—" if not isinstance(base, str) or base == arm else base
+            lines.append(f"| {arm} | {base_s} | " + " | ".join(cells) + " |")
+        lines.append("")
+    lines.append("Values: lower is better for every error metric (EPE in px; d1 / bad_N in %). "
+                 "(±x): the arm minus its baseline on the same benchmark.")
+    return "\n".join(lines) + "\n"
+
+
+def bar_charts(df, out_dir: Path) -> list[Path]:
+    """One PNG per benchmark: a panel per metric, bars = arms (grouped by table group)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    out_dir.mkdir(parents=True, exist_ok=True)
+    paths = []
+    for bench, sub in df.groupby("benchmark"):
+        metrics = list(dict.fromkeys(sub["metric"]))
+        fig, axes = plt.subplots(1, len(metrics), figsize=(max(4.0, 1.0 + 0.55 * sub["arm"].nunique()) * len(metrics) ** 0.5 + 2.5 * len(metrics), 3.8), squeeze=False)
+        for ax, metric in zip(axes[0], metrics):
+            m = sub[sub["metric"] == metric]
+            labels, vals, colors = [], [], []
+            for gi, (group, g) in enumerate(m.groupby("group", sort=False)):
+                for arm in _arm_order(g):
+                    labels.append(f"{arm}" if m["group"].nunique() == 1 else f"{group}: {arm}")
+                    vals.append(float(g[g["arm"] == arm]["value"].iloc[0]))
+                    colors.append(f"C{gi}")
+            ax.bar(range(len(vals)), vals, color=colors)
+            for i, v in enumerate(vals):
+                ax.text(i, v, f"{v:.2f}", ha="center", va="bottom", fontsize=7)
+            ax.set_xticks(range(len(vals)), labels, rotation=35, ha="right", fontsize=7)
+            ax.set_title(f"{bench}: {metric}", fontsize=9)
+            ax.set_ylabel(metric + (" (px)" if metric == "epe" else " (%)"), fontsize=8)
+        fig.tight_layout()
+        p = out_dir / f"{bench.replace('/', '_')}.png"
+        fig.savefig(p, dpi=110)
+        plt.close(fig)
+        paths.append(p)
+    return paths
+
+
+def compare(experiment: str, *, tracking_uri: str | None = None, out_dir: str | Path | None = None,
+            workflow_run_id: str | None = None, metrics: list[str] | None = None) -> dict[str, Any]:
+    """Build the tables (Markdown + CSV) and charts; returns {"markdown", "csv", "charts", "workflow_run"}."""
+    client = T.get_client(tracking_uri)
+    records, parent = collect_records(client, experiment, workflow_run_id)
+    if metrics:
+        records = [r for r in records if r.metric in metrics]
+        if not records:
+            raise UserError(f"none of the metrics {metrics} were logged in '{experiment}'")
+    df = records_frame(records)
+    md = to_markdown(df, f"{experiment} (workflow run {parent.info.run_id})")
+    result: dict[str, Any] = {"markdown": md, "frame": df, "workflow_run": parent.info.run_id, "charts": []}
+    if out_dir is not None:
+        out = Path(out_dir)
+        out.mkdir(parents=True, exist_ok=True)
+        (out / "tables.md").write_text(md)
+        df.to_csv(out / "tables.csv", index=False)
+        result["csv"] = out / "tables.csv"
+        result["charts"] = bar_charts(df, out / "charts")
+    return result

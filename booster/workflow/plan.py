@@ -1,0 +1,90 @@
+"""What a run would do, and why: pure functions of the resolved workflow and the output directory."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from booster.workflow.outputs import output_state, read_done, read_index, stage_dir
+from booster.workflow.spec import Workflow
+
+
+@dataclass
+class PlanEntry:
+    stage_id: str
+    kind: str
+    key: str
+    state: str  # status word: done | cached | stale | partial | pending
+    action: str  # skip | run | resume
+    reason: str
+    out_dir: str
+    run_id: str | None = None  # producing run of a complete output
+
+
+def diff_parts(old: dict[str, Any], new: dict[str, Any]) -> str:
+    """Human reason why the key changed: config fields, code version, or inputs."""
+    reasons: list[str] = []
+    if old.get("code_version") != new.get("code_version"):
+        reasons.append(f"code version {old.get('code_version')} -> {new.get('code_version')}")
+    oc, nc = _flat(old.get("config", {})), _flat(new.get("config", {}))
+    changed = [k for k in sorted(set(oc) | set(nc)) if oc.get(k) != nc.get(k)]
+    for k in changed[:5]:
+        reasons.append(f"config {k}: {oc.get(k, '<unset>')!r} -> {nc.get(k, '<unset>')!r}")
+    if len(changed) > 5:
+        reasons.append(f"... {len(changed) - 5} more config fields")
+    oi, ni = old.get("inputs", {}), new.get("inputs", {})
+    for name in sorted(set(oi) | set(ni)):
+        if oi.get(name) != ni.get(name):
+            reasons.append(f"input '{name}' changed")
+    return "; ".join(reasons) or "key changed"
+
+
+def _flat(d: Any, prefix: str = "") -> dict[str, Any]:
+    if not isinstance(d, dict):
+        return {prefix: d}
+    out: dict[str, Any] = {}
+    for k, v in d.items():
+        out.update(_flat(v, f"{prefix}.{k}" if prefix else str(k)) if isinstance(v, dict) and v else {f"{prefix}.{k}" if prefix else str(k): v})
+    return out
+
+
+def make_plan(wf: Workflow) -> list[PlanEntry]:
+    index = read_index(wf.output_root, wf.name)
+    last_run = index.get("_last_workflow_run")
+    entries: list[PlanEntry] = []
+    for s in wf.stages.values():
+        d = stage_dir(wf.output_root, s.kind, s.key)
+        state = output_state(d)
+        prev = index.get(s.id)
+        if state == "complete":
+            done = read_done(d) or {}
+            produced_here = last_run is not None and done.get("workflow_run_id") == last_run
+            entries.append(
+                PlanEntry(
+                    s.id, s.kind, s.key, "done" if produced_here else "cached", "skip",
+                    f"complete output (produced by run {done.get('run_id')}, {done.get('finished_at')})",
+                    str(d), done.get("run_id"),
+                )
+            )
+        elif state == "partial":
+            how = "resume" if s.defn.resumable else "run"
+            why = "a cut-off attempt left a partial output; " + (
+                "the stage resumes in it" if s.defn.resumable else "the stage is not resumable: start again"
+            )
+            entries.append(PlanEntry(s.id, s.kind, s.key, "partial", how, why, str(d)))
+        elif prev and prev.get("key") != s.key:
+            entries.append(PlanEntry(s.id, s.kind, s.key, "stale", "run", diff_parts(prev.get("parts", {}), s.key_parts), str(d)))
+        else:
+            entries.append(PlanEntry(s.id, s.kind, s.key, "pending", "run", "no output yet", str(d)))
+    return entries
+
+
+def format_plan(entries: list[PlanEntry], *, verbose: bool = True) -> str:
+    w = max([len(e.stage_id) for e in entries] + [5])
+    lines = [f"{'stage':<{w}}  {'kind':<18} {'key':<16}  {'status':<8} action"]
+    for e in entries:
+        line = f"{e.stage_id:<{w}}  {e.kind:<18} {e.key:<16}  {e.state:<8} {e.action}"
+        if verbose:
+            line += f"  ({e.reason})"
+        lines.append(line)
+    return "\n".join(lines)

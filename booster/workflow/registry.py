@@ -1,0 +1,177 @@
+"""Stage kinds: a registered Python function with a typed config and named inputs.
+
+A stage function has the signature ::
+
+    fn(cfg: <its Config subclass>, inputs: dict[str, StageOutput | list[StageOutput]], ctx: StageContext)
+        -> dict | None
+
+It writes its output files under ``ctx.out_dir`` and returns a JSON-serialisable dict (stored in the
+DONE marker; a ``"metrics"`` entry of floats is logged on the stage's MLflow run).
+
+Register with the :func:`stage` decorator::
+
+    @stage("toy.count", config=CountConfig, inputs=(), version="1", resumable=True)
+    def count(cfg, inputs, ctx): ...
+
+The code version of a stage is its declared ``version`` plus a hash of the source of its module (and of
+any extra packages named in ``code``), so editing a stage's code invalidates its cached outputs.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import importlib
+import inspect
+import sys
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable
+
+from booster.config import Config
+from booster.errors import ConfigError
+
+#: modules that register the built-in stage kinds (imported on first lookup)
+BUILTIN_STAGE_MODULES = (
+    "booster.workflow.stages.toy",
+    "booster.workflow.stages.data",
+    "booster.workflow.stages.generate",
+    "booster.workflow.stages.train",
+    "booster.workflow.stages.evaluate",
+)
+
+
+@dataclass(frozen=True)
+class Resources:
+    """What the Ray task that runs a stage asks for (fractional CPUs are fine)."""
+
+    cpu: float = 0.5
+    gpu: float = 0.0
+    custom: dict[str, float] = field(default_factory=dict)
+
+    def ray_options(self) -> dict[str, Any]:
+        opts: dict[str, Any] = {"num_cpus": self.cpu, "num_gpus": self.gpu}
+        if self.custom:
+            opts["resources"] = dict(self.custom)
+        return opts
+
+
+@dataclass(frozen=True)
+class StageDef:
+    kind: str
+    fn: Callable[..., Any]
+    config: type[Config]
+    inputs: tuple[str, ...]  # required input names
+    optional_inputs: tuple[str, ...]
+    version: str
+    resumable: bool
+    resources: Resources
+    code: tuple[str, ...]  # extra modules/packages whose source is part of the code version
+    description: str
+
+    @property
+    def all_inputs(self) -> tuple[str, ...]:
+        return self.inputs + self.optional_inputs
+
+    def code_version(self) -> str:
+        """``<version>-<sha256 of the stage module + extra code>[:12]``."""
+        h = hashlib.sha256()
+        for path in sorted(_source_files(self.fn.__module__, self.code)):
+            h.update(path.name.encode())
+            h.update(path.read_bytes())
+        return f"{self.version}-{h.hexdigest()[:12]}"
+
+
+_REGISTRY: dict[str, StageDef] = {}
+_builtins_loaded = False
+
+
+def stage(
+    kind: str,
+    *,
+    config: type[Config],
+    inputs: tuple[str, ...] = (),
+    optional_inputs: tuple[str, ...] = (),
+    version: str = "1",
+    resumable: bool = False,
+    resources: Resources | None = None,
+    code: tuple[str, ...] = (),
+) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
+    """Register ``fn`` as the stage kind ``kind`` (see module docstring)."""
+    if not (isinstance(config, type) and issubclass(config, Config)):
+        raise TypeError(f"stage '{kind}': config must be a booster.config.Config subclass, got {config!r}")
+
+    def register(fn: Callable[..., Any]) -> Callable[..., Any]:
+        existing = _REGISTRY.get(kind)
+        if existing is not None and (existing.fn.__module__, existing.fn.__qualname__) != (
+            fn.__module__,
+            fn.__qualname__,
+        ):
+            raise ValueError(f"stage kind '{kind}' registered twice ({existing.fn.__module__} and {fn.__module__})")
+        _REGISTRY[kind] = StageDef(
+            kind=kind,
+            fn=fn,
+            config=config,
+            inputs=tuple(inputs),
+            optional_inputs=tuple(optional_inputs),
+            version=str(version),
+            resumable=resumable,
+            resources=resources or Resources(),
+            code=tuple(code),
+            description=(inspect.getdoc(fn) or "").split("\n")[0],
+        )
+        return fn
+
+    return register
+
+
+def load_builtin_stages() -> None:
+    """Import the built-in stage modules. A module whose dependencies are missing is skipped: its kinds
+    are then reported as unknown, with the import error, when a workflow names them."""
+    global _builtins_loaded
+    if _builtins_loaded:
+        return
+    _builtins_loaded = True
+    for mod in BUILTIN_STAGE_MODULES:
+        try:
+            importlib.import_module(mod)
+        except ImportError as err:  # a stage package not there yet: remember why
+            _IMPORT_ERRORS[mod] = f"{type(err).__name__}: {err}"
+
+
+_IMPORT_ERRORS: dict[str, str] = {}
+
+
+def import_stage_modules(modules: list[str] | tuple[str, ...]) -> None:
+    """Import extra modules that register stage kinds (a workflow's ``imports:`` list)."""
+    for mod in modules:
+        try:
+            importlib.import_module(mod)
+        except ImportError as err:
+            raise ConfigError(f"workflow imports '{mod}' but it cannot be imported: {err}") from None
+
+
+def get_stage(kind: str) -> StageDef:
+    load_builtin_stages()
+    try:
+        return _REGISTRY[kind]
+    except KeyError:
+        known = ", ".join(sorted(_REGISTRY)) or "none"
+        why = "".join(f"\n  {m} did not import: {e}" for m, e in _IMPORT_ERRORS.items())
+        raise ConfigError(f"unknown stage kind '{kind}' (known kinds: {known}){why}") from None
+
+
+def registered_kinds() -> list[str]:
+    load_builtin_stages()
+    return sorted(_REGISTRY)
+
+
+def _source_files(module_name: str, extra: tuple[str, ...]) -> set[Path]:
+    files: set[Path] = set()
+    for name in (module_name, *extra):
+        mod = sys.modules.get(name) or importlib.import_module(name)
+        path = Path(inspect.getfile(mod))
+        if path.name == "__init__.py":  # a package: every .py under it
+            files.update(p for p in path.parent.rglob("*.py") if "__pycache__" not in p.parts)
+        else:
+            files.add(path)
+    return files

@@ -1,0 +1,46 @@
+"""Small samples with known content for the store tests."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from booster.data.procedural import ProceduralConfig, render_scene
+from booster.data.sample import StereoSample
+
+SMALL = ProceduralConfig(height=48, width=96, max_disp=12.0, min_objects=2, max_objects=5)
+
+
+def procedural(i: int, cfg: ProceduralConfig = SMALL) -> StereoSample:
+    s = render_scene(i, cfg)
+    s.id = f"p{i:04d}"
+    return s
+
+
+def odd_sample(id_: str = "odd") -> StereoSample:
+    """Every optional field set to awkward values: NaN / -0.0 in disp, odd size, nested provenance."""
+    rng = np.random.default_rng(7)
+    h, w = 13, 21  # H*W not a multiple of 8: packed bits need padding
+    disp = rng.uniform(0, 30, (h, w)).astype(np.float32)
+    disp[0, 0] = np.float32("nan")
+    disp[0, 1] = np.float32(-0.0)
+    disp[1, 0] = np.float32(1e-42)  # subnormal
+    return StereoSample(
+        id=id_, source="unit", left=rng.integers(0, 256, (h, w, 3), dtype=np.uint8),
+        right=rng.integers(0, 256, (h, w, 3), dtype=np.uint8), disp=disp,
+        valid=rng.random((h, w)) > 0.3, nonocc=rng.random((h, w)) > 0.5,
+        mono=rng.random((h, w)).astype(np.float32),
+        provenance={"alpha": 0.37, "seed": 5, "models": ["a", "b"], "nested": {"x": [1, 2.5, None]}, "ü": "ok"},
+    )
+
+
+def assert_same(a: StereoSample, b: StereoSample) -> None:
+    assert (a.id, a.source) == (b.id, b.source)
+    for name in ("left", "right", "disp", "valid", "nonocc", "mono"):
+        x, y = getattr(a, name), getattr(b, name)
+        if x is None or y is None:
+            assert x is None and y is None, name
+            continue
+        assert x.dtype == y.dtype and x.shape == y.shape, name
+        # bit-exact, NaN payloads and signed zeros included
+        assert x.tobytes() == y.tobytes(), name
+    assert a.provenance == b.provenance

@@ -1,0 +1,87 @@
+"""The Ray fan-out: store contents, resume after a crash equals an uninterrupted run, hostile inputs."""
+
+import numpy as np
+import pytest
+
+from booster.generate.config import GenerateConfig
+from booster.generate.fanout import run_generate
+from booster.generate.inputs import file_items, procedural_items
+
+PROC = (64, 96)
+
+
+def _cfg(**kw):
+    base = dict(depth="given", inpaint="telea", dmin=0.03, dmax=0.12, unit="width", shard_size=3, batch_size=2,
+                seed=5, cpus_per_worker=0.25)
+    base.update(kw)
+    return GenerateConfig(**base)
+
+
+def _by_id(path):
+    from booster.data.store import StereoStore
+
+    st = StereoStore(path)
+    return {s.id: s for s in st}, st
+
+
+def _same(a, b):
+    assert a.provenance["alpha"] == b.provenance["alpha"]
+    for f in ("left", "right", "disp", "nonocc", "mono"):
+        assert np.array_equal(getattr(a, f), getattr(b, f)), f
+
+
+@pytest.mark.ray
+@pytest.mark.timeout(240)
+def test_generate_procedural_resume_after_crash_equals_uninterrupted(ray_session, tmp_path):
+    items = procedural_items(7, seed=5)
+    cfg = _cfg()
+    desc = {"procedural": 7, "shape": list(PROC)}
+    full = run_generate(items, tmp_path / "full", cfg, desc, proc_shape=PROC, progress=False)
+    assert full.complete and full.rows == 7 and [s.rows for s in full.shards] == [3, 3, 1]
+    with pytest.raises(RuntimeError, match="simulated crash"):
+        run_generate(items, tmp_path / "crash", cfg, desc, proc_shape=PROC, progress=False, fail_after=4)
+    from booster.data.store import read_manifest
+
+    part = read_manifest(tmp_path / "crash")
+    assert not part.complete and 0 < part.rows < 7
+    resumed = run_generate(items, tmp_path / "crash", cfg, desc, proc_shape=PROC, progress=False)
+    assert resumed.complete and resumed.rows == 7
+    a, st_a = _by_id(tmp_path / "full")
+    b, st_b = _by_id(tmp_path / "crash")
+    assert sorted(a) == sorted(b) == sorted(i["id"] for i in items) and len(st_b.ids) == 7
+    for k in a:
+        _same(a[k], b[k])
+    assert st_b.verify() == []
+    # rerunning a complete store does nothing and changes nothing
+    again = run_generate(items, tmp_path / "crash", cfg, desc, proc_shape=PROC, progress=False)
+    assert again.shards == resumed.shards
+    # a different config does not silently mix into the store
+    from booster.errors import DataError
+
+    with pytest.raises(DataError, match="config hash"):
+        run_generate(items, tmp_path / "crash", _cfg(seed=6), desc, proc_shape=PROC, progress=False)
+
+
+@pytest.mark.ray
+@pytest.mark.timeout(240)
+def test_generate_hostile_folder_with_tiny_depth_anything(ray_session, tmp_path):
+    from tests.generate.hostile import make_hostile_folder
+    from tests.generate.tiny_models import save_tiny_depth_anything
+
+    exp = make_hostile_folder(tmp_path / "in")
+    da = save_tiny_depth_anything(tmp_path / "da")
+    cfg = _cfg(depth="depth_anything", depth_model=str(da), depth_short_side=56, inpaint="background",
+               max_side=160, min_side=32)
+    man = run_generate(file_items(tmp_path / "in"), tmp_path / "store", cfg, {"images": "hostile"}, progress=False)
+    rejected = {r.id: r.reason for r in man.rejected}
+    samples, _ = _by_id(tmp_path / "store")
+    for sid, want in exp.items():
+        if want == "ok":
+            assert sid in samples, (sid, rejected.get(sid))
+            s = samples[sid]
+            assert s.left.ndim == 3 and s.left.dtype == np.uint8 and s.mono is not None
+            assert s.provenance["donor"] != sid
+        else:
+            assert want in rejected[sid], (sid, rejected[sid])
+    assert samples["huge.png"].left.shape[1] == 160
+    assert len(samples) + len(rejected) == len(exp)

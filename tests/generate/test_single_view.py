@@ -1,0 +1,77 @@
+"""The pure per-image function and the config."""
+
+import numpy as np
+import pytest
+
+from booster.errors import ConfigError
+from booster.generate.config import GenerateConfig
+from booster.generate.scaling import sample_alpha, stable_seed
+from booster.generate.single_view import generate_pair, single_view_to_stereo
+
+
+def test_alpha_is_uniform_reproducible_and_per_sample():
+    a = [sample_alpha(0, f"img{i}", 2.0, 10.0) for i in range(2000)]
+    assert min(a) >= 2.0 and max(a) <= 10.0
+    assert abs(np.mean(a) - 6.0) < 0.2 and abs(np.std(a) - 8 / np.sqrt(12)) < 0.15
+    assert sample_alpha(0, "img3", 2.0, 10.0) == a[3]  # alone, any order
+    assert sample_alpha(1, "img3", 2.0, 10.0) != a[3]
+    assert sample_alpha(0, "x", 0.1, 0.1, unit="width", width=640) == pytest.approx(64.0)
+    # stable across processes: a fixed value of the sha256-based seed
+    assert stable_seed(0, "a") == int.from_bytes(__import__("hashlib").sha256(b"0||a").digest()[:8], "little")
+
+
+def test_config_validation_and_yaml(tmp_path):
+    from booster.config import load_config
+
+    with pytest.raises(Exception):
+        GenerateConfig(dmin=5, dmax=1)
+    p = tmp_path / "gen.yaml"
+    p.write_text("inpaint: telea\ndmin: 4\ndmax: 20\nunit: px\n")
+    cfg = load_config(GenerateConfig, p)
+    assert cfg.inpaint == "telea" and cfg.unit == "px"
+    p.write_text("inpaint: telea\ndmni: 4\n")
+    with pytest.raises(ConfigError, match="dmni"):
+        load_config(GenerateConfig, p)
+
+
+def _scene(h=48, w=96):
+    rng = np.random.default_rng(0)
+    img = rng.integers(0, 256, (h, w, 3), dtype=np.uint8)
+    mono = np.full((h, w), 0.1, np.float32)
+    mono[10:40, 30:60] = 0.9
+    return img, mono
+
+
+@pytest.mark.parametrize("inpaint", ["none", "telea", "ns", "background"])
+@pytest.mark.parametrize("ea", [True, False])
+def test_single_view_to_stereo_sample_and_determinism(inpaint, ea):
+    img, mono = _scene()
+    cfg = GenerateConfig(depth="given", inpaint=inpaint, ea=ea, dmin=10, dmax=20, unit="px", seed=3)
+    donor = np.random.default_rng(9).integers(0, 256, (30, 30, 3), dtype=np.uint8)
+    s = single_view_to_stereo(img, mono, cfg, "a/b.jpg", donor=donor)
+    s.validate()
+    alpha = s.provenance["alpha"]
+    assert 10 <= alpha <= 20 and alpha == sample_alpha(3, "a/b.jpg", 10, 20)
+    np.testing.assert_allclose(s.disp, alpha * mono, rtol=1e-6)
+    assert (s.left == img).all() and s.mono is not None
+    s2 = single_view_to_stereo(img, mono, cfg, "a/b.jpg", donor=donor)
+    assert (s2.right == s.right).all()
+    if inpaint == "none":
+        assert s.valid is not None and (s.valid == s.nonocc).all()
+    # the generated right view is consistent with its disparity: warping left by disp reproduces it
+    # wherever the warp reached (the inpainter touched only holes)
+    g = generate_pair(img, mono, cfg, "a/b.jpg", donor=donor)
+    reached = ~g.holes
+    assert (g.sample.right[reached] == g.warped[reached]).all()
+
+
+def test_ea_changes_only_hole_content_not_ground_truth():
+    img, mono = _scene()
+    base = dict(depth="given", inpaint="telea", dmin=12, dmax=12, unit="px")
+    a = generate_pair(img, mono, GenerateConfig(ea=True, **base), "x")
+    b = generate_pair(img, mono, GenerateConfig(ea=False, **base), "x")
+    assert (a.sample.disp == b.sample.disp).all()
+    assert a.edge.any() and (a.edge == b.edge).all()
+    assert a.holes.sum() < b.holes.sum() and (a.holes_plain == b.holes_plain).all()
+    outside = ~b.holes_plain
+    assert (a.sample.right[outside] == b.sample.right[outside]).all()

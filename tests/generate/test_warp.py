@@ -1,0 +1,104 @@
+"""Forward warp: exact holes on constructed scenes, z-buffer order, equality with the loop oracle, real data."""
+
+import numpy as np
+import pytest
+
+from booster.generate.warp import forward_warp, forward_warp_loop
+
+
+def square_scene(h=40, w=64, fg=12, bg=3, box=(10, 30, 20, 44)):
+    """Textured background (disp bg) with a red square (disp fg) over rows y0:y1, cols x0:x1."""
+    rng = np.random.default_rng(1)
+    img = np.zeros((h, w, 3), np.uint8)
+    img[..., 2] = rng.integers(150, 255, (h, w))  # blue-ish background
+    d = np.full((h, w), float(bg), np.float32)
+    y0, y1, x0, x1 = box
+    img[y0:y1, x0:x1] = (255, 0, 0)
+    d[y0:y1, x0:x1] = fg
+    return img, d, box
+
+
+def test_square_leaves_hole_as_wide_as_the_disparity_jump():
+    img, d, (y0, y1, x0, x1) = square_scene(fg=12, bg=3)
+    res = forward_warp(img, d)
+    for y in range(y0, y1):
+        holes = np.flatnonzero(res.holes[y, : 64 - 3])  # ignore the right border strip of width bg
+        # the hole opens right of the warped square: columns (x1-1-fg, x1-bg] = x1-fg .. x1-bg-1
+        assert holes.tolist() == list(range(x1 - 12, x1 - 3)), y
+        assert len(holes) == 12 - 3
+    # rows without the square: only the right border (bg px wide) is empty
+    for y in list(range(0, y0)) + list(range(y1, 40)):
+        assert np.flatnonzero(res.holes[y]).tolist() == list(range(64 - 3, 64))
+
+
+def test_foreground_never_overwritten_by_background():
+    img, d, (y0, y1, x0, x1) = square_scene(fg=12, bg=3)
+    res = forward_warp(img, d)
+    # the whole warped square is pure red
+    assert (res.right[y0:y1, x0 - 12 : x1 - 12] == (255, 0, 0)).all()
+    # background behind the left part of the square is occluded in the left view's nonocc mask
+    occluded_bg = ~res.nonocc[y0:y1, x0 - 9 : x0]  # bg pixels that land under the square
+    assert occluded_bg.all()
+    assert res.nonocc[y0:y1, x0:x1].all()
+
+
+def test_fractional_disparity_keeps_foreground_colour_pure():
+    img, d, (y0, y1, x0, x1) = square_scene(fg=12.4, bg=3.7)
+    res = forward_warp(img, d)
+    # every non-hole pixel with any red contribution... the interior of the warped square is exact red
+    inner = res.right[y0:y1, x0 - 12 + 1 : x1 - 13]
+    assert (inner == (255, 0, 0)).all()
+    # hole width at fractional disparities: between floor and ceil of the jump
+    widths = res.holes[y0:y1, : 64 - 5].sum(axis=1)
+    assert set(widths.tolist()) <= {8, 9}
+
+
+@pytest.mark.parametrize("integer", [True, False])
+def test_vectorised_equals_loop_oracle(integer):
+    rng = np.random.default_rng(7)
+    for _ in range(10):
+        img = rng.integers(0, 256, (9, 17, 3), dtype=np.uint8)
+        d = (rng.random((9, 17)) * 7).astype(np.float32)
+        if integer:
+            d = np.round(d)
+        valid = rng.random((9, 17)) > 0.1
+        a, b = forward_warp(img, d, valid=valid), forward_warp_loop(img, d, valid=valid)
+        assert (a.holes == b.holes).all()
+        assert (a.nonocc == b.nonocc).all()
+        assert np.abs(a.right.astype(int) - b.right.astype(int)).max() <= 1
+        np.testing.assert_allclose(a.weight, b.weight, atol=1e-5)
+
+
+def test_zero_disparity_is_identity_and_gray_images_work():
+    rng = np.random.default_rng(0)
+    img = rng.integers(0, 256, (8, 10), dtype=np.uint8)
+    res = forward_warp(img, np.zeros((8, 10), np.float32))
+    assert (res.right == img).all() and not res.holes.any() and res.nonocc.all()
+
+
+def _psnr(a, b, m):
+    err = ((a.astype(np.float64) - b.astype(np.float64)) ** 2)[m].mean()
+    return 10 * np.log10(255.0**2 / err)
+
+
+def test_motorcycle_warp_reproduces_real_right_view():
+    """Warp the real Middlebury left image with its GT disparity; compare with the real right image.
+
+    Measured here: PSNR 27.3 dB on the 86 % of right pixels the warp reaches, vs 12.8 dB for the
+    unwarped left image on the same pixels. The residual comes from the real views' different
+    exposure/specularities, GT noise and resampling. Threshold 25 dB (2 dB margin) and >= 12 dB
+    better than no warp: a sign error, an off-by-one column or a broken z-buffer drops it far below.
+    """
+    skd = pytest.importorskip("skimage.data")
+    left, right, disp = skd.stereo_motorcycle()
+    valid = np.isfinite(disp) & (disp > 0)
+    res = forward_warp(left, np.where(valid, disp, 0).astype(np.float32), valid=valid)
+    seen = ~res.holes
+    assert seen.mean() > 0.8
+    p_warp, p_id = _psnr(res.right, right, seen), _psnr(left, right, seen)
+    print(f"motorcycle: warp PSNR {p_warp:.2f} dB, identity {p_id:.2f} dB, coverage {seen.mean():.3f}")
+    assert p_warp > 25.0
+    assert p_warp - p_id > 12.0
+    # shifting the disparity by one pixel must be clearly worse (the check is sensitive)
+    res1 = forward_warp(left, np.where(valid, disp + 1.0, 0).astype(np.float32), valid=valid)
+    assert _psnr(res1.right, right, seen & ~res1.holes) < p_warp - 1.0

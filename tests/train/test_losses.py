@@ -1,0 +1,155 @@
+"""Losses: sequence weights by hand, DSSI invariances, outlier trimming, degenerate inputs."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+import torch
+
+from booster.losses import dssi_loss, dssi_loss_per_sample, sequence_loss, sequence_loss_per_sample, total_loss
+
+
+def _mono(b=3, h=16, w=24, seed=0):
+    g = torch.Generator().manual_seed(seed)
+    return torch.rand(b, 1, h, w, generator=g)
+
+
+def test_sequence_weights_by_hand():
+    gt = torch.full((1, 1, 2, 2), 10.0)
+    valid = torch.ones_like(gt)
+    preds = [gt + 4.0, gt + 2.0, gt - 1.0]  # L1 = 4, 2, 1
+    out = {"disp_preds": preds, "disp": preds[-1], "init_disp": gt + 0.5}
+    t = sequence_loss_per_sample(out, gt, valid, gamma=0.9, max_disp=192)
+    expected_seq = 0.9**2 * 4 + 0.9**1 * 2 + 1.0 * 1
+    assert t["sequence"].item() == pytest.approx(expected_seq, rel=1e-6)
+    assert t["init"].item() == pytest.approx(0.5 * 0.5**2, rel=1e-6)  # smooth L1, |x| < 1: 0.5 x^2
+    assert sequence_loss(out, gt, valid).item() == pytest.approx(expected_seq + 0.125, rel=1e-6)
+
+
+def test_sequence_mask_excludes_invalid_and_large_gt():
+    gt = torch.tensor([[[[0.0, 5.0], [300.0, 7.0]]]])  # 0 invalid, 300 >= max_disp
+    valid = torch.tensor([[[[1.0, 1.0], [1.0, 0.0]]]])  # last pixel masked explicitly
+    pred = torch.tensor([[[[100.0, 6.0], [100.0, 100.0]]]])
+    t = sequence_loss_per_sample({"disp_preds": [pred], "disp": pred}, gt, valid, max_disp=192)
+    assert t["sequence"].item() == pytest.approx(1.0)
+    assert t["valid_px"].item() == 1
+
+
+def test_sequence_no_valid_pixels_is_zero_and_finite_grad():
+    gt = torch.zeros(2, 1, 4, 4)
+    pred = torch.rand(2, 1, 4, 4, requires_grad=True)
+    loss = sequence_loss({"disp_preds": [pred], "disp": pred, "init_disp": pred}, gt, torch.ones_like(gt))
+    loss.backward()
+    assert loss.item() == 0.0
+    assert torch.isfinite(pred.grad).all()
+
+
+@pytest.mark.parametrize("a,b", [(1.0, 0.0), (37.5, 2.0), (-3.0, 100.0), (1e-3, -5.0)])
+def test_dssi_zero_for_affine_map_of_mono(a, b):
+    mono = _mono()
+    pred = a * mono + b
+    loss, used = dssi_loss_per_sample(pred, mono)
+    assert used.all()
+    # float32: pred = 1e-3 * mono - 5 is itself quantised to ~5e-7, so compare to var(mono) ~ 0.08
+    assert loss.max().item() < 1e-5 * mono.var().item()
+
+
+def test_dssi_invariant_to_scale_and_shift_of_pred():
+    mono = _mono(seed=1)
+    g = torch.Generator().manual_seed(2)
+    pred = 20 * mono + 5 * torch.rand(mono.shape, generator=g)  # correlated, not affine
+    base = dssi_loss_per_sample(pred, mono)[0]
+    assert base.min().item() > 1e-5
+    for s, t in [(3.0, 0.0), (0.01, 7.0), (250.0, -40.0)]:
+        other = dssi_loss_per_sample(s * pred + t, mono)[0]
+        torch.testing.assert_close(other, base, rtol=1e-3, atol=1e-7)
+
+
+def test_dssi_removes_planted_outliers():
+    mono = _mono(b=2, h=32, w=32, seed=3)
+    pred = 50 * mono + 3
+    n = mono[0].numel()
+    g = torch.Generator().manual_seed(4)
+    idx = torch.randperm(n, generator=g)[: n // 20]  # 5 % outliers, well under the 10 % trimmed
+    flat = pred.reshape(2, -1).clone()
+    flat[:, idx] += 40.0
+    noisy = flat.reshape(pred.shape)
+    trimmed = dssi_loss_per_sample(noisy, mono, quantile=0.9)[0]
+    untrimmed = dssi_loss_per_sample(noisy, mono, quantile=1.0)[0]
+    assert untrimmed.min().item() > 1e-3  # plain least squares is pulled by the outliers
+    assert trimmed.max().item() < 1e-9  # trimmed refit is exact on the inliers
+
+
+def test_dssi_valid_mask_restricts_fit():
+    mono = _mono(b=1, seed=5)
+    pred = 2 * mono + 1
+    pred_bad = pred.clone()
+    pred_bad[..., :, :4] = 0.0  # garbage in 4 columns
+    valid = torch.ones_like(mono)
+    valid[..., :, :4] = 0
+    assert dssi_loss(pred_bad, mono, valid, quantile=1.0).item() < 1e-9
+
+
+@pytest.mark.parametrize("kind", ["constant_pred", "constant_both", "zeros", "one_pixel", "nan_mono"])
+def test_dssi_degenerate_inputs_finite(kind):
+    mono = _mono(b=2, h=8, w=8, seed=6)
+    pred = torch.full_like(mono, 7.0)
+    valid = None
+    if kind == "constant_both":
+        mono = torch.full_like(mono, 0.3)
+    elif kind == "zeros":
+        pred = torch.zeros_like(mono)
+        mono = torch.zeros_like(mono)
+    elif kind == "one_pixel":
+        pred = torch.rand_like(mono)
+        valid = torch.zeros_like(mono)
+        valid[:, :, 0, 0] = 1
+    elif kind == "nan_mono":
+        pred = torch.rand_like(mono)
+        mono = mono.clone()
+        mono[:, :, :2] = float("nan")
+    pred = pred.clone().requires_grad_(True)
+    loss, used = dssi_loss_per_sample(pred, mono, valid)
+    loss.sum().backward()
+    assert torch.isfinite(loss).all()
+    assert torch.isfinite(pred.grad).all()
+    if kind == "constant_pred":
+        # best constant fit: loss = variance of mono over the kept pixels (>= 0, <= full variance)
+        full_var = mono.reshape(2, -1).var(dim=1, unbiased=False)
+        assert (loss <= full_var + 1e-6).all() and (loss > 0).all()
+    if kind in ("constant_both", "zeros"):
+        assert loss.max().item() < 1e-9
+    if kind == "one_pixel":
+        assert not used.any() and loss.abs().max().item() == 0.0
+
+
+def test_dssi_gradient_pushes_towards_mono():
+    mono = _mono(b=1, h=16, w=16, seed=7)
+    g = torch.Generator().manual_seed(8)
+    pred = (mono + 0.3 * torch.rand(mono.shape, generator=g)).requires_grad_(True)
+    opt = torch.optim.SGD([pred], lr=5.0)
+    first = None
+    for _ in range(30):
+        opt.zero_grad()
+        loss = dssi_loss(pred, mono)
+        first = first if first is not None else loss.item()
+        loss.backward()
+        opt.step()
+    assert loss.item() < 0.5 * first
+
+
+def test_total_loss_applies_dssi_only_with_mono():
+    gt = torch.full((2, 1, 8, 8), 10.0)
+    mono = _mono(b=2, h=8, w=8, seed=9)
+    pred = gt + torch.rand(gt.shape)  # not affine in mono
+    out = {"disp_preds": [pred], "disp": pred}
+    batch = {"disp": gt, "valid": torch.ones_like(gt), "mono": mono, "has_mono": torch.tensor([True, False])}
+    loss, terms = total_loss(out, batch, {"beta": 2.0, "dssi_quantile": 1.0})
+    seq = sequence_loss_per_sample(out, gt, batch["valid"])["sequence"]
+    d0 = dssi_loss_per_sample(pred[:1], mono[:1], quantile=1.0)[0]
+    expected = ((seq[0] + 2.0 * d0[0]) + seq[1]) / 2
+    assert loss.item() == pytest.approx(expected.item(), rel=1e-5)
+    assert terms["per_sample"].shape == (2,)
+    assert terms["dssi"].item() == pytest.approx(d0.item(), rel=1e-5)
+    assert math.isfinite(terms["total"].item())
