@@ -54,8 +54,8 @@ def child(key: str, h: int, w: int, iters: int, repeats: int, threads: int) -> d
                  "encoder_params": enc, "refinement_params": params - enc}
     with torch.inference_mode():
         times = {}
+        model(left, right, iters=1)  # warm-up
         for n_it in (1, iters):
-            model(left, right, iters=n_it)  # warm-up
             ts = []
             for _ in range(repeats):
                 t0 = time.perf_counter()
@@ -75,6 +75,37 @@ def child(key: str, h: int, w: int, iters: int, repeats: int, threads: int) -> d
     return res
 
 
+def train_child(key: str, h: int, w: int, steps: int, threads: int) -> dict:
+    """Training throughput of the ``small`` preset (the CPU demo): AdamW steps on batch 2, L1 on all outputs."""
+    import logging
+
+    import torch
+
+    logging.disable(logging.WARNING)
+    torch.set_num_threads(threads)
+    from booster.models import build_model
+
+    name = MODELS[key][0]
+    torch.manual_seed(0)
+    model = build_model(name, {"size": "small"}).train()
+    opt = torch.optim.AdamW([p for p in model.parameters() if p.requires_grad], lr=1e-4)
+    left, right = torch.rand(2, 3, h, w) * 255, torch.rand(2, 3, h, w) * 255
+    gt = torch.rand(2, 1, h, w) * 32
+    ts = []
+    for _ in range(steps + 1):
+        t0 = time.perf_counter()
+        out = model(left, right)
+        loss = (out["init_disp"] - gt).abs().mean() + sum((p - gt).abs().mean() for p in out["disp_preds"])
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+        ts.append(time.perf_counter() - t0)
+    step = sorted(ts[1:])[len(ts[1:]) // 2]  # median, first step dropped
+    return {"model": key, "h": h, "w": w, "params": sum(p.numel() for p in model.parameters()),
+            "iters": model.config.refinement.train_iters, "step_s": step, "samples_per_s": 2 / step,
+            "peak_rss_mib": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024}
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--sizes", default="320x736,384x1248")
@@ -82,18 +113,36 @@ def main() -> None:
     ap.add_argument("--iters", type=int, default=4)
     ap.add_argument("--repeats", type=int, default=1)
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--train-steps", type=int, default=5, help="small-preset training steps at 128x256 (0 = skip)")
     ap.add_argument("--child", nargs=3, metavar=("MODEL", "H", "W"), help=argparse.SUPPRESS)
+    ap.add_argument("--train-child", nargs=3, metavar=("MODEL", "H", "W"), help=argparse.SUPPRESS)
     a = ap.parse_args()
     if a.child:
         print(json.dumps(child(a.child[0], int(a.child[1]), int(a.child[2]), a.iters, a.repeats, a.threads)))
         return
+    if a.train_child:
+        print(json.dumps(train_child(a.train_child[0], int(a.train_child[1]), int(a.train_child[2]),
+                                     a.train_steps, a.threads)))
+        return
+    env = dict(os.environ, OMP_NUM_THREADS=str(a.threads), MKL_NUM_THREADS=str(a.threads), HF_HUB_OFFLINE="1")
+    if a.train_steps:
+        print(f"small preset, training at 128x256, batch 2, {a.threads} threads:")
+        for key in ("stereobase", "booster"):
+            cmd = [sys.executable, __file__, "--train-child", key, "128", "256", "--train-steps", str(a.train_steps),
+                   "--threads", str(a.threads)]
+            out = subprocess.run(cmd, capture_output=True, text=True, env=env)
+            if out.returncode:
+                print(out.stderr[-2000:], file=sys.stderr)
+                raise SystemExit(f"training {key} failed")
+            r = json.loads(out.stdout.strip().splitlines()[-1])
+            print(f"  {key:12s} params {r['params'] / 1e6:.2f}M, train_iters {r['iters']}: {r['step_s']:.2f} s/step "
+                  f"(median), {r['samples_per_s']:.2f} samples/s, peak RSS {r['peak_rss_mib']:.0f} MiB", flush=True)
     rows = []
     for size in a.sizes.split(","):
         h, w = (int(v) for v in size.lower().split("x"))
         for key in a.models.split(","):
             cmd = [sys.executable, __file__, "--child", key, str(h), str(w), "--iters", str(a.iters),
                    "--repeats", str(a.repeats), "--threads", str(a.threads)]
-            env = dict(os.environ, OMP_NUM_THREADS=str(a.threads), MKL_NUM_THREADS=str(a.threads), HF_HUB_OFFLINE="1")
             t0 = time.time()
             out = subprocess.run(cmd, capture_output=True, text=True, env=env)
             if out.returncode:

@@ -45,7 +45,7 @@ def run(args: argparse.Namespace) -> int:
         return 0
     if args.action == "plan":
         entries = make_plan(wf)
-        print(f"workflow {wf.name}: {sum(e.action != 'skip' for e in entries)} of {len(entries)} stages would run")
+        print(f"workflow {wf.name}: {sum(e.action in ('run', 'resume') for e in entries)} of {len(entries)} stages would run")
         print(format_plan(entries, verbose=True))
         return 0
 

@@ -20,7 +20,7 @@ provenance  string           JSON object
 
 Float arrays are raw bytes rather than ``list<float32>`` because decoding is one ``np.frombuffer``
 over the Arrow buffer (no per-element conversion) and the bits stay exactly as written (NaN payloads,
--0.0); Parquet's ZSTD page compression still applies to them. The schema version lives in the Arrow
+-0.0). They are stored uncompressed (see COMPRESSION); masks and strings use ZSTD. The schema version lives in the Arrow
 schema metadata under ``booster.schema_version``.
 """
 
@@ -37,7 +37,13 @@ from booster.data.sample import StereoSample
 from booster.errors import DataError
 
 SCHEMA_VERSION = 1
-PNG_LEVEL = 1  # zlib level for image PNGs: level 1 writes 3-4x faster than 6 for ~10 % more bytes
+# Image PNGs: zlib level 3 with the SUB row filter. Measured on 256x512 procedural images (CPU time,
+# one thread): 2.2 ms to decode vs 3.1 ms for libpng's adaptive filter (which picks Paeth, the slowest
+# to undo) and 3.2 ms for OpenImageIO-written files, for 2-5 % more bytes; encoding ~10 ms.
+PNG_LEVEL = 3
+_PNG_PARAMS = [cv2.IMWRITE_PNG_COMPRESSION, PNG_LEVEL]
+if hasattr(cv2, "IMWRITE_PNG_FILTER"):  # OpenCV >= 4.10
+    _PNG_PARAMS += [cv2.IMWRITE_PNG_FILTER, cv2.IMWRITE_PNG_FILTER_SUB]
 
 SCHEMA = pa.schema(
     [
@@ -63,9 +69,11 @@ SCHEMA = pa.schema(
 )
 
 COLUMNS = tuple(SCHEMA.names)
-# Parquet codec per column: PNGs are already compressed, raw floats and bit masks are not.
+# Parquet codec per column. PNGs are already compressed. Raw float32 maps stay uncompressed: ZSTD
+# saved ~10 % on dense disparity but cost ~4 ms per 256x512 sample to decompress (the store must read
+# at least as fast as PNG/PFM files). Bit masks and the small columns compress well and cheaply.
 COMPRESSION = {"id": "ZSTD", "source": "ZSTD", "height": "ZSTD", "width": "ZSTD", "left": "NONE",
-               "right": "NONE", "disp": "ZSTD", "valid": "ZSTD", "nonocc": "ZSTD", "mono": "ZSTD",
+               "right": "NONE", "disp": "NONE", "valid": "ZSTD", "nonocc": "ZSTD", "mono": "NONE",
                "provenance": "ZSTD"}
 
 
@@ -78,8 +86,7 @@ def schema_version_of(schema: pa.Schema) -> int | None:
 # ---------------------------------------------------------------- encoding
 
 def encode_png(rgb: np.ndarray) -> bytes:
-    ok, buf = cv2.imencode(".png", cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2BGR),
-                           [cv2.IMWRITE_PNG_COMPRESSION, PNG_LEVEL])
+    ok, buf = cv2.imencode(".png", cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2BGR), _PNG_PARAMS)
     if not ok:  # pragma: no cover - cv2 fails only on invalid input, which validate() excludes
         raise DataError("could not PNG-encode an image")
     return buf.tobytes()

@@ -24,8 +24,10 @@ def sample_to_item(sample: StereoSample) -> dict:
 
     h, w = sample.shape
 
-    def img(a: np.ndarray):
-        return torch.from_numpy(np.ascontiguousarray(a.transpose(2, 0, 1))).float()
+    def img(a: np.ndarray):  # (H, W, 3) uint8 -> (3, H, W) float32: one pass, output contiguous
+        out = torch.empty((3, h, w), dtype=torch.float32)
+        out.copy_(torch.from_numpy(np.ascontiguousarray(a)).permute(2, 0, 1))
+        return out
 
     def plane(a: np.ndarray | None):
         if a is None:

@@ -15,7 +15,7 @@ from pydantic import Field
 
 from booster.config import Config
 from booster.data.sample import StereoSample
-from booster.errors import ConfigError
+from booster.errors import ConfigError, DataError
 
 from booster.evaluate.metrics import eval_mask
 
@@ -39,11 +39,11 @@ class Protocol(Config):
     def mask_for(self, sample: StereoSample) -> np.ndarray:
         """(H, W) bool: the pixels this protocol scores on ``sample``."""
         if sample.disp is None:
-            raise ConfigError(f"benchmark '{self.name}': sample '{sample.id}' has no ground truth disparity")
+            raise DataError(f"benchmark '{self.name}': sample '{sample.id}' has no ground truth disparity")
         nonocc = None
         if self.mask == "nonocc":
             if sample.nonocc is None:
-                raise ConfigError(
+                raise DataError(
                     f"benchmark '{self.name}' scores non-occluded pixels but sample '{sample.id}' has no nonocc "
                     f"mask; check the dataset layout under --root")
             nonocc = sample.nonocc

@@ -229,6 +229,11 @@ def evaluate_model(predictor: Predictor, benchmark: str | Protocol, cfg: EvalCon
     cfg = cfg or EvalConfig()
     protocol = get_protocol(benchmark)
     bound = predictor.bind(protocol)
+    if cfg.iters is not None and hasattr(bound, "iters"):  # test-time iterations from the config
+        import copy
+
+        bound = copy.copy(bound)
+        bound.iters = cfg.iters
     loader = loader or loader_for(protocol, root)
     ids = loader.ids()[: cfg.limit] if cfg.limit else loader.ids()
     if not ids:

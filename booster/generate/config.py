@@ -58,3 +58,18 @@ class GenerateConfig(Config):
         if self.dmin > self.dmax:
             raise ValueError(f"dmin ({self.dmin}) must be <= dmax ({self.dmax})")
         return self
+
+
+class PseudoLabelConfig(Config):
+    """``booster pseudo-label STORE``: Depth Anything on every left image -> the ``mono`` column."""
+
+    model: str = "depth-anything/Depth-Anything-V2-Small-hf"
+    short_side: int = Field(518, ge=14)
+    batch_size: int = Field(4, ge=1)
+    device: str = "auto"
+    dtype: Literal["auto", "float32", "float16", "bfloat16"] = "auto"
+    overwrite: bool = Field(False, description="recompute mono also where a sample already has one")
+    workers: int = Field(1, ge=1)
+    cpus_per_worker: float = Field(0.5, gt=0.0)
+    gpus_per_worker: float | None = Field(None, ge=0.0)
+    shard_size: int | None = Field(None, ge=1, description="None: keep the input store's largest shard size")

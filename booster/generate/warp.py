@@ -66,25 +66,30 @@ def forward_warp(image: np.ndarray, disp: np.ndarray, valid: np.ndarray | None =
     ok = src_ok.reshape(-1)
     dflat = d.reshape(-1)
 
-    # two contributions per left pixel; unusable ones are routed to a dummy bin n with weight 0
-    tx = np.concatenate([x0, x0 + 1])  # (2N,)
-    wt = np.concatenate([1.0 - frac, frac])  # (2N,)
-    okk = np.concatenate([ok, ok]) & (tx >= 0) & (tx < w) & (wt > _MIN_W)
-    tgt = np.where(okk, np.concatenate([row_base, row_base]) + tx, n)  # (2N,) flat right index or n
-    dsrc = np.concatenate([dflat, dflat])  # (2N,)
+    # two contributions per left pixel (k = 0: column floor(x_t), k = 1: floor(x_t) + 1); unusable ones
+    # are routed to a dummy bin n with weight 0
+    contrib = []
+    for k, wk in ((0, 1.0 - frac), (1, frac)):
+        tx = x0 + k
+        okk = ok & (tx >= 0) & (tx < w) & (wk > _MIN_W)
+        contrib.append((np.where(okk, row_base + tx, n), wk, okk))  # (N,) target, (N,) weight, (N,) usable
 
     zbuf = np.full(n + 1, -np.inf, np.float32)
-    np.maximum.at(zbuf, tgt, dsrc)
-    wacc = np.where(okk & (dsrc >= zbuf[tgt] - eps), wt, 0.0).astype(np.float64)  # (2N,) accepted weight
+    for tgt, _, _ in contrib:
+        np.maximum.at(zbuf, tgt, dflat)
+    zbuf[n] = np.inf  # the dummy bin never accepts
 
-    wsum = np.bincount(tgt, weights=wacc, minlength=n + 1)[:n]  # (H*W,)
-    flat_img = img.reshape(-1, c).astype(np.float64)
-    out = np.empty((n, c), np.float64)
-    for ch in range(c):
-        col = flat_img[:, ch]
-        out[:, ch] = np.bincount(tgt, weights=wacc * np.concatenate([col, col]), minlength=n + 1)[:n]
+    flat_img = img.reshape(-1, c)
+    wsum = np.zeros(n + 1)
+    out = np.zeros((c, n + 1))
+    for tgt, wk, _ in contrib:
+        wacc = np.where(dflat >= zbuf[tgt] - eps, wk, 0.0)  # (N,) accepted weight
+        wsum += np.bincount(tgt, weights=wacc, minlength=n + 1)
+        for ch in range(c):
+            out[ch] += np.bincount(tgt, weights=wacc * flat_img[:, ch], minlength=n + 1)
+    wsum, out = wsum[:n], out[:, :n].T  # (N,), (N, C)
     holes = wsum <= _MIN_W
-    out *= (~holes / np.maximum(wsum, _MIN_W))[:, None]  # normalise; holes -> 0
+    out = out * (~holes / np.maximum(wsum, _MIN_W))[:, None]  # normalise; holes -> 0
 
     # non-occlusion: the nearest-column contribution of each left pixel is in the image and accepted
     near = x0 + (frac >= 0.5)

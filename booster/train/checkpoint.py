@@ -126,7 +126,12 @@ def load_training_checkpoint(
     if optimizer is not None:
         optimizer.load_state_dict(state["optimizer"])
     if scheduler is not None:
-        scheduler.load_state_dict(state["scheduler"])
+        sched = dict(state["scheduler"])
+        if "total_steps" in sched and sched["total_steps"] != getattr(scheduler, "total_steps", sched["total_steps"]):
+            # resumed with a different number of steps: keep the position, use the new schedule's shape
+            sched.pop("total_steps")
+            sched.pop("_schedule_phases", None)
+        scheduler.load_state_dict(sched)
     if restore_rng:
         restore_rng_state(state["rng"])
     return state

@@ -64,6 +64,7 @@ class WorkerContext:
 @dataclass
 class TrainState:
     step: int = 0
+    resumed_from: int = 0  # the checkpoint step this worker started from (0: fresh)
     history: list[dict[str, float]] = field(default_factory=list)
 
 
@@ -198,7 +199,7 @@ def train_worker(cfg: TrainConfig, ctx: WorkerContext | None = None) -> TrainSta
     extra: dict[str, Any] = {}
     if ctx.restore_dir:
         ck = load_training_checkpoint(ctx.restore_dir, model, optimizer, scheduler, restore_rng=True)
-        state.step = int(ck["step"])
+        state.step = state.resumed_from = int(ck["step"])
         samplers = (ck.get("extra") or {}).get("samplers") or [ck["sampler"]]
         if len(samplers) != world:
             from booster.errors import ConfigError
@@ -209,6 +210,8 @@ def train_worker(cfg: TrainConfig, ctx: WorkerContext | None = None) -> TrainSta
         extra = dict(ck.get("extra") or {})
         if rank == 0:
             log.info("resumed from %s at step %d", ctx.restore_dir, state.step)
+            if ctx.log_metrics is not None:
+                ctx.log_metrics({"resumed_from": float(state.step)}, state.step)
 
     val_items = None
     if cfg.validation_store and rank == 0:
@@ -296,4 +299,5 @@ def _checkpoint(cfg, ctx, model, optimizer, scheduler, stream, state, extra, ckp
             extra={**extra, "samplers": samplers},
         )
     if ctx.report is not None:
-        ctx.report({"step": state.step, **{k: float(v) for k, v in metrics.items()}}, path)
+        ctx.report({"step": state.step, "resumed_from": state.resumed_from,
+                    **{k: float(v) for k, v in metrics.items()}}, path)

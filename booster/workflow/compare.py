@@ -57,6 +57,7 @@ def collect_records(client, experiment: str, workflow_run_id: str | None = None)
         [exp.experiment_id],
         f"tags.`{T.PARENT_RUN_TAG}` = '{parent.info.run_id}' and tags.`{T.TAG_KIND}` = 'evaluate'",
         max_results=5000,
+        order_by=["attributes.start_time ASC"],
     )
     records: list[Record] = []
     for r in kids:

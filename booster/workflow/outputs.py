@@ -37,6 +37,12 @@ class StageOutput:
     run_id: str | None = None
     result: dict[str, Any] = field(default_factory=dict)
 
+    @property
+    def dataset_path(self) -> Path | None:
+        """The stereo store this output holds (a stage returns ``{"dataset": <dir relative to its output>}``)."""
+        rel = self.result.get("dataset")
+        return None if rel is None else self.path / rel
+
     def to_json(self) -> dict[str, Any]:
         d = asdict(self)
         d["path"] = str(self.path)

@@ -52,11 +52,16 @@ def make_plan(wf: Workflow) -> list[PlanEntry]:
     index = read_index(wf.output_root, wf.name)
     last_run = index.get("_last_workflow_run")
     entries: list[PlanEntry] = []
+    first_with_key: dict[str, str] = {}
     for s in wf.stages.values():
         d = stage_dir(wf.output_root, s.kind, s.key)
         state = output_state(d)
         prev = index.get(s.id)
-        if state == "complete":
+        owner = first_with_key.setdefault(s.key, s.id)
+        if owner != s.id and state != "complete":
+            entries.append(PlanEntry(s.id, s.kind, s.key, "pending", "share",
+                                     f"same output as stage '{owner}': computed once, then served from cache", str(d)))
+        elif state == "complete":
             done = read_done(d) or {}
             produced_here = last_run is not None and done.get("workflow_run_id") == last_run
             entries.append(

@@ -30,14 +30,19 @@ from typing import Any, Callable
 from booster.config import Config
 from booster.errors import ConfigError
 
-#: modules that register the built-in stage kinds (imported on first lookup)
-BUILTIN_STAGE_MODULES = (
-    "booster.workflow.stages.toy",
-    "booster.workflow.stages.data",
-    "booster.workflow.stages.generate",
-    "booster.workflow.stages.train",
-    "booster.workflow.stages.evaluate",
-)
+#: built-in stage kinds and the module that registers each (imported only when a workflow names the kind,
+#: so a toy workflow does not pay for torch, and a package with a missing dependency only breaks its kinds)
+BUILTIN_KINDS = {
+    "toy_numbers": "booster.workflow.stages.toy",
+    "toy_sum": "booster.workflow.stages.toy",
+    "ingest_procedural": "booster.workflow.stages.data",
+    "ingest_source": "booster.workflow.stages.data",
+    "pseudo_label": "booster.workflow.stages.data",
+    "generate_diffmfs": "booster.workflow.stages.generate",
+    "train": "booster.workflow.stages.train",
+    "evaluate": "booster.workflow.stages.evaluate",
+}
+BUILTIN_STAGE_MODULES = tuple(dict.fromkeys(BUILTIN_KINDS.values()))
 
 
 @dataclass(frozen=True)
@@ -82,7 +87,6 @@ class StageDef:
 
 
 _REGISTRY: dict[str, StageDef] = {}
-_builtins_loaded = False
 
 
 def stage(
@@ -124,18 +128,18 @@ def stage(
     return register
 
 
+def _import_builtin(module: str) -> None:
+    try:
+        importlib.import_module(module)
+    except ImportError as err:  # a stage package (or one of its dependencies) missing: remember why
+        _IMPORT_ERRORS[module] = f"{type(err).__name__}: {err}"
+
+
 def load_builtin_stages() -> None:
-    """Import the built-in stage modules. A module whose dependencies are missing is skipped: its kinds
-    are then reported as unknown, with the import error, when a workflow names them."""
-    global _builtins_loaded
-    if _builtins_loaded:
-        return
-    _builtins_loaded = True
+    """Import every built-in stage module (a module that fails to import is skipped; its kinds are then
+    reported as unknown, with the import error, when a workflow names them)."""
     for mod in BUILTIN_STAGE_MODULES:
-        try:
-            importlib.import_module(mod)
-        except ImportError as err:  # a stage package not there yet: remember why
-            _IMPORT_ERRORS[mod] = f"{type(err).__name__}: {err}"
+        _import_builtin(mod)
 
 
 _IMPORT_ERRORS: dict[str, str] = {}
@@ -151,12 +155,14 @@ def import_stage_modules(modules: list[str] | tuple[str, ...]) -> None:
 
 
 def get_stage(kind: str) -> StageDef:
-    load_builtin_stages()
+    if kind not in _REGISTRY and kind in BUILTIN_KINDS:
+        _import_builtin(BUILTIN_KINDS[kind])
     try:
         return _REGISTRY[kind]
     except KeyError:
-        known = ", ".join(sorted(_REGISTRY)) or "none"
-        why = "".join(f"\n  {m} did not import: {e}" for m, e in _IMPORT_ERRORS.items())
+        known = ", ".join(sorted(set(_REGISTRY) | set(BUILTIN_KINDS))) or "none"
+        mod = BUILTIN_KINDS.get(kind)
+        why = f"\n  {mod} did not import: {_IMPORT_ERRORS[mod]}" if mod in _IMPORT_ERRORS else ""
         raise ConfigError(f"unknown stage kind '{kind}' (known kinds: {known}){why}") from None
 
 

@@ -57,7 +57,9 @@ class RunSummary:
 
 
 def _short_config(s: ResolvedStage, limit: int = 300) -> str:
-    txt = s.config.canonical_json()
+    import json
+
+    txt = json.dumps(s.config.model_dump(mode="json", exclude_defaults=True), sort_keys=True, separators=(",", ":"))
     return txt if len(txt) <= limit else txt[: limit - 3] + "..."
 
 
@@ -93,7 +95,8 @@ class _Tracker:
             config=s.config.model_dump(mode="json"),
         )
 
-    def datasets(self, run_id: str | None, s: ResolvedStage, inputs: dict[str, Any], out_dir: str) -> None:
+    def datasets(self, run_id: str | None, s: ResolvedStage, inputs: dict[str, Any], out_dir: str,
+                 result: dict[str, Any]) -> None:
         """Stores consumed (context = input name) and produced (context = "output")."""
         if self.client is None or run_id is None:
             return
@@ -101,10 +104,11 @@ class _Tracker:
 
         for name, val in inputs.items():
             for o in val if isinstance(val, list) else [val]:
-                if (o.path / "manifest.json").is_file():
-                    tracking.log_dataset(self.client, run_id, o.path, f"{o.stage_id}", name)
-        if (Path(out_dir) / "manifest.json").is_file():
-            tracking.log_dataset(self.client, run_id, out_dir, s.id, "output")
+                if o.dataset_path is not None and (o.dataset_path / "manifest.json").is_file():
+                    tracking.log_dataset(self.client, run_id, o.dataset_path, o.stage_id, name)
+        rel = result.get("dataset")
+        if rel is not None and (Path(out_dir) / rel / "manifest.json").is_file():
+            tracking.log_dataset(self.client, run_id, Path(out_dir) / rel, s.id, "output")
 
     def finish(self, run_id: str | None, status: str, note: str | None = None) -> None:
         if self.client is None or run_id is None:
@@ -193,7 +197,7 @@ def run_workflow(
         if out.get("ok"):
             done = out["done"]
             status = "resumed" if out.get("resumed") else "ran"
-            tracker.datasets(run_id, s, input_outputs(s), out_dir)
+            tracker.datasets(run_id, s, input_outputs(s), out_dir, done.get("result") or {})
             tracker.finish(run_id, "FINISHED")
             res = StageResult(s.id, status, s.key, out_dir, run_id, done.get("run_id"), time.time() - t0, result=done.get("result") or {}, log=str(Path(out_dir) / "stage.log"))
             record(s, res, done)

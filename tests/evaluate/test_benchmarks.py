@@ -55,6 +55,16 @@ def test_procedural_heldout_set():
     assert 0.0 < sg.summary["per_image"]["epe"] < 48.0
 
 
+def test_cli_sgbm_on_motorcycle_no_tracking(tmp_path, capsys):
+    rc = main(["evaluate", "--baseline", "sgbm", "--benchmarks", "motorcycle", "--local", "--no-tracking",
+               "--no-figures", "--out", str(tmp_path)])
+    text = capsys.readouterr().out
+    assert rc == 0 and "mean over images (OpenStereo)" in text and "pooled over all scored pixels" in text
+    assert (tmp_path / "middlebury-motorcycle" / "SGBM" / "per_image.parquet").is_file()
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(180)
 def test_cli_sgbm_on_motorcycle(tmp_path, mlflow_uri, capsys):
     out = tmp_path / "out"
     rc = main(["evaluate", "--baseline", "sgbm", "--benchmarks", "middlebury-motorcycle", "--local",
@@ -82,3 +92,15 @@ def test_cli_user_errors(capsys):
     assert "unknown benchmark 'kitti99'" in capsys.readouterr().err
     assert main(["evaluate", "--baseline", "sgbm", "--benchmarks", "kitti15", "--no-tracking", "--local"]) == 2
     assert "needs --root" in capsys.readouterr().err
+
+
+def test_cli_checkpoint_and_baseline_rows(tiny_checkpoint, tmp_path, capsys):
+    ck, _ = tiny_checkpoint
+    rc = main(["evaluate", "--checkpoint", str(ck), "--baseline", "sgbm", "--benchmarks", "procedural",
+               "--limit", "1", "--iters", "1", "--local", "--no-tracking", "--no-figures", "--out", str(tmp_path)])
+    text = capsys.readouterr().out
+    assert rc == 0 and "booster:tiny" in text and "SGBM" in text
+    import pandas as pd
+
+    csv = pd.read_csv(tmp_path / "summary.csv")
+    assert set(csv["model"]) == {"booster:tiny", "SGBM"} and (csv["n_pairs"] == 1).all()

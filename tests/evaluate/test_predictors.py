@@ -57,26 +57,38 @@ def test_sgbm_search_range_comes_from_protocol():
 
 
 @pytest.mark.timeout(120)
-def test_checkpoint_predictor_through_runner(tmp_path):
-    torch = pytest.importorskip("torch")
-    from booster.models import build_model, save_checkpoint
+def test_checkpoint_predictor_through_runner(tiny_checkpoint, tmp_path):
+    import torch
+
+    from booster.models import save_checkpoint
 
     from booster.evaluate.predictors import CheckpointPredictor
 
-    torch.manual_seed(0)
-    save_checkpoint(build_model("booster", {"size": "tiny"}), tmp_path / "ck")
-    pred = CheckpointPredictor(tmp_path / "ck", iters=1)
+    ck, model = tiny_checkpoint
+    pred = CheckpointPredictor(ck, iters=1)
     samples = [shifted_pair(4, h=64, w=128, seed=s) for s in (1, 2)]
     samples[1].id = "shift-4b"
     r = evaluate_model(pred, MEMORY_PROTOCOL, EvalConfig(local=True, mlflow=False, figures=False),
                        loader=InMemoryLoader(samples))
     assert len(r.per_image) == 2 and np.isfinite(r.per_image["epe"]).all()
     assert r.identity["weights_sha256"] == pred.weights_sha256
-    # other weights -> other reuse key
-    torch.manual_seed(1)
-    save_checkpoint(build_model("booster", {"size": "tiny"}), tmp_path / "ck2")
+    # the prediction is the model's own forward on the pair
+    with torch.no_grad():
+        l = torch.from_numpy(samples[0].left).permute(2, 0, 1)[None].float()
+        rr = torch.from_numpy(samples[0].right).permute(2, 0, 1)[None].float()
+        direct = model.eval()(l, rr, iters=1)["disp"][0, 0].numpy()
+    assert np.allclose(pred.predict(samples[0].left, samples[0].right), direct, atol=1e-4)
+    # other weights or other iterations -> other reuse key
+    other = {k: v.clone() for k, v in model.state_dict().items()}
+    model2 = type(model).__new__(type(model))
     ids = [s.id for s in samples]
+    with torch.no_grad():
+        p0 = next(model.parameters())
+        p0.add_(1e-3)
+        save_checkpoint(model, tmp_path / "ck2")
+        p0.sub_(1e-3)
+    del other, model2
     assert eval_key(CheckpointPredictor(tmp_path / "ck2", iters=1), MEMORY_PROTOCOL, ids) != eval_key(
         pred, MEMORY_PROTOCOL, ids)
-    assert eval_key(CheckpointPredictor(tmp_path / "ck", iters=2), MEMORY_PROTOCOL, ids) != eval_key(
-        pred, MEMORY_PROTOCOL, ids)
+    assert eval_key(CheckpointPredictor(ck, iters=2), MEMORY_PROTOCOL, ids) != eval_key(pred, MEMORY_PROTOCOL, ids)
+    assert eval_key(CheckpointPredictor(ck, iters=1), MEMORY_PROTOCOL, ids) == eval_key(pred, MEMORY_PROTOCOL, ids)

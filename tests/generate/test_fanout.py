@@ -63,6 +63,7 @@ def test_generate_procedural_resume_after_crash_equals_uninterrupted(ray_session
 
 
 @pytest.mark.ray
+@pytest.mark.slow
 @pytest.mark.timeout(240)
 def test_generate_hostile_folder_with_tiny_depth_anything(ray_session, tmp_path):
     from tests.generate.hostile import make_hostile_folder

@@ -50,7 +50,7 @@ def numbers(cfg: NumbersConfig, inputs, ctx):
         json.dumps({"schema_version": 1, "config_hash": cfg.config_hash(), "shards": shards, "rejected": [], "source_counts": {"toy": len(files)}})
     )
     values = [json.loads(p.read_text())["value"] for p in files]
-    return {"count": len(values), "sum": sum(values), "metrics": {"count": len(values), "sum": sum(values)}}
+    return {"dataset": ".", "count": len(values), "sum": sum(values), "metrics": {"count": len(values), "sum": sum(values)}}
 
 
 @stage("toy_sum", config=SumConfig, inputs=("values",), version="1", resources=Resources(cpu=0.25))

@@ -1,0 +1,121 @@
+"""End-to-end DiffMFS generation speed on this machine: plain per-image loop vs the Ray pipeline.
+
+Inputs: N procedural single-view images (640x480 PNG) written to a temp folder with their relative depth
+as ``.depth.npy`` (``depth: given``, so no model weights are needed), ``inpaint: telea``, EA on.
+Measures
+
+* per-stage cost in a plain loop (read, scale+mask+warp, telea, encode+write to the store),
+* the plain loop end to end (the same per-image functions the Ray stages call),
+* the Ray Data pipeline with 1 and 2 workers per actor pool (``ray.init(num_cpus=2)``), wall time
+  including actor start-up, and Ray's overhead as a ratio against the plain loop,
+* bytes per stored sample.
+
+Usage: OMP_NUM_THREADS=1 .venv/bin/python benchmarks/generate.py [--n 32]
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import pickle
+import shutil
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
+
+
+def make_inputs(root: Path, n: int, h: int = 480, w: int = 640) -> None:
+    import cv2
+
+    from booster.data.procedural import ProceduralConfig, single_view_image
+
+    pc = ProceduralConfig(height=h, width=w)
+    root.mkdir(parents=True)
+    seed = 1000
+    for i in range(n):
+        while True:  # (some seeds hit a procedural-texture bug at 480x640; skip them, reported to its owner)
+            try:
+                img, mono = single_view_image(seed, pc)
+                break
+            except ValueError:
+                seed += 1
+        seed += 1
+        cv2.imwrite(str(root / f"img{i:04d}.png"), img[..., ::-1])
+        np.save(root / f"img{i:04d}.depth.npy", mono)
+
+
+def store_bytes(path: Path) -> int:
+    return sum(p.stat().st_size for p in path.glob("shard-*.parquet"))
+
+
+def plain_loop(items, cfg, out: Path) -> tuple[float, dict]:
+    from booster.data.store import StoreWriter
+    from booster.generate.stages import DepthStage, InpaintStage, read_batch, warp_batch
+
+    cj = cfg.model_dump_json()
+    depth, inpaint = DepthStage(cj), InpaintStage(cj, items)
+    stage_t = {"read+decode": 0.0, "depth (given)": 0.0, "scale+mask+warp": 0.0, "inpaint (telea)": 0.0,
+               "encode+write": 0.0}
+    t_all = time.perf_counter()
+    with StoreWriter(out, "bench", shard_size=cfg.shard_size) as wr:
+        for it in items:
+            b = {"id": np.array([it["id"]], dtype=object), "path": np.array([it["path"]], dtype=object),
+                 "proc_seed": np.array([-1])}
+            for name, fn in (("read+decode", lambda b: read_batch(b, cj)), ("depth (given)", depth),
+                             ("scale+mask+warp", lambda b: warp_batch(b, cj)), ("inpaint (telea)", inpaint)):
+                t = time.perf_counter()
+                b = fn(b)
+                stage_t[name] += time.perf_counter() - t
+            assert not b["error"][0], b["error"][0]
+            t = time.perf_counter()
+            wr.add(pickle.loads(b["payload"][0]))
+            stage_t["encode+write"] += time.perf_counter() - t
+    return time.perf_counter() - t_all, stage_t
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--n", type=int, default=32)
+    args = ap.parse_args()
+    import ray
+
+    from booster.generate.config import GenerateConfig
+    from booster.generate.fanout import run_generate
+    from booster.generate.inputs import file_items
+
+    tmp = Path(tempfile.mkdtemp(prefix="bench-generate-"))
+    try:
+        make_inputs(tmp / "in", args.n)
+        items = file_items(tmp / "in")
+        cfg = GenerateConfig(depth="given", inpaint="telea", ea=True, shard_size=16, batch_size=2)
+        wall, st = plain_loop(items, cfg, tmp / "plain")
+        n = len(items)
+        print(f"{n} images 640x480, depth given, telea, EA on")
+        print("per-stage cost, plain loop (ms/image):")
+        for k, v in st.items():
+            print(f"  {k:18s} {v / n * 1000:8.1f}")
+        loop_rate = n / wall
+        print(f"plain loop: {wall:6.2f} s  {loop_rate:6.2f} images/s")
+        bps = store_bytes(tmp / "plain") / n
+        print(f"stored bytes/sample: {bps / 1e6:.3f} MB")
+        ray.init(num_cpus=2, include_dashboard=False, configure_logging=False, log_to_driver=False)
+        for workers in (1, 2):
+            c = cfg.model_copy(update={"inpaint_workers": workers, "depth_workers": workers})
+            t = time.perf_counter()
+            man = run_generate(items, tmp / f"ray{workers}", c, {"bench": workers}, progress=False)
+            dt = time.perf_counter() - t
+            assert man.rows == n
+            print(f"ray, {workers} worker(s) per pool: {dt:6.2f} s  {n / dt:6.2f} images/s  "
+                  f"(x{(n / dt) / loop_rate:.2f} of the plain loop)")
+        ray.shutdown()
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

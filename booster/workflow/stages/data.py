@@ -1,0 +1,135 @@
+"""Data stages: procedural scenes and dataset sources into stereo stores, and pseudo-labelled sparse
+"real" stores. Each writes its store to ``<out_dir>/store`` and resumes a cut-off store in place."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+from pydantic import Field
+
+from booster.config import Config
+from booster.data.ingest import IngestConfig
+from booster.data.procedural import ProceduralConfig
+from booster.workflow.registry import Resources, stage
+
+STORE = "store"
+
+
+class ProceduralIngestConfig(Config):
+    n: int = Field(64, ge=1, description="number of scenes")
+    seed: int = Field(0, description="base seed (scene i uses a seed derived from (seed, i))")
+    procedural: ProceduralConfig = Field(default_factory=ProceduralConfig)
+    shard_size: int = Field(64, ge=1)
+
+
+def _store_result(manifest, ctx) -> dict:
+    rows = sum(s.rows for s in manifest.shards)
+    ctx.log(f"store: {rows} samples in {len(manifest.shards)} shards, {len(manifest.rejected)} rejected")
+    return {"dataset": STORE, "rows": rows, "rejected": len(manifest.rejected),
+            "metrics": {"rows": rows, "rejected": len(manifest.rejected)}}
+
+
+@stage("ingest_procedural", config=ProceduralIngestConfig, version="1", resumable=True,
+       resources=Resources(cpu=0.5), code=("booster.data.ingest", "booster.data.procedural", "booster.data.store"))
+def ingest_procedural(cfg: ProceduralIngestConfig, inputs, ctx):
+    """Procedural stereo scenes (exact disparity, occlusion, mono) -> store."""
+    from booster.data.ingest import ingest
+
+    icfg = IngestConfig(source="procedural", n=cfg.n, seed=cfg.seed, procedural=cfg.procedural, shard_size=cfg.shard_size)
+    manifest = ingest(icfg, ctx.out_dir / STORE, resume=ctx.resume, progress=True)
+    return _store_result(manifest, ctx)
+
+
+@stage("ingest_source", config=IngestConfig, version="1", resumable=True, resources=Resources(cpu=0.5),
+       code=("booster.data.ingest", "booster.data.sources", "booster.data.store"))
+def ingest_source(cfg: IngestConfig, inputs, ctx):
+    """A dataset reader (sceneflow, drivingstereo, kitti..., motorcycle) -> store."""
+    from booster.data.ingest import ingest
+
+    manifest = ingest(cfg, ctx.out_dir / STORE, resume=ctx.resume, progress=True)
+    return _store_result(manifest, ctx)
+
+
+class SparsifyConfig(Config):
+    density: float = Field(0.05, gt=0, le=1, description="fraction of pixels that keep ground truth")
+    row_spacing: int = Field(4, ge=1, description="scan lines every N rows (LiDAR beams), jittered by ±1")
+
+
+class PseudoLabelConfig(Config):
+    mono: Literal["given", "depth_anything", "none"] = Field(
+        "given", description="mono label: keep the source's (given depth), Depth Anything on the left image, or drop it")
+    depth_model: str = "depth-anything/Depth-Anything-V2-Small-hf"
+    depth_short_side: int = Field(518, ge=14)
+    sparsify: SparsifyConfig | None = Field(None, description="thin the disparity to a LiDAR-like pattern")
+    source_name: str = Field("pseudo", description="source name of the written samples")
+    seed: int = 0
+    shard_size: int = Field(64, ge=1)
+
+
+def lidar_mask(shape: tuple[int, int], density: float, row_spacing: int, seed: int) -> np.ndarray:
+    """(H, W) bool LiDAR-like pattern: scan lines every ``row_spacing`` rows (random phase, ±1 row jitter),
+    points along each line kept with probability ``density * row_spacing`` so the expected fraction of
+    kept pixels is ``density`` (capped at one point per pixel of every line)."""
+    h, w = shape
+    rng = np.random.default_rng(seed)
+    mask = np.zeros((h, w), dtype=bool)
+    phase = int(rng.integers(0, row_spacing))
+    rows = np.arange(phase, h, row_spacing)
+    rows = np.clip(rows + rng.integers(-1, 2, size=rows.size) * (row_spacing > 2), 0, h - 1)
+    p = min(1.0, density * row_spacing)
+    for r in np.unique(rows):
+        mask[r] = rng.random(w) < p
+    return mask
+
+
+def _sample_seed(base: int, sample_id: str) -> int:
+    import hashlib
+
+    return int.from_bytes(hashlib.sha256(f"{base}:{sample_id}".encode()).digest()[:4], "little")
+
+
+def pseudo_label_sample(sample, cfg: PseudoLabelConfig, mono: np.ndarray | None):
+    """The sample with sparse disparity (invalid = 0), ``valid`` = kept pixels, and the mono label."""
+    import dataclasses
+
+    disp, valid, nonocc = sample.disp, sample.valid, sample.nonocc
+    if cfg.sparsify is not None and disp is not None:
+        keep = lidar_mask(sample.shape, cfg.sparsify.density, cfg.sparsify.row_spacing, _sample_seed(cfg.seed, sample.id))
+        keep &= sample.valid_mask()
+        disp = np.where(keep, disp, 0.0).astype(np.float32)
+        valid, nonocc = keep, None
+    prov = {**sample.provenance, "pseudo_label": {"mono": cfg.mono, "sparsify": cfg.sparsify.model_dump() if cfg.sparsify else None,
+                                                  "from_source": sample.source}}
+    return dataclasses.replace(sample, source=cfg.source_name, disp=disp, valid=valid, nonocc=nonocc, mono=mono,
+                               provenance=prov)
+
+
+@stage("pseudo_label", config=PseudoLabelConfig, inputs=("data",), version="1", resumable=True,
+       resources=Resources(cpu=0.5), code=("booster.data.store",))
+def pseudo_label(cfg: PseudoLabelConfig, inputs, ctx):
+    """A store -> the same pairs with mono pseudo-labels (given or Depth Anything) and optionally
+    LiDAR-sparse disparity: the "real" source of the mixture (DrivingStereo-like)."""
+    from booster.data.store import StereoStore, StoreWriter
+
+    src = StereoStore(inputs["data"].path / inputs["data"].result.get("dataset", STORE))
+    backend = None
+    if cfg.mono == "depth_anything":
+        from booster.generate.depth import build_depth_backend, minmax_normalize
+
+        backend = build_depth_backend("depth_anything", model=cfg.depth_model, short_side=cfg.depth_short_side)
+    with StoreWriter(ctx.out_dir / STORE, cfg.config_hash(), shard_size=cfg.shard_size, resume=ctx.resume) as w:
+        done = w.done_ids
+        for i in ctx.progress(range(len(src)), total=len(src), desc="pseudo-label"):
+            s = src[i]
+            if s.id in done:
+                continue
+            if cfg.mono == "given":
+                mono = s.mono
+            elif cfg.mono == "none":
+                mono = None
+            else:
+                mono = minmax_normalize(backend([s.left])[0]).astype(np.float32)
+            w.add(pseudo_label_sample(s, cfg, mono))
+        manifest = w.close()
+    return _store_result(manifest, ctx)

@@ -1,0 +1,59 @@
+"""DiffMFS generation stage: single-view images (procedural ones with their exact relative depth, or a
+directory of images) -> mono depth -> scale -> edge-aware warp -> inpaint -> stereo store, through the
+generator's Ray Data pipeline (``booster.generate.fanout.run_generate``), which resumes a cut-off store."""
+
+from __future__ import annotations
+
+from pydantic import Field, model_validator
+
+from booster.config import Config
+from booster.errors import ConfigError
+from booster.generate.config import GenerateConfig
+from booster.workflow.registry import Resources, stage
+
+STORE = "store"
+
+
+class GenerateStageConfig(Config):
+    generate: GenerateConfig = Field(default_factory=GenerateConfig)
+    procedural: int | None = Field(None, ge=1, description="N procedural single-view images (needs generate.depth: given)")
+    procedural_height: int = Field(256, ge=16)
+    procedural_width: int = Field(512, ge=16)
+    images: str | None = Field(None, description="a directory of single-view images (COCO, ADE20K, ...)")
+    limit: int | None = Field(None, ge=1, description="only the first N images")
+
+    @model_validator(mode="after")
+    def _one_source(self) -> "GenerateStageConfig":
+        if (self.procedural is None) == (self.images is None):
+            raise ValueError("give exactly one of 'procedural' (a count) or 'images' (a directory)")
+        if self.procedural is not None and self.generate.depth != "given":
+            raise ValueError("procedural images come with their depth: set generate.depth: given")
+        return self
+
+
+@stage("generate_diffmfs", config=GenerateStageConfig, version="1", resumable=True, resources=Resources(cpu=0.25),
+       code=("booster.generate",))
+def generate_diffmfs(cfg: GenerateStageConfig, inputs, ctx):
+    """Single-view images -> DiffMFS stereo store (Ray Data: depth / warp / inpaint pools)."""
+    from pathlib import Path
+
+    from booster.generate.fanout import run_generate
+    from booster.generate.inputs import file_items, procedural_items
+
+    shape = (cfg.procedural_height, cfg.procedural_width)
+    if cfg.procedural is not None:
+        items = procedural_items(cfg.procedural, cfg.generate.seed)
+        desc = {"procedural": cfg.procedural, "shape": list(shape)}
+    else:
+        items = file_items(cfg.images)
+        if not items:
+            raise ConfigError(f"generate_diffmfs: no images (jpg/jpeg/png/webp/tif/tiff) under {cfg.images}")
+        desc = {"images": str(Path(cfg.images).resolve())}
+    if cfg.limit is not None:
+        items = items[: cfg.limit]
+        desc["limit"] = cfg.limit
+    manifest = run_generate(items, ctx.out_dir / STORE, cfg.generate, desc, proc_shape=shape, progress=True)
+    rows = sum(s.rows for s in manifest.shards)
+    ctx.log(f"generated {rows} pairs, {len(manifest.rejected)} inputs rejected")
+    return {"dataset": STORE, "rows": rows, "rejected": len(manifest.rejected),
+            "metrics": {"rows": rows, "rejected": len(manifest.rejected)}}

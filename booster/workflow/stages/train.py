@@ -1,0 +1,98 @@
+"""Training stage: the consumed stores (with their mixture ratios) -> a checkpoint, through
+``booster.train.run_training`` (Ray Train; resumes a cut-off run from its last checkpoint) or, with
+``local: true``, the same per-worker loop in this process (``booster.train.local.run_local``)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from pydantic import Field, model_validator
+
+from booster.config import Config, parse_config
+from booster.workflow.registry import Resources, stage
+
+RUN_NAME = "run"
+#: TrainConfig fields the stage sets itself (from its inputs and the workflow run)
+STAGE_OWNED = ("stores", "validation_store", "output_dir", "name")
+
+
+class TrainStageConfig(Config):
+    train: dict[str, Any] = Field(default_factory=dict, description="booster.train.TrainConfig fields (not stores/output_dir/name)")
+    ratios: dict[str, float] = Field(default_factory=dict, description="sampling ratio per input stage id (default 1)")
+    dssi: dict[str, bool] = Field(default_factory=dict, description="DSSI on/off per input stage id (default on)")
+    local: bool = Field(False, description="single process instead of Ray Train (small machines, tests)")
+
+    @model_validator(mode="after")
+    def _valid_train_config(self) -> "TrainStageConfig":
+        bad = [k for k in STAGE_OWNED if k in self.train]
+        if bad:
+            raise ValueError(f"train.{bad[0]} is set by the workflow from the stage's inputs; remove it")
+        self.build(["<input>"])  # raises with the TrainConfig field path
+        return self
+
+    def build(self, store_paths: list[str], names: list[str] | None = None, **extra: Any):
+        from booster.train.config import TrainConfig
+
+        names = names or [Path(p).parent.name for p in store_paths]
+        stores = [{"path": p, "name": n, "ratio": self.ratios.get(n, 1.0), "dssi": self.dssi.get(n, True)}
+                  for p, n in zip(store_paths, names)]
+        return parse_config(TrainConfig, {**self.train, "stores": stores, **extra}, "train")
+
+
+def _experiment_of(ctx) -> str | None:
+    if not (ctx.run_id and ctx.tracking_uri):
+        return None
+    from mlflow import MlflowClient
+
+    c = MlflowClient(ctx.tracking_uri)
+    return c.get_experiment(c.get_run(ctx.run_id).info.experiment_id).name
+
+
+@stage("train", config=TrainStageConfig, inputs=("data",), optional_inputs=("validation",), version="1",
+       resumable=True, resources=Resources(cpu=0.5), code=("booster.train", "booster.models", "booster.losses"))
+def train(cfg: TrainStageConfig, inputs, ctx):
+    """Train a stereo model on the mixture of the input stores -> checkpoint (+ MLflow training run)."""
+    import shutil
+
+    data = inputs["data"] if isinstance(inputs["data"], list) else [inputs["data"]]
+    paths = [str(o.path / o.result.get("dataset", "store")) for o in data]
+    names = [o.stage_id for o in data]
+    unknown = sorted(set(cfg.ratios) - set(names))
+    if unknown:
+        raise ValueError(f"ratios name {unknown} but the stage's data inputs are {names}")
+    mlflow: dict[str, Any] = {"enabled": False}
+    exp = _experiment_of(ctx)
+    if exp:
+        mlflow = {**cfg.train.get("mlflow", {}), "enabled": True, "tracking_uri": ctx.tracking_uri,
+                  "experiment": exp, "parent_run_id": ctx.run_id, "run_name": f"{ctx.stage_id}-train"}
+    extra: dict[str, Any] = {"output_dir": str(ctx.out_dir), "name": RUN_NAME, "mlflow": mlflow}
+    if "validation" in inputs:
+        v = inputs["validation"]
+        extra["validation_store"] = str(v.path / v.result.get("dataset", "store"))
+    tcfg = cfg.build(paths, names, **extra)
+    run_dir = ctx.out_dir / RUN_NAME
+    ctx.log(f"training {tcfg.model.name} for {tcfg.steps} steps on {', '.join(f'{n} x{tcfg.stores[i].ratio:g}' for i, n in enumerate(names))}")
+    if cfg.local:
+        from booster.train.local import run_local
+
+        if run_dir.exists():  # the local loop does not resume: a cut-off attempt starts again
+            shutil.rmtree(run_dir)
+        result = run_local(tcfg)
+    else:
+        from booster.train import run_training
+
+        if ctx.resume and (run_dir / "booster_run.json").is_file():
+            ctx.log(f"resuming the cut-off training run in {run_dir}")
+            result = run_training(None, resume=run_dir)
+        else:
+            if run_dir.exists():
+                shutil.rmtree(run_dir)
+            result = run_training(tcfg)
+    if not result.checkpoint_dir:
+        raise RuntimeError("training finished without a checkpoint")
+    ckpt = Path(result.checkpoint_dir).resolve()
+    rel = ckpt.relative_to(ctx.out_dir.resolve()) if ckpt.is_relative_to(ctx.out_dir.resolve()) else ckpt
+    metrics = {k: float(v) for k, v in (result.metrics or {}).items() if isinstance(v, (int, float)) and not isinstance(v, bool)}
+    return {"checkpoint": str(rel), "train_run_id": result.mlflow_run_id, "model": tcfg.model.name,
+            "metrics": {f"train/{k}": v for k, v in metrics.items()}}
