@@ -8,7 +8,8 @@ no Ray. Compared against it:
   * runner --local, no output files            (runner bookkeeping: padding, masks, tables, tqdm)
   * runner --local, writing out/<bench>/...    (+ I/O: predictions .npy, CSV, Parquet; no figures)
   * runner on Ray, 2 actors x 0.5 CPU          (+ Ray: actor start, model load per actor, transfer);
-    ray.init() is timed separately and not included.
+    ray.init() is timed separately and not included; the fixed cost of starting actors is estimated from a
+    1-pair Ray evaluation minus one plain-loop pair.
 Ratios are runner time / plain-loop time (> 1 = overhead; < 1 = the runner is faster, e.g. two actors
 on two cores).
 """
@@ -62,10 +63,13 @@ def measure(label, predictor, protocol, repeats: int) -> list[str]:
     ray_cfg = EvalConfig(local=False, mlflow=False, figures=False, num_workers=2, cpus_per_worker=0.5,
                          shard_size=max(1, n // 4))
     t_ray = min(runner(predictor, protocol, loader, ray_cfg) for _ in range(repeats))
+    one = EvalConfig(local=False, mlflow=False, figures=False, num_workers=1, cpus_per_worker=0.5, limit=1)
+    t_fixed = min(runner(predictor, protocol, loader, one) for _ in range(repeats)) - base / n
     rows = [f"{label}: {n} pairs {protocol.source_options['height']}x{protocol.source_options['width']}"]
     for name, t in (("plain loop (baseline)", base), ("runner --local", t_local),
                     ("runner --local + files", t_io), ("runner on Ray (2 actors)", t_ray)):
         rows.append(f"  {name:<26} {n / t:7.2f} pairs/s   {t:7.2f} s   ratio {t / base:5.2f}")
+    rows.append(f"  Ray fixed cost per evaluation (actor start + predictor setup, from a 1-pair run): {t_fixed:.2f} s")
     return rows
 
 

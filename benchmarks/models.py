@@ -55,21 +55,25 @@ def child(key: str, h: int, w: int, iters: int, repeats: int, threads: int) -> d
     with torch.inference_mode():
         times = {}
         model(left, right, iters=1)  # warm-up
+        cpu = {}
         for n_it in (1, iters):
-            ts = []
+            ts, cs = [], []
             for _ in range(repeats):
-                t0 = time.perf_counter()
+                t0, c0 = time.perf_counter(), time.process_time()
                 model(left, right, iters=n_it)
                 ts.append(time.perf_counter() - t0)
-            times[n_it] = min(ts)
+                cs.append(time.process_time() - c0)
+            times[n_it], cpu[n_it] = min(ts), min(cs)
         if key.startswith("booster"):
             x = torch.rand(1, 3, h + (-h) % 32, w + (-w) % 32)
             model.encoder.dino(x)
-            t0 = time.perf_counter()
+            c0 = time.process_time()
             model.encoder.dino(x)
-            res["dino_s"] = time.perf_counter() - t0
+            res["dino_cpu_s"] = time.process_time() - c0
     res["forward_s"] = times[iters]
     res["per_iter_s"] = (times[iters] - times[1]) / max(1, iters - 1)
+    res["cpu_s"] = cpu[iters]
+    res["per_iter_cpu_s"] = (cpu[iters] - cpu[1]) / max(1, iters - 1)
     res["rss_after_build_mib"] = rss_built
     res["peak_rss_mib"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     return res
@@ -91,18 +95,21 @@ def train_child(key: str, h: int, w: int, steps: int, threads: int) -> dict:
     opt = torch.optim.AdamW([p for p in model.parameters() if p.requires_grad], lr=1e-4)
     left, right = torch.rand(2, 3, h, w) * 255, torch.rand(2, 3, h, w) * 255
     gt = torch.rand(2, 1, h, w) * 32
-    ts = []
+    ts, cs = [], []
     for _ in range(steps + 1):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         out = model(left, right)
         loss = (out["init_disp"] - gt).abs().mean() + sum((p - gt).abs().mean() for p in out["disp_preds"])
         opt.zero_grad()
         loss.backward()
         opt.step()
         ts.append(time.perf_counter() - t0)
+        cs.append(time.process_time() - c0)
     step = sorted(ts[1:])[len(ts[1:]) // 2]  # median, first step dropped
+    cpu = sorted(cs[1:])[len(cs[1:]) // 2]
     return {"model": key, "h": h, "w": w, "params": sum(p.numel() for p in model.parameters()),
             "iters": model.config.refinement.train_iters, "step_s": step, "samples_per_s": 2 / step,
+            "step_cpu_s": cpu, "samples_per_s_cpu_bound": 2 / (cpu / threads),
             "peak_rss_mib": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024}
 
 
@@ -135,8 +142,12 @@ def main() -> None:
                 print(out.stderr[-2000:], file=sys.stderr)
                 raise SystemExit(f"training {key} failed")
             r = json.loads(out.stdout.strip().splitlines()[-1])
-            print(f"  {key:12s} params {r['params'] / 1e6:.2f}M, train_iters {r['iters']}: {r['step_s']:.2f} s/step "
-                  f"(median), {r['samples_per_s']:.2f} samples/s, peak RSS {r['peak_rss_mib']:.0f} MiB", flush=True)
+            print(f"  {key:12s} params {r['params'] / 1e6:.2f}M, train_iters {r['iters']}: {r['step_s']:.2f} s/step wall "
+                  f"(median) = {r['samples_per_s']:.2f} samples/s; {r['step_cpu_s']:.2f} CPU-s/step = "
+                  f"{r['samples_per_s_cpu_bound']:.2f} samples/s if the {a.threads} threads had their cores; "
+                  f"peak RSS {r['peak_rss_mib']:.0f} MiB", flush=True)
+    print(f"load average at start: {os.getloadavg()} on {os.cpu_count()} CPUs (wall times inflate under load; "
+          "CPU-s are the process's own CPU time)")
     rows = []
     for size in a.sizes.split(","):
         h, w = (int(v) for v in size.lower().split("x"))
@@ -150,16 +161,19 @@ def main() -> None:
                 raise SystemExit(f"{key} at {size} failed")
             r = json.loads(out.stdout.strip().splitlines()[-1])
             rows.append(r)
-            print(f"{key:15s} {h}x{w}: forward {r['forward_s']:.2f} s (iters={a.iters}; {r['per_iter_s']:.2f} s/iter), "
+            print(f"{key:15s} {h}x{w}: forward {r['forward_s']:.2f} s wall, {r['cpu_s']:.2f} CPU-s "
+                  f"(iters={a.iters}; {r['per_iter_cpu_s']:.2f} CPU-s/iter), "
                   f"peak RSS {r['peak_rss_mib']:.0f} MiB (after build {r['rss_after_build_mib']:.0f}), "
-                  f"params {r['params'] / 1e6:.2f}M" + (f", DINOv2 alone {r['dino_s']:.2f} s" if "dino_s" in r else "")
+                  f"params {r['params'] / 1e6:.2f}M" + (f", DINOv2 alone {r['dino_cpu_s']:.2f} CPU-s" if "dino_cpu_s" in r else "")
                   + f"  [{time.time() - t0:.0f} s wall]", flush=True)
-    print("\n| model | size | params (M) | trainable (M) | encoder (M) | refinement (M) | forward s | s/iter | peak RSS MiB | DINOv2 s |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("\n| model | size | params (M) | trainable (M) | encoder (M) | refinement (M) | forward wall s | forward CPU-s "
+          "| CPU-s/iter | peak RSS MiB | DINOv2 CPU-s |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         print(f"| {r['model']} | {r['h']}x{r['w']} | {r['params'] / 1e6:.2f} | {r['trainable'] / 1e6:.2f} | "
               f"{r['encoder_params'] / 1e6:.2f} | {r['refinement_params'] / 1e6:.2f} | {r['forward_s']:.2f} | "
-              f"{r['per_iter_s']:.2f} | {r['peak_rss_mib']:.0f} | {r.get('dino_s', float('nan')):.2f} |")
+              f"{r['cpu_s']:.2f} | {r['per_iter_cpu_s']:.2f} | {r['peak_rss_mib']:.0f} | "
+              f"{r.get('dino_cpu_s', float('nan')):.2f} |")
     print("\nratios against stereobase measured in this run (same resolution):")
     base = {(r["h"], r["w"]): r for r in rows if r["model"] == "stereobase"}
     for r in rows:
@@ -167,7 +181,8 @@ def main() -> None:
         if b is None or r is b:
             continue
         print(f"  {r['model']:15s} {r['h']}x{r['w']}: params x{r['params'] / b['params']:.2f}, "
-              f"forward x{r['forward_s'] / b['forward_s']:.2f}, peak RSS x{r['peak_rss_mib'] / b['peak_rss_mib']:.2f}")
+              f"forward wall x{r['forward_s'] / b['forward_s']:.2f}, CPU x{r['cpu_s'] / b['cpu_s']:.2f}, peak RSS x{r['peak_rss_mib'] / b['peak_rss_mib']:.2f}")
+    print(f"load average at end: {os.getloadavg()}")
     if base:
         b = next(iter(base.values()))
         print(f"  stereobase params {b['params'] / 1e6:.2f}M vs OpenStereo's reported ~15.6M: x{b['params'] / 15.6e6:.3f}")

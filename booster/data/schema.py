@@ -144,7 +144,7 @@ def decode_png(data, h: int, w: int, what: str) -> np.ndarray:
     return img
 
 
-def _unf32(data, h: int, w: int, what: str) -> np.ndarray | None:
+def decode_f32(data, h: int, w: int, what: str) -> np.ndarray | None:
     if data is None:
         return None
     arr = np.frombuffer(data, dtype="<f4")
@@ -153,7 +153,7 @@ def _unf32(data, h: int, w: int, what: str) -> np.ndarray | None:
     return arr.reshape(h, w).astype(np.float32, copy=True)
 
 
-def _unbits(data, h: int, w: int, what: str) -> np.ndarray | None:
+def decode_bits(data, h: int, w: int, what: str) -> np.ndarray | None:
     if data is None:
         return None
     packed = np.frombuffer(data, dtype=np.uint8)
@@ -176,9 +176,9 @@ def decode_row(row: Mapping[str, Any], where: str = "store row") -> StereoSample
         source=str(row["source"]),
         left=decode_png(row["left"], h, w, f"{what} left"),
         right=decode_png(row["right"], h, w, f"{what} right"),
-        disp=_unf32(row.get("disp"), h, w, f"{what} disp"),
-        valid=_unbits(row.get("valid"), h, w, f"{what} valid"),
-        nonocc=_unbits(row.get("nonocc"), h, w, f"{what} nonocc"),
-        mono=_unf32(row.get("mono"), h, w, f"{what} mono"),
+        disp=decode_f32(row.get("disp"), h, w, f"{what} disp"),
+        valid=decode_bits(row.get("valid"), h, w, f"{what} valid"),
+        nonocc=decode_bits(row.get("nonocc"), h, w, f"{what} nonocc"),
+        mono=decode_f32(row.get("mono"), h, w, f"{what} mono"),
         provenance=provenance,
     )

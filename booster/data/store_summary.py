@@ -20,11 +20,20 @@ def spread_indices(n: int, k: int) -> list[int]:
 
 def disparity_values(store: StereoStore, max_rows: int = 256) -> np.ndarray:
     """Valid disparities (float32, 1-D) of up to ``max_rows`` rows spread over the store."""
+    from booster.data.schema import decode_bits, decode_f32
+
     vals = []
     for i in spread_indices(len(store), max_rows):
-        s = store[i]
-        if s.disp is not None:
-            vals.append(s.disp[s.valid_mask()])
+        row = store.row(i)  # decode the disparity and mask only, not the images
+        h, w = int(row["height"]), int(row["width"])
+        disp = decode_f32(row["disp"], h, w, f"row '{row['id']}' disp")
+        if disp is None:
+            continue
+        valid = np.isfinite(disp) & (disp > 0)
+        mask = decode_bits(row["valid"], h, w, f"row '{row['id']}' valid")
+        if mask is not None:
+            valid &= mask
+        vals.append(disp[valid])
     return np.concatenate(vals) if vals else np.zeros(0, np.float32)
 
 

@@ -212,7 +212,8 @@ class SGBMPredictor(Predictor):
     def __init__(self, cfg: SGBMConfig | None = None, search_range: int | None = None):
         self.cfg = cfg or SGBMConfig()
         self.search_range = search_range
-        self.name = "SGBM"
+        # non-default settings get their own row name so two SGBM variants never share a table row
+        self.name = "SGBM" if self.cfg == SGBMConfig() else f"SGBM-{self.cfg.config_hash(6)}"
 
     def num_disparities(self) -> int:
         n = self.cfg.num_disparities or self.search_range or 128

@@ -73,8 +73,12 @@ def write_reports(results: list[Any], out_dir: str | Path, aggregation: str = "p
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     other = "pooled" if aggregation == "per_image" else "per_image"
+    from booster.evaluate.protocols import describe_protocols
+
+    protocols = list({r.protocol.name: r.protocol for r in results}.values())
     md = ["# Zero-shot evaluation", "", to_markdown(summary_table(results, aggregation=aggregation), aggregation),
-          "", to_markdown(summary_table(results, aggregation=other), other)]
+          "", to_markdown(summary_table(results, aggregation=other), other), "", "## Protocols", "",
+          "```", describe_protocols(protocols), "```", ""]
     (out / "summary.md").write_text("\n".join(md))
     rows = []
     for r in results:

@@ -46,6 +46,8 @@ class GenerateConfig(Config):
     min_side: int = Field(32, ge=8, description="smaller images are rejected")
     max_side: int = Field(1600, ge=32, description="larger images are downscaled to this long side")
     shard_size: int = Field(64, ge=1)
+    store_mono: bool = Field(True, description="store the mono map (a third of a sample's bytes; for DiffMFS it "
+                                               "equals disp / provenance.alpha, so false loses nothing)")
     # Ray fan-out
     depth_workers: int = Field(1, ge=1)
     inpaint_workers: int = Field(1, ge=1)

@@ -32,19 +32,58 @@ def job_hash(cfg: GenerateConfig, inputs_desc: dict) -> str:
 
 
 def _gpus_per_worker(cfg: GenerateConfig) -> float:
+    """GPUs per model actor: the configured value, else an even share of the cluster's GPUs (at most 1)
+    between the actors that run models (Depth Anything, SD), so both pools can start on one GPU."""
     import ray
 
     if cfg.gpus_per_worker is not None:
         return float(cfg.gpus_per_worker)
-    return 1.0 if ray.cluster_resources().get("GPU", 0) > 0 else 0.0
+    total = float(ray.cluster_resources().get("GPU", 0))
+    need = (cfg.depth_workers if cfg.depth == "depth_anything" else 0) + (cfg.inpaint_workers if cfg.inpaint == "sd" else 0)
+    if total <= 0 or need == 0:
+        return 0.0
+    return min(1.0, total / need)
 
 
-def build_dataset(todo: list[dict], cfg: GenerateConfig, donor_items: list[dict], proc_shape=(256, 512)):
+def preflight_models(cfg: GenerateConfig) -> None:
+    """Fail in the driver, with a clear message, when a model the actors need cannot be found."""
+    import os
+
+    from booster.errors import ConfigError
+
+    needed = []
+    if cfg.depth == "depth_anything":
+        needed.append(("depth_model", cfg.depth_model, "depth: given"))
+    if cfg.inpaint == "sd":
+        needed.append(("sd_model", cfg.sd_model, "inpaint: telea"))
+    offline = os.environ.get("HF_HUB_OFFLINE", "").lower() in ("1", "true", "yes")
+    for field, model, alt in needed:
+        p = Path(model).expanduser()
+        if p.exists():
+            if not (p / "config.json").exists() and not (p / "model_index.json").exists():
+                raise ConfigError(f"{field}: {p} is not a saved model directory (no config.json / model_index.json)")
+            continue
+        if model.startswith(("/", ".", "~")):
+            raise ConfigError(f"{field}: local model directory {p} does not exist")
+        if offline:
+            try:
+                from huggingface_hub import snapshot_download
+
+                snapshot_download(model, local_files_only=True)
+            except Exception:  # noqa: BLE001
+                raise ConfigError(f"{field}: '{model}' is not in the Hugging Face cache and HF_HUB_OFFLINE is set; "
+                                  f"give a local directory, allow downloads, or use {alt}") from None
+
+
+def build_dataset(todo: list[dict], cfg: GenerateConfig, donor_items: list[dict], proc_shape=(256, 512),
+                  quiet: bool = True):
     """The lazy Ray Data pipeline for ``todo`` items (rows: id, payload = pickled sample, error)."""
     import ray
 
     ctx = ray.data.DataContext.get_current()
     ctx.execution_options.preserve_order = True
+    if quiet:
+        ctx.enable_progress_bars = False  # the driver shows its own images/s bar
     cj = cfg.model_dump_json()
     gpus = _gpus_per_worker(cfg)
     bs = cfg.batch_size
@@ -60,7 +99,9 @@ def build_dataset(todo: list[dict], cfg: GenerateConfig, donor_items: list[dict]
     inpaint_gpus = gpus if cfg.inpaint == "sd" else 0.0
     ds = ds.map_batches(InpaintStage, batch_size=bs, compute=ray.data.ActorPoolStrategy(size=cfg.inpaint_workers),
                         num_cpus=cfg.cpus_per_worker, num_gpus=inpaint_gpus,
-                        fn_constructor_kwargs={"cfg_json": cj, "donor_items": donor_items, "proc_shape": proc_shape})
+                        fn_constructor_kwargs={"cfg_json": cj, "proc_shape": proc_shape,
+                                               # only the background fill needs the list of all inputs
+                                               "donor_items": donor_items if cfg.inpaint == "background" else None})
     return ds
 
 
@@ -104,6 +145,7 @@ def run_generate(items: list[dict], out: str | Path, cfg: GenerateConfig, inputs
         from booster.errors import DataError
 
         raise DataError("input ids are not unique (two inputs with the same relative path?)")
+    preflight_models(cfg)
     with StoreWriter(out, job_hash(cfg, inputs_desc), shard_size=cfg.shard_size, resume=True) as writer:
         done = writer.done_ids
         todo = [it for it in items if it["id"] not in done]

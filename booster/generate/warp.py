@@ -58,13 +58,24 @@ def forward_warp(image: np.ndarray, disp: np.ndarray, valid: np.ndarray | None =
     d = np.where(src_ok, d, 0.0).astype(np.float32)
 
     n = h * w
-    xt = np.arange(w, dtype=np.float32)[None, :] - d  # (H, W) target column
+    flat_img = img.reshape(-1, c)
+    if src_ok.mean() < 0.5:  # few sources (e.g. the EA carried pixels): work on their indices only
+        sel = np.flatnonzero(src_ok)  # (M,)
+        dflat = d.reshape(-1)[sel]
+        xcol = (sel % w).astype(np.float32)
+        row_base = sel - sel % w
+        flat_img = flat_img[sel]
+        ok = np.ones(sel.size, bool)
+    else:
+        sel = None
+        dflat = d.reshape(-1)
+        xcol = np.tile(np.arange(w, dtype=np.float32), h)
+        row_base = np.repeat(np.arange(h, dtype=np.int64) * w, w)  # (N,)
+        ok = src_ok.reshape(-1)
+    xt = xcol - dflat  # (N,) target column
     x0f = np.floor(xt)
-    frac = (xt - x0f).reshape(-1)  # (H*W,) in [0, 1)
-    x0 = x0f.astype(np.int64).reshape(-1)  # (H*W,)
-    row_base = np.repeat(np.arange(h, dtype=np.int64) * w, w)  # (H*W,)
-    ok = src_ok.reshape(-1)
-    dflat = d.reshape(-1)
+    frac = xt - x0f  # (N,) in [0, 1)
+    x0 = x0f.astype(np.int64)  # (N,)
 
     # two contributions per left pixel (k = 0: column floor(x_t), k = 1: floor(x_t) + 1); unusable ones
     # are routed to a dummy bin n with weight 0
@@ -79,30 +90,33 @@ def forward_warp(image: np.ndarray, disp: np.ndarray, valid: np.ndarray | None =
         np.maximum.at(zbuf, tgt, dflat)
     zbuf[n] = np.inf  # the dummy bin never accepts
 
-    flat_img = img.reshape(-1, c)
+    chans = [np.ascontiguousarray(flat_img[:, ch], dtype=np.float64) for ch in range(c)]  # C x (N,)
     wsum = np.zeros(n + 1)
     out = np.zeros((c, n + 1))
     for tgt, wk, _ in contrib:
         wacc = np.where(dflat >= zbuf[tgt] - eps, wk, 0.0)  # (N,) accepted weight
         wsum += np.bincount(tgt, weights=wacc, minlength=n + 1)
         for ch in range(c):
-            out[ch] += np.bincount(tgt, weights=wacc * flat_img[:, ch], minlength=n + 1)
-    wsum, out = wsum[:n], out[:, :n].T  # (N,), (N, C)
+            out[ch] += np.bincount(tgt, weights=wacc * chans[ch], minlength=n + 1)
+    wsum, out = wsum[:n], out[:, :n]  # (H*W,), (C, H*W)
     holes = wsum <= _MIN_W
-    out = out * (~holes / np.maximum(wsum, _MIN_W))[:, None]  # normalise; holes -> 0
+    out *= ~holes / np.maximum(wsum, _MIN_W)  # normalise; holes -> 0
 
     # non-occlusion: the nearest-column contribution of each left pixel is in the image and accepted
     near = x0 + (frac >= 0.5)
     inside = ok & (near >= 0) & (near < w)
     near_idx = np.where(inside, row_base + near, n)
-    nonocc = inside & (dflat >= zbuf[near_idx] - eps)
+    vis = inside & (dflat >= zbuf[near_idx] - eps)
+    if sel is None:
+        nonocc = vis
+    else:
+        nonocc = np.zeros(n, bool)
+        nonocc[sel] = vis
 
-    right = out.reshape(h, w, c)
     if np.issubdtype(img.dtype, np.integer):
         info = np.iinfo(img.dtype)
-        right = np.clip(np.rint(right), info.min, info.max).astype(img.dtype)
-    else:
-        right = right.astype(img.dtype)
+        out = np.clip(np.rint(out, out=out), info.min, info.max, out=out)
+    right = np.ascontiguousarray(out.astype(img.dtype).T).reshape(h, w, c)  # (H, W, C)
     if np.asarray(image).ndim == 2:
         right = right[..., 0]
     return WarpResult(right=right, holes=holes.reshape(h, w), nonocc=nonocc.reshape(h, w),

@@ -91,7 +91,8 @@ class _Tracker:
         return tracking.create_stage_run(
             self.client, self.parent, workflow=self.wf.name, stage_id=s.id, kind=s.kind,
             config_hash=s.config.config_hash(), output_key=s.key, output_dir=out_dir, cache_hit=cache_hit,
-            input_runs=input_runs, cached_from=cached_from, resumed_from=resumed_from, extra_tags=s.tags,
+            input_runs=input_runs, cached_from=cached_from, resumed_from=resumed_from,
+            extra_tags={**s.tags, "stage_index": str(list(self.wf.spec.stages).index(s.id))},
             config=s.config.model_dump(mode="json"),
         )
 
@@ -109,6 +110,22 @@ class _Tracker:
         rel = result.get("dataset")
         if rel is not None and (Path(out_dir) / rel / "manifest.json").is_file():
             tracking.log_dataset(self.client, run_id, Path(out_dir) / rel, s.id, "output")
+
+    def close_orphans(self, s: ResolvedStage, status: str) -> list[str]:
+        """Stage runs of this output left RUNNING by a runner that was killed: mark them ``status``
+        (FINISHED when the output is complete after all, else KILLED). Returns their ids."""
+        if self.client is None:
+            return []
+        from booster import tracking
+
+        exp = self.client.get_run(self.parent).info.experiment_id
+        runs = self.client.search_runs(
+            [exp], f"tags.`{tracking.TAG_OUTPUT_KEY}` = '{s.key}' and attributes.status = 'RUNNING'", max_results=100
+        )
+        ids = [r.info.run_id for r in runs if r.data.tags.get(tracking.PARENT_RUN_TAG) != self.parent]
+        for rid in ids:
+            self.client.set_terminated(rid, status=status)
+        return ids
 
     def finish(self, run_id: str | None, status: str, note: str | None = None) -> None:
         if self.client is None or run_id is None:
@@ -217,19 +234,16 @@ def run_workflow(
         out_dir = stage_dir(wf.output_root, s.kind, s.key)
         done = read_done(out_dir)
         if done is not None and done.get("key") == s.key:
+            tracker.close_orphans(s, "FINISHED")
             run_id = tracker.stage_run(s, cache_hit=True, input_runs=input_runs(s), out_dir=str(out_dir), cached_from=done.get("run_id"))
             tracker.finish(run_id, "FINISHED")
             record(s, StageResult(s.id, "cached", s.key, str(out_dir), run_id, done.get("run_id"), result=done.get("result") or {}, log=str(out_dir / "stage.log")), done)
             echo(f"{stamp()} = {s.id} cached (output {s.key} from run {done.get('run_id')})")
             return None
         prev = previous_attempt(out_dir) if out_dir.is_dir() else None
-        run_id = tracker.stage_run(s, cache_hit=False, input_runs=input_runs(s), out_dir=str(out_dir), resumed_from=(prev or {}).get("run_id"))
-        if prev and prev.get("run_id") and tracker.client is not None:
-            try:
-                if tracker.client.get_run(prev["run_id"]).info.status == "RUNNING":
-                    tracker.client.set_terminated(prev["run_id"], status="KILLED")
-            except Exception:  # the old run may be in another store
-                pass
+        orphans = tracker.close_orphans(s, "KILLED")
+        resumed_from = (prev or {}).get("run_id") or (orphans[0] if orphans else None)
+        run_id = tracker.stage_run(s, cache_hit=False, input_runs=input_runs(s), out_dir=str(out_dir), resumed_from=resumed_from)
         payload = StagePayload(
             stage_id=s.id, kind=s.kind, key=s.key, config=s.config.model_dump(mode="json"),
             inputs={n: [o.to_json() for o in v] if isinstance(v, list) else v.to_json() for n, v in input_outputs(s).items()},

@@ -19,6 +19,9 @@ stages:
 ``--set`` overrides: ``name=value`` for a var (``scale=tiny``), ``a.b.c=value`` for any path of the
 document (``stages.train.config.steps=3``, ``defaults.train.lr=1e-4``, ``output_dir=/tmp/x``). Vars are
 set first, then the profile is merged, then the dotted overrides, so an explicit ``--set`` always wins.
+Merging is key by key; an empty mapping (``custom: {}``) in a profile clears the value it merges into.
+Precedence of a stage's config: ``defaults.<kind>`` < ``stages.<id>.config`` (profile values merged into
+each first).
 A string ``"${v}"`` is replaced by the var ``v`` (typed); ``"x-${v}"`` by string substitution.
 """
 
@@ -116,9 +119,10 @@ class Workflow:
 
 
 def deep_merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
+    """``over`` merged into ``base`` key by key; an empty mapping in ``over`` replaces (clears) the value."""
     out = dict(base)
     for k, v in over.items():
-        if isinstance(v, dict) and isinstance(out.get(k), dict):
+        if isinstance(v, dict) and v and isinstance(out.get(k), dict):
             out[k] = deep_merge(out[k], v)
         else:
             out[k] = v

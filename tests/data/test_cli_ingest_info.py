@@ -153,3 +153,19 @@ def test_ingest_config_hash_ignores_count_and_shard_size():
     b = IngestConfig(source="procedural", n=50, shard_size=64)
     c = IngestConfig(source="procedural", n=5, seed=1)
     assert a.store_hash() == b.store_hash() != c.store_hash()
+
+
+@pytest.mark.parametrize("cmd, options", [
+    ("ingest", ["--root", "--out", "--n", "--shard-size", "--resume", "--height", "--width", "--seed"]),
+    ("info", ["--verify", "--contact-sheet", "--n", "--bins"]),
+])
+def test_help_explains_every_option(cmd, options, capsys):
+    with pytest.raises(SystemExit) as exc:
+        main([cmd, "--help"])
+    assert exc.value.code == 0
+    text = capsys.readouterr().out
+    for opt in options:
+        assert opt in text
+    # every option line carries a description (argparse prints "--flag METAVAR   help text")
+    option_lines = [ln for ln in text.splitlines() if ln.strip().startswith("--")]
+    assert all(len(ln.split("  ")) > 1 or ln.strip().endswith(",") for ln in option_lines)

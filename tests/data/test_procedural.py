@@ -149,11 +149,11 @@ def test_textures_use_photos_when_available():
 
 def test_speed_256x512():
     render_scene(0)
-    t = time.perf_counter()
+    t = time.process_time()  # CPU time: the test machine is shared, wall time is not a measure of the code
     for seed in range(5):
         render_scene(seed)
-    per = (time.perf_counter() - t) / 5
-    assert per < 0.2, f"{per:.3f} s per 256x512 scene"  # ~0.05 s measured on an idle core
+    per = (time.process_time() - t) / 5
+    assert per < 0.15, f"{per:.3f} s CPU per 256x512 scene"  # ~0.05 s measured
 
 
 def test_shapes_inside():
@@ -175,3 +175,13 @@ def test_config_validation_names_field():
         parse_config(ProceduralConfig, {"max_disp": -1})
     with pytest.raises(ConfigError, match="min_disp"):
         parse_config(ProceduralConfig, {"min_disp": 50, "max_disp": 10})
+
+
+@pytest.mark.parametrize("cfg", [
+    ProceduralConfig(height=16, width=24, max_disp=3.0, min_disp=1.0),
+    ProceduralConfig(height=40, width=64, max_disp=30.0, max_objects=25),
+])
+def test_many_seeds_render_valid_samples(cfg):
+    for seed in range(60):
+        s = render_scene(seed, cfg).validate()
+        assert np.isfinite(s.disp).all() and s.disp.min() > 0 and s.nonocc.any()

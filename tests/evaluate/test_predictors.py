@@ -79,15 +79,12 @@ def test_checkpoint_predictor_through_runner(tiny_checkpoint, tmp_path):
         direct = model.eval()(l, rr, iters=1)["disp"][0, 0].numpy()
     assert np.allclose(pred.predict(samples[0].left, samples[0].right), direct, atol=1e-4)
     # other weights or other iterations -> other reuse key
-    other = {k: v.clone() for k, v in model.state_dict().items()}
-    model2 = type(model).__new__(type(model))
     ids = [s.id for s in samples]
     with torch.no_grad():
         p0 = next(model.parameters())
         p0.add_(1e-3)
         save_checkpoint(model, tmp_path / "ck2")
-        p0.sub_(1e-3)
-    del other, model2
+        p0.sub_(1e-3)  # the session fixture's model stays as saved
     assert eval_key(CheckpointPredictor(tmp_path / "ck2", iters=1), MEMORY_PROTOCOL, ids) != eval_key(
         pred, MEMORY_PROTOCOL, ids)
     assert eval_key(CheckpointPredictor(ck, iters=2), MEMORY_PROTOCOL, ids) != eval_key(pred, MEMORY_PROTOCOL, ids)

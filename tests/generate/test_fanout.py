@@ -86,3 +86,29 @@ def test_generate_hostile_folder_with_tiny_depth_anything(ray_session, tmp_path)
             assert want in rejected[sid], (sid, rejected[sid])
     assert samples["huge.png"].left.shape[1] == 160
     assert len(samples) + len(rejected) == len(exp)
+
+
+def test_gpu_share_lets_both_model_pools_start_on_one_gpu(monkeypatch):
+    import ray
+
+    from booster.generate.fanout import _gpus_per_worker
+
+    monkeypatch.setattr(ray, "cluster_resources", lambda: {"CPU": 16.0, "GPU": 1.0})
+    assert _gpus_per_worker(_cfg(depth="depth_anything", inpaint="sd")) == 0.5
+    assert _gpus_per_worker(_cfg(depth="depth_anything", inpaint="telea")) == 1.0
+    assert _gpus_per_worker(_cfg(depth="given", inpaint="telea")) == 0.0
+    monkeypatch.setattr(ray, "cluster_resources", lambda: {"CPU": 2.0})
+    assert _gpus_per_worker(_cfg(depth="depth_anything", inpaint="sd")) == 0.0
+    assert _gpus_per_worker(_cfg(gpus_per_worker=0.25)) == 0.25
+
+
+def test_preflight_names_missing_models(tmp_path, monkeypatch):
+    from booster.errors import ConfigError
+    from booster.generate.fanout import preflight_models
+
+    monkeypatch.setenv("HF_HUB_OFFLINE", "1")
+    with pytest.raises(ConfigError, match="sd_model"):
+        preflight_models(_cfg(inpaint="sd", sd_model="someone/not-cached-inpainting"))
+    with pytest.raises(ConfigError, match="does not exist"):
+        preflight_models(_cfg(depth="depth_anything", depth_model=str(tmp_path / "nope")))
+    preflight_models(_cfg())  # given depth + telea need no model

@@ -75,3 +75,11 @@ def test_ea_changes_only_hole_content_not_ground_truth():
     assert a.holes.sum() < b.holes.sum() and (a.holes_plain == b.holes_plain).all()
     outside = ~b.holes_plain
     assert (a.sample.right[outside] == b.sample.right[outside]).all()
+
+
+def test_store_mono_off_drops_the_redundant_column():
+    img, mono = _scene()
+    cfg = GenerateConfig(depth="given", inpaint="telea", dmin=10, dmax=20, unit="px", store_mono=False)
+    s = single_view_to_stereo(img, mono, cfg, "q")
+    assert s.mono is None
+    np.testing.assert_allclose(s.disp / s.provenance["alpha"], mono, rtol=1e-6)

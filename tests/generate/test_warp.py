@@ -56,12 +56,12 @@ def test_fractional_disparity_keeps_foreground_colour_pure():
 @pytest.mark.parametrize("integer", [True, False])
 def test_vectorised_equals_loop_oracle(integer):
     rng = np.random.default_rng(7)
-    for _ in range(10):
+    for k in range(12):
         img = rng.integers(0, 256, (9, 17, 3), dtype=np.uint8)
         d = (rng.random((9, 17)) * 7).astype(np.float32)
         if integer:
             d = np.round(d)
-        valid = rng.random((9, 17)) > 0.1
+        valid = rng.random((9, 17)) > (0.1 if k % 2 else 0.7)  # dense and sparse (compacted) paths
         a, b = forward_warp(img, d, valid=valid), forward_warp_loop(img, d, valid=valid)
         assert (a.holes == b.holes).all()
         assert (a.nonocc == b.nonocc).all()

@@ -86,8 +86,8 @@ def photo_crop(rng: np.random.Generator, photo: np.ndarray, h: int, w: int) -> n
     ch, cw = max(2, h * scale), max(2, w * scale)
     fit = min(ph / ch, pw / cw, 1.0)  # shrink the crop if the photo is too small
     ch, cw = ch * fit, cw * fit
-    y0 = rng.uniform(0, ph - ch)
-    x0 = rng.uniform(0, pw - cw)
+    y0 = rng.uniform(0, max(ph - ch, 0.0))
+    x0 = rng.uniform(0, max(pw - cw, 0.0))
     # affine map output (u, v) -> photo (x0 + u*cw/w, y0 + v*ch/h) with sub-pixel offset
     m = np.array([[cw / w, 0.0, x0], [0.0, ch / h, y0]], np.float32)
     crop = cv2.warpAffine(photo, m, (w, h), flags=cv2.INTER_LINEAR | cv2.WARP_INVERSE_MAP,

@@ -1,0 +1,85 @@
+# KubeRay RayCluster for BooSTer: a CPU head and three worker groups (gpu-generate, gpu-train, cpu-warp).
+#   kubectl apply -f infra/kuberay/raycluster.yaml
+# The MLflow URI and S3 credentials come from the Secret `booster-mlflow` (see infra/README.md).
+apiVersion: ray.io/v1
+kind: RayCluster
+metadata:
+  name: booster
+  labels: {app: booster}
+spec:
+  rayVersion: "2.61.0"
+  enableInTreeAutoscaling: true
+  headGroupSpec:
+    rayStartParams:
+      dashboard-host: "127.0.0.1"    # reach it with kubectl port-forward; not exposed by a Service
+      num-cpus: "4"
+    template:
+      spec:
+        containers:
+          - name: ray-head
+            image: ghcr.io/booster-stereo/booster:0.1.0
+            resources:
+              limits: {cpu: "4", memory: 16Gi}
+              requests: {cpu: "4", memory: 16Gi}
+            envFrom:
+              - secretRef: {name: booster-mlflow}
+            ports:
+              - {containerPort: 6379, name: gcs}
+              - {containerPort: 8265, name: dashboard}
+              - {containerPort: 10001, name: client}
+  workerGroupSpecs:
+    - groupName: gpu-generate
+      replicas: 0
+      minReplicas: 0
+      maxReplicas: 8
+      rayStartParams:
+        num-gpus: "1"
+        resources: '"{\"gpu_generate\": 1}"'
+      template:
+        spec:
+          containers:
+            - name: ray-worker
+              image: ghcr.io/booster-stereo/booster:0.1.0
+              resources:
+                limits: {cpu: "8", memory: 32Gi, nvidia.com/gpu: 1}
+                requests: {cpu: "8", memory: 32Gi, nvidia.com/gpu: 1}
+              envFrom:
+                - secretRef: {name: booster-mlflow}
+    - groupName: gpu-train
+      replicas: 0
+      minReplicas: 0
+      maxReplicas: 1
+      rayStartParams:
+        num-gpus: "8"
+        resources: '"{\"gpu_train\": 1}"'
+      template:
+        spec:
+          containers:
+            - name: ray-worker
+              image: ghcr.io/booster-stereo/booster:0.1.0
+              resources:
+                limits: {cpu: "64", memory: 512Gi, nvidia.com/gpu: 8}
+                requests: {cpu: "64", memory: 512Gi, nvidia.com/gpu: 8}
+              envFrom:
+                - secretRef: {name: booster-mlflow}
+              volumeMounts:
+                - {name: dshm, mountPath: /dev/shm}
+          volumes:
+            - name: dshm
+              emptyDir: {medium: Memory, sizeLimit: 64Gi}
+    - groupName: cpu-warp
+      replicas: 1
+      minReplicas: 0
+      maxReplicas: 16
+      rayStartParams:
+        resources: '"{\"cpu_warp\": 1}"'
+      template:
+        spec:
+          containers:
+            - name: ray-worker
+              image: ghcr.io/booster-stereo/booster:0.1.0
+              resources:
+                limits: {cpu: "32", memory: 64Gi}
+                requests: {cpu: "32", memory: 64Gi}
+              envFrom:
+                - secretRef: {name: booster-mlflow}

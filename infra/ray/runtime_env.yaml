@@ -1,0 +1,17 @@
+# `ray job submit --working-dir . --runtime-env infra/ray/runtime_env.yaml -- booster workflow run ...`
+# Ships the code and workflow files of the working dir; dependencies come from the image (no `pip:`).
+working_dir: "."
+excludes:
+  - ".git"
+  - ".venv"
+  - "runs"
+  - "benchmarks/out"
+  - "**/__pycache__"
+  - "*.safetensors"
+  - "*.parquet"
+env_vars:
+  MLFLOW_DISABLE_TELEMETRY: "true"
+  RAY_USAGE_STATS_ENABLED: "0"
+  TOKENIZERS_PARALLELISM: "false"
+  # MLFLOW_TRACKING_URI is taken from the cluster nodes' environment (set from the booster-mlflow secret /
+  # the launcher's worker env), never written here.

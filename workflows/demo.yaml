@@ -1,0 +1,75 @@
+# The embedded demo: a small but complete zero-shot workflow with nothing downloaded, on local Ray with
+# SQLite MLflow.
+#   synthetic source     procedural stereo scenes (exact disparity)
+#   DiffMFS source       procedural single-view images + their given depth -> EA warp -> TELEA fill
+#   "real" source        procedural scenes, disparity thinned to a LiDAR-like 5 % pattern, mono label
+#                        from the given depth (the pseudo-labelled DrivingStereo stand-in)
+#   training             the booster model, `small` preset, fixed step budget, 5:6:1 mixture
+#   evaluation           held-out procedural scenes + scikit-image's real Middlebury motorcycle pair,
+#                        against OpenCV SGBM
+#
+#   booster workflow run workflows/demo.yaml                 (the demo, ~15 min on 2 CPU cores)
+#   booster workflow run workflows/demo.yaml --set scale=tiny  (seconds-scale smoke version, tests)
+#   booster compare booster-demo --out runs/demo-report
+name: demo
+experiment: booster-demo
+description: "Embedded demo: procedural + DiffMFS + sparse pseudo-labelled sources -> booster (small) -> zero-shot vs SGBM"
+output_dir: runs/workflows
+vars:
+  scale: demo
+  steps: 300
+  height: 128
+  width: 256
+
+defaults:
+  ingest_source: {source: procedural, n: 48, shard_size: 16, procedural: {height: "${height}", width: "${width}", max_disp: 32.0}}
+  generate_diffmfs:
+    procedural: 48
+    procedural_height: ${height}
+    procedural_width: ${width}
+    generate: {depth: given, ea: true, inpaint: telea, dmin: 2.0, dmax: 28.0, unit: px, shard_size: 16, batch_size: 8,
+               gpus_per_worker: 0.0}
+  pseudo_label: {mono: given, sparsify: {density: 0.05, row_spacing: 4}, source_name: sparse_real, shard_size: 16}
+  train:
+    local: true
+    train:
+      model: {name: booster, config: {size: small}}
+      augment: {crop_size: ["${height}", "${width}"], min_log2_scale: 0.0, max_log2_scale: 0.0, spatial_prob: 0.0}
+      steps: ${steps}
+      batch_size: 2
+      lr: 4.0e-4
+      iters: 6
+      valid_iters: 8
+      checkpoint_every: 100
+      num_workers: 0
+      use_gpu: false
+      workers: 1
+      cpus_per_worker: 1.0
+  evaluate:
+    benchmarks: [procedural, middlebury-motorcycle]
+    benchmark_options: {procedural: {count: 8, height: "${height}", width: "${width}"}}
+    eval: {local: true, iters: 8}
+
+profiles:
+  tiny:
+    vars: {steps: 2, height: 64, width: 128}
+    defaults:
+      ingest_source: {n: 4, shard_size: 4}
+      generate_diffmfs: {procedural: 4, generate: {shard_size: 4, batch_size: 4}}
+      pseudo_label: {shard_size: 4}
+      train: {train: {model: {config: {size: tiny}}, iters: 2, valid_iters: 2, checkpoint_every: 2, cpus_per_worker: 0.5}}
+      evaluate:
+        benchmark_options: {procedural: {count: 2}}
+        eval: {iters: 2, figures: false, keep_predictions: false}
+
+stages:
+  synthetic:  {kind: ingest_source, config: {seed: 0}}
+  diffmfs:    {kind: generate_diffmfs, config: {generate: {seed: 0}}}
+  real_raw:   {kind: ingest_source, config: {seed: 7}}
+  real:       {kind: pseudo_label, inputs: {data: real_raw}}
+  train:
+    kind: train
+    inputs: {data: [synthetic, diffmfs, real]}
+    config: {ratios: {synthetic: 5, diffmfs: 6, real: 1}}
+  eval_booster: {kind: evaluate, inputs: {checkpoint: train}, tags: {group: zero-shot, arm: BooSTer (small), baseline: SGBM}}
+  eval_sgbm:    {kind: evaluate, config: {predictor: sgbm}, tags: {group: zero-shot, arm: SGBM, baseline: SGBM}}

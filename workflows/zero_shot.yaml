@@ -1,0 +1,92 @@
+# Table 3 of the paper: BooSTer trained on SceneFlow : DiffMFS : pseudo-labelled DrivingStereo = 5 : 6 : 1,
+# evaluated zero-shot on KITTI 2012 / 2015, ETH3D and Middlebury (half resolution), with SGBM as a reference.
+#
+#   cluster:   ray job submit --working-dir . --runtime-env infra/ray/runtime_env.yaml -- \
+#                booster workflow run workflows/zero_shot.yaml --set data_root=/data
+#   this box:  booster workflow run workflows/zero_shot.yaml --set scale=tiny
+#   tables:    booster compare booster-zero-shot
+name: zero_shot
+experiment: booster-zero-shot
+description: "Table 3: zero-shot generalisation of BooSTer trained on the 5:6:1 mixture"
+output_dir: runs/workflows
+vars:
+  scale: paper
+  data_root: /data
+  sd_model: stabilityai/stable-diffusion-2-inpainting
+  depth_model: depth-anything/Depth-Anything-V2-Small-hf
+  dino_model: facebook/dinov2-small
+
+defaults:
+  generate_diffmfs:
+    images: ${data_root}/single_view
+    generate:
+      depth: depth_anything
+      depth_model: ${depth_model}
+      ea: true
+      inpaint: sd
+      sd_model: ${sd_model}
+      depth_workers: 8
+      inpaint_workers: 8
+      gpus_per_worker: 1.0
+  pseudo_label: {mono: depth_anything, depth_model: "${depth_model}", source_name: drivingstereo}
+  train:
+    train:
+      model: {name: booster, config: {size: full}}
+      steps: 600000
+      batch_size: 8
+      use_gpu: true
+      workers: 8
+      cpus_per_worker: 4
+  evaluate:
+    benchmarks: [kitti2012, kitti2015, eth3d, middlebury]
+    root: ${data_root}
+
+profiles:
+  tiny:
+    defaults:
+      ingest_source: {n: 8, shard_size: 8, procedural: {height: 64, width: 128, max_disp: 12.0}}
+      generate_diffmfs:
+        images: null
+        procedural: 8
+        procedural_height: 64
+        procedural_width: 128
+        generate: {depth: given, inpaint: telea, dmin: 2.0, dmax: 10.0, unit: px, shard_size: 8, batch_size: 4,
+                   depth_workers: 1, inpaint_workers: 1, gpus_per_worker: 0.0}
+      pseudo_label: {mono: given, sparsify: {density: 0.05, row_spacing: 4}, shard_size: 8}
+      train:
+        local: true
+        train:
+          model: {name: booster, config: {size: tiny}}
+          augment: {crop_size: [64, 128], min_log2_scale: 0.0, max_log2_scale: 0.0, spatial_prob: 0.0, erase_prob: 0.0}
+          steps: 2
+          batch_size: 2
+          iters: 2
+          valid_iters: 2
+          checkpoint_every: 2
+          num_workers: 0
+          use_gpu: false
+          workers: 1
+          cpus_per_worker: 0.5
+      evaluate:
+        benchmarks: [procedural, middlebury-motorcycle]
+        benchmark_options: {procedural: {count: 2, height: 64, width: 128}}
+        root: null
+        eval: {local: true, figures: false, keep_predictions: false, iters: 2}
+    stages:
+      sceneflow: {config: {source: procedural, root: null, seed: 1}}
+      drivingstereo_raw: {config: {source: procedural, root: null, seed: 2}}
+      generate: {resources: {custom: {}}}
+      train: {resources: {custom: {}}}
+
+stages:
+  sceneflow:         {kind: ingest_source, config: {source: sceneflow, root: "${data_root}/sceneflow"}}
+  drivingstereo_raw: {kind: ingest_source, config: {source: drivingstereo, root: "${data_root}/drivingstereo"}}
+  drivingstereo:     {kind: pseudo_label, inputs: {data: drivingstereo_raw}}
+  generate:          {kind: generate_diffmfs, resources: {custom: {gpu_generate: 0.001}}}
+  train:
+    kind: train
+    inputs: {data: [sceneflow, generate, drivingstereo]}
+    config: {ratios: {sceneflow: 5, generate: 6, drivingstereo: 1}}
+    resources: {custom: {gpu_train: 0.001}}
+  eval_booster: {kind: evaluate, inputs: {checkpoint: train}, tags: {group: zero-shot, arm: BooSTer, baseline: SGBM}}
+  eval_sgbm:    {kind: evaluate, config: {predictor: sgbm}, tags: {group: zero-shot, arm: SGBM, baseline: SGBM}}
