@@ -1,9 +1,10 @@
 """Read speed: N procedural samples through StereoTorchDataset (Parquet store) vs the same samples
 as PNG/PFM files (left.png, right.png, disp.pfm, nonocc.png, mono.pfm per sample).
 
-Both readers produce the same item dicts (booster.data.torch_dataset.sample_to_item); timings are
-the best of --repeats passes, the two readers interleaved so machine load affects both alike. Rates are given by wall-clock and
-by this process's CPU time (the steadier figure on a shared machine).
+Both readers produce the same item dicts (booster.data.torch_dataset.sample_to_item). Each item's
+time is the minimum over --repeats passes, the two readers alternating item by item so that load from
+other processes affects both alike; samples/s = N / sum of those minima, by wall clock and by this
+process's CPU time.
 
     .venv/bin/python benchmarks/store_read.py --n 64 --height 256 --width 512
 """
@@ -69,12 +70,11 @@ class FileDataset:
         return sample_to_item(s)
 
 
-def time_pass(ds, order) -> tuple[float, float]:
-    """(wall seconds, CPU seconds of this process) to read every index in ``order``."""
+def time_item(ds, i: int) -> tuple[float, float]:
+    """(wall seconds, CPU seconds of this process) to read item ``i``."""
     t, c = time.perf_counter(), time.process_time()
-    for i in order:
-        item = ds[int(i)]
-        assert item["left"].shape[0] == 3
+    item = ds[i]
+    assert item["left"].shape[0] == 3
     return time.perf_counter() - t, time.process_time() - c
 
 
@@ -118,22 +118,23 @@ def main() -> None:
         ids = [s.id for s in samples]
         del samples
 
-        store_ds = StereoTorchDataset(StereoStore(work / "store"))
         file_ds = FileDataset(work / "files", ids)
         rng = np.random.default_rng(0)
         results = {}
         for order_name, order in (("sequential", np.arange(args.n)), ("shuffled", rng.permutation(args.n))):
-            best = {"store": [np.inf, np.inf], "files": [np.inf, np.inf]}
-            for _ in range(args.repeats):
-                for name, ds in (("store", store_ds), ("files", file_ds)):
-                    if name == "store":  # a fresh reader each pass: no warm row-group cache from the last pass
-                        ds = StereoTorchDataset(StereoStore(work / "store"))
-                    wall, cpu = time_pass(ds, order)
-                    best[name] = [min(best[name][0], wall), min(best[name][1], cpu)]
-            results[order_name] = {k: (args.n / v[0], args.n / v[1]) for k, v in best.items()}
+            # per item: min over repeats of (wall, cpu), the two readers alternating item by item so that
+            # load from other processes hits both alike; a fresh store reader (cold cache) every repeat
+            best = {k: np.full((args.n, 2), np.inf) for k in ("store", "files")}
+            for rep in range(args.repeats):
+                store_ds = StereoTorchDataset(StereoStore(work / "store"))
+                for j, i in enumerate(order):
+                    pair = [("store", store_ds), ("files", file_ds)]
+                    for name, ds in (pair if (j + rep) % 2 == 0 else pair[::-1]):
+                        best[name][j] = np.minimum(best[name][j], time_item(ds, int(i)))
+            results[order_name] = {k: (args.n / v[:, 0].sum(), args.n / v[:, 1].sum()) for k, v in best.items()}
 
         print(f"store_read: {args.n} procedural samples {args.height}x{args.width}, threads={args.threads}, "
-              f"best of {args.repeats}")
+              f"per-item min of {args.repeats} passes")
         print(f"  render {args.n / t_render:7.1f} samples/s | write store {args.n / t_store_write:7.1f} samples/s "
               f"| write PNG/PFM files {args.n / t_file_write:7.1f} samples/s")
         print(f"  bytes on disk: store {dir_bytes(work / 'store') / 1e6:.1f} MB, files {dir_bytes(work / 'files') / 1e6:.1f} MB")

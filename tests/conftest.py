@@ -10,7 +10,6 @@
 from __future__ import annotations
 
 import os
-import tempfile
 
 import pytest
 
@@ -21,8 +20,8 @@ os.environ.setdefault("MLFLOW_DISABLE_TELEMETRY", "true")
 os.environ.setdefault("DO_NOT_TRACK", "1")
 os.environ.setdefault("TOKENIZERS_PARALLELISM", "false")
 os.environ.setdefault("RAY_DEDUP_LOGS", "0")
-_RAY_HOME = tempfile.mkdtemp(prefix="booster-test-home-")
-os.environ.setdefault("RAY_AUTH_TOKEN_PATH", os.path.join(_RAY_HOME, "auth_token"))
+# Local test clusters listen on loopback only; token auth would need a token file per session.
+os.environ.setdefault("RAY_AUTH_MODE", "disabled")
 
 
 @pytest.fixture(scope="session")

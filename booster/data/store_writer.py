@@ -193,5 +193,8 @@ class StoreWriter:
             self.close()
         elif not self._closed:
             # the buffered samples are whole: keep them, but leave the store marked incomplete
-            self.flush()
             self._closed = True
+            try:
+                self.flush()
+            except Exception:  # do not mask the original error (e.g. a full disk fails twice)
+                pass

@@ -167,5 +167,17 @@ def test_help_explains_every_option(cmd, options, capsys):
     for opt in options:
         assert opt in text
     # every option line carries a description (argparse prints "--flag METAVAR   help text")
-    option_lines = [ln for ln in text.splitlines() if ln.strip().startswith("--")]
-    assert all(len(ln.split("  ")) > 1 or ln.strip().endswith(",") for ln in option_lines)
+    option_lines = [ln.strip() for ln in text.splitlines() if ln.startswith("  --")]
+    assert option_lines and all(len(ln.split("  ")) > 1 for ln in option_lines), option_lines
+
+
+def test_all_rejected_gives_an_empty_store_that_info_reads(tmp_path, capsys):
+    def broken():
+        raise DataError("left.png: truncated")
+
+    m = ingest_items([("x", broken), ("y", broken)], tmp_path / "st", "h", progress=False)
+    assert m.rows == 0 and m.complete and len(m.rejected) == 2
+    assert len(StereoStore(tmp_path / "st")) == 0
+    assert main(["info", str(tmp_path / "st")]) == 0
+    assert "rejected     2" in capsys.readouterr().out
+    assert main(["info", str(tmp_path / "st"), "--contact-sheet", str(tmp_path / "s.png")]) == 2

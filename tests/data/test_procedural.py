@@ -29,7 +29,7 @@ def warp_right_to_left(right: np.ndarray, disp: np.ndarray) -> tuple[np.ndarray,
     return r[rows, x0c] * (1 - f) + r[rows, x0c + 1] * f, inside
 
 
-def inner(mask: np.ndarray, label_like: np.ndarray | None = None, r: int = 2) -> np.ndarray:
+def inner(mask: np.ndarray, r: int = 2) -> np.ndarray:
     """mask eroded by r pixels horizontally and 1 vertically (away from layer/occlusion edges)."""
     return ndimage.binary_erosion(mask, structure=np.ones((3, 2 * r + 1), bool), border_value=0)
 

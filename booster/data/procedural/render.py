@@ -84,7 +84,7 @@ def render_right(layers: list[Layer], cfg: ProceduralConfig) -> np.ndarray:
         ys = np.arange(y0, y1, dtype=np.float64)[:, None]
         xr = np.arange(x0, x1, dtype=np.float64)[None, :]
         xl = layer.plane.left_x(xr, ys)  # (h', w') left x of the layer point seen at xr
-        th, tw = layer.texture.shape[:2]
+        tw = layer.texture.shape[1]
         d = layer.plane(xl, ys)
         zb = zbuf[y0:y1, x0:x1]
         win = layer.shape.inside(xl, ys) & (xl >= layer.tx0) & (xl <= layer.tx0 + tw - 1) & (d > zb)
