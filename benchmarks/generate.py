@@ -8,7 +8,8 @@ Measures
 * the plain loop end to end (the same per-image functions the Ray stages call),
 * the Ray Data pipeline with 1 and 2 workers per actor pool (``ray.init(num_cpus=2)``), wall time
   including actor start-up, and Ray's overhead as a ratio against the plain loop,
-* bytes per stored sample.
+* bytes per stored sample,
+* the plain loop once more at the end, to show how much the shared machine's load moved meanwhile.
 
 Usage: OMP_NUM_THREADS=1 .venv/bin/python benchmarks/generate.py [--n 32]
 """
@@ -110,8 +111,10 @@ def main() -> int:
             dt = time.perf_counter() - t
             assert man.rows == n
             print(f"ray, {workers} worker(s) per pool: {dt:6.2f} s  {n / dt:6.2f} images/s  "
-                  f"(x{(n / dt) / loop_rate:.2f} of the plain loop)")
+                  f"(x{(n / dt) / loop_rate:.2f} of the first plain loop; includes actor start-up)")
         ray.shutdown()
+        wall2, _ = plain_loop(items, cfg, tmp / "plain2")
+        print(f"plain loop again (load check): {wall2:6.2f} s  {n / wall2:6.2f} images/s")
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     return 0

@@ -131,7 +131,10 @@ def main() -> None:
         print(json.dumps(train_child(a.train_child[0], int(a.train_child[1]), int(a.train_child[2]),
                                      a.train_steps, a.threads)))
         return
+    # PASSIVE: idle OpenMP threads sleep instead of spinning; on a shared, oversubscribed machine the
+    # default spinning made a 2-thread training step over 60x slower (measured here).
     env = dict(os.environ, OMP_NUM_THREADS=str(a.threads), MKL_NUM_THREADS=str(a.threads), HF_HUB_OFFLINE="1")
+    env.setdefault("OMP_WAIT_POLICY", "PASSIVE")
     if a.train_steps:
         print(f"small preset, training at 128x256, batch 2, {a.threads} threads:")
         for key in ("stereobase", "booster"):
@@ -146,6 +149,7 @@ def main() -> None:
                   f"(median) = {r['samples_per_s']:.2f} samples/s; {r['step_cpu_s']:.2f} CPU-s/step = "
                   f"{r['samples_per_s_cpu_bound']:.2f} samples/s if the {a.threads} threads had their cores; "
                   f"peak RSS {r['peak_rss_mib']:.0f} MiB", flush=True)
+    print(f"OMP_WAIT_POLICY={env['OMP_WAIT_POLICY']}, {a.threads} threads")
     print(f"load average at start: {os.getloadavg()} on {os.cpu_count()} CPUs (wall times inflate under load; "
           "CPU-s are the process's own CPU time)")
     rows = []

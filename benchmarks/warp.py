@@ -74,14 +74,22 @@ def main() -> int:
     args = ap.parse_args()
     img, disp = scene()
     forward_warp(img, disp)  # warm-up
-    t_vec, ref = timeit(lambda: forward_warp(img, disp), args.repeats)
-    t_col, (col_right, col_holes) = timeit(lambda: column_loop(img, disp), 3)
+    # interleave the two fast candidates so that the shared machine's changing load hits both alike
+    tv, tc = [], []
+    for _ in range(args.repeats):
+        t, ref = timeit(lambda: forward_warp(img, disp), 1)
+        tv.append(t)
+        t, (col_right, col_holes) = timeit(lambda: column_loop(img, disp), 1)
+        tc.append(t)
+    t_vec, t_col = float(np.median(tv)), float(np.median(tc))
+    ratios = np.array(tc) / np.array(tv)
     t_loop, loop = timeit(lambda: forward_warp_loop(img, disp), 1)
     assert (col_holes == ref.holes).all() and np.abs(col_right.astype(int) - ref.right).max() <= 1
     assert (loop.holes == ref.holes).all() and np.abs(loop.right.astype(int) - ref.right).max() <= 1
     print(f"640x480 forward warp, disparity up to {disp.max():.1f} px, holes {ref.holes.mean():.3%}")
     print(f"  vectorised (np.maximum.at + bincount): {t_vec:9.2f} ms/image (median of {args.repeats})")
-    print(f"  per-column loop, rows vectorised    : {t_col:9.2f} ms/image  -> vectorised is {t_col / t_vec:6.1f}x faster")
+    print(f"  per-column loop, rows vectorised    : {t_col:9.2f} ms/image  -> vectorised is {t_col / t_vec:6.1f}x faster"
+          f" (paired ratios {ratios.min():.1f}-{ratios.max():.1f}x)")
     print(f"  per-column per-pixel Python loop    : {t_loop:9.2f} ms/image  -> vectorised is {t_loop / t_vec:6.1f}x faster")
     ok = t_loop / t_vec >= 20
     print("PASS" if ok else "FAIL", "(>= 20x against the straightforward per-pixel loop)")

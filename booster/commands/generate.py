@@ -14,9 +14,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     src = p.add_mutually_exclusive_group(required=True)
     src.add_argument("--images", metavar="DIR", help="folder of single-view images (searched recursively)")
     src.add_argument("--procedural", metavar="N", type=int,
-                     help="use N procedural single-view images with their exact relative depth (needs depth: given)")
+                     help="use N procedural single-view images with their exact relative depth (sets depth: given)")
     p.add_argument("--out", metavar="STORE", required=True, help="output store directory (created or resumed)")
-    p.add_argument("--config", metavar="YAML", help="GenerateConfig YAML (see booster/generate/config.py)")
+    p.add_argument("--config", metavar="YAML", help="GenerateConfig YAML (fields: booster/generate/config.py; examples: booster/generate/presets/demo.yaml, paper.yaml)")
     p.add_argument("--set", metavar="KEY=VALUE", action="append", default=[],
                    help="override a config field, e.g. --set inpaint=telea (repeatable)")
     p.add_argument("--procedural-size", metavar="HxW", default="256x512", help="size of procedural images (default 256x512)")

@@ -27,7 +27,7 @@ from booster.evaluate.datasets import PairLoader, loader_for
 from booster.evaluate.metrics import AGGREGATIONS, error_histogram, image_stats
 from booster.evaluate.padding import crop_back, pad_image, pads_for
 from booster.evaluate.predictors import Predictor
-from booster.evaluate.protocols import Protocol, describe_protocols, get_protocol
+from booster.evaluate.protocols import Protocol, get_protocol
 
 
 @dataclass
@@ -286,4 +286,4 @@ def evaluate_benchmarks(predictor: Predictor, benchmarks: list[str | Protocol], 
 
 
 __all__ = ["EvalResult", "evaluate_model", "evaluate_benchmarks", "evaluate_pair", "run_shard", "run_pairs",
-           "predict_cropped", "eval_key", "describe_protocols"]
+           "predict_cropped", "eval_key"]

@@ -141,11 +141,12 @@ def log_evaluation(result, tracking_uri: str | None = None, experiment: str = "b
         metrics["n_pairs_no_valid"] = float((result.per_image["n_valid"] == 0).sum())
         metrics["mean_time_s"] = float(result.per_image["time_s"].mean())
         mlflow.log_metrics(metrics)
-        mlflow.log_text(describe_protocols([result.protocol]), "protocol.txt")
-        with tempfile.TemporaryDirectory() as tmp:
-            files = write_result_files(result, Path(tmp))
-            for f in files:
-                mlflow.log_artifact(str(f))
-        for fig in result.figures:
-            mlflow.log_artifact(str(fig), artifact_path="figures")
+        with tempfile.TemporaryDirectory() as tmp:  # one upload of everything
+            write_result_files(result, Path(tmp))
+            (Path(tmp) / "protocol.txt").write_text(describe_protocols([result.protocol]) + "\n")
+            if result.figures:
+                (Path(tmp) / "figures").mkdir()
+                for fig in result.figures:
+                    (Path(tmp) / "figures" / Path(fig).name).write_bytes(Path(fig).read_bytes())
+            mlflow.log_artifacts(tmp)
         return run.info.run_id

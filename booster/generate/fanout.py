@@ -23,6 +23,7 @@ import time
 from pathlib import Path
 
 from booster.generate.config import GenerateConfig
+from booster.generate.stages import DepthStage, InpaintStage, read_batch, warp_batch
 
 
 def job_hash(cfg: GenerateConfig, inputs_desc: dict) -> str:
@@ -105,26 +106,17 @@ def build_dataset(todo: list[dict], cfg: GenerateConfig, donor_items: list[dict]
     return ds
 
 
-# module-level wrappers so Ray pickles small references
+# module-level task functions (Ray pickles them by reference)
 def read_batch_fn(batch, cfg_json, proc_shape):
-    from booster.generate.stages import read_batch
-
     return read_batch(batch, cfg_json, proc_shape)
 
 
 def given_depth_fn(batch, cfg_json):
-    from booster.generate.stages import DepthStage
-
-    return DepthStage(cfg_json)(batch)
+    return DepthStage(cfg_json)(batch)  # no model: cheap to build per batch
 
 
 def warp_batch_fn(batch, cfg_json):
-    from booster.generate.stages import warp_batch
-
     return warp_batch(batch, cfg_json)
-
-
-from booster.generate.stages import DepthStage, InpaintStage  # noqa: E402  (actor classes)
 
 
 def run_generate(items: list[dict], out: str | Path, cfg: GenerateConfig, inputs_desc: dict,

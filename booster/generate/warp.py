@@ -85,27 +85,41 @@ def forward_warp(image: np.ndarray, disp: np.ndarray, valid: np.ndarray | None =
         okk = ok & (tx >= 0) & (tx < w) & (wk > _MIN_W)
         contrib.append((np.where(okk, row_base + tx, n), wk, okk))  # (N,) target, (N,) weight, (N,) usable
 
-    zbuf = np.full(n + 1, -np.inf, np.float32)
+    near = x0 + (frac >= 0.5)  # nearest target column of each source
+    inside = ok & (near >= 0) & (near < w)
+    near_idx = np.where(inside, row_base + near, n)
+
+    # bins: every right pixel + the dummy (dense), or only the pixels reached + the dummy (sparse)
+    if sel is None:
+        bins, nb = None, n + 1
+    else:
+        m = dflat.size
+        bins, inv = np.unique(np.concatenate([contrib[0][0], contrib[1][0], near_idx, [n]]), return_inverse=True)
+        contrib = [(inv[:m], contrib[0][1], contrib[0][2]), (inv[m:2 * m], contrib[1][1], contrib[1][2])]
+        near_idx, nb = inv[2 * m:3 * m], bins.size  # bins[-1] == n is the dummy
+    zbuf = np.full(nb, -np.inf, np.float32)
     for tgt, _, _ in contrib:
         np.maximum.at(zbuf, tgt, dflat)
-    zbuf[n] = np.inf  # the dummy bin never accepts
+    zbuf[nb - 1] = np.inf  # the dummy bin never accepts
 
     chans = [np.ascontiguousarray(flat_img[:, ch], dtype=np.float64) for ch in range(c)]  # C x (N,)
-    wsum = np.zeros(n + 1)
-    out = np.zeros((c, n + 1))
+    wsum = np.zeros(nb)
+    out = np.zeros((c, nb))
     for tgt, wk, _ in contrib:
         wacc = np.where(dflat >= zbuf[tgt] - eps, wk, 0.0)  # (N,) accepted weight
-        wsum += np.bincount(tgt, weights=wacc, minlength=n + 1)
+        wsum += np.bincount(tgt, weights=wacc, minlength=nb)
         for ch in range(c):
-            out[ch] += np.bincount(tgt, weights=wacc * chans[ch], minlength=n + 1)
-    wsum, out = wsum[:n], out[:, :n]  # (H*W,), (C, H*W)
+            out[ch] += np.bincount(tgt, weights=wacc * chans[ch], minlength=nb)
+    wsum, out = wsum[: nb - 1], out[:, : nb - 1]
+    if bins is not None:  # back to full size
+        wfull, ofull = np.zeros(n), np.zeros((c, n))
+        wfull[bins[:-1]] = wsum
+        ofull[:, bins[:-1]] = out
+        wsum, out = wfull, ofull  # (H*W,), (C, H*W)
     holes = wsum <= _MIN_W
     out *= ~holes / np.maximum(wsum, _MIN_W)  # normalise; holes -> 0
 
     # non-occlusion: the nearest-column contribution of each left pixel is in the image and accepted
-    near = x0 + (frac >= 0.5)
-    inside = ok & (near >= 0) & (near < w)
-    near_idx = np.where(inside, row_base + near, n)
     vis = inside & (dflat >= zbuf[near_idx] - eps)
     if sel is None:
         nonocc = vis

@@ -13,6 +13,7 @@ import numpy as np
 
 from booster.errors import DataError
 from booster.io._files import check_readable, check_writable_parent
+from booster.io.limits import check_pixel_count
 
 
 def _oiio():
@@ -52,6 +53,8 @@ def read_native(path: str | Path, config: dict[str, Any] | None = None, what: st
         raise DataError(f"{p}: cannot read {what}: {_last_error()}")
     try:
         spec = inp.spec()
+        # refuse a huge claimed size from the header alone, before any pixel is decoded
+        check_pixel_count(p, spec.width, spec.height * max(1, spec.depth), what)
         names = list(spec.channelnames)
         pixels = inp.read_image(format=spec.format)
         if pixels is None:

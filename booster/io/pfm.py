@@ -19,6 +19,7 @@ import numpy as np
 
 from booster.errors import DataError
 from booster.io._files import check_readable, check_writable_parent
+from booster.io.limits import check_pixel_count
 
 _WS = b" \t\r\n"
 _MAX_HEADER = 256
@@ -55,6 +56,7 @@ def decode_pfm(data: bytes, path: str | Path = "<bytes>") -> np.ndarray:
         raise DataError(f"{p}: bad PFM header: width/height/scale {ws!r} {hs!r} {ss!r} are not numbers") from None
     if width <= 0 or height <= 0:
         raise DataError(f"{p}: bad PFM header: size {width}x{height} must be positive")
+    check_pixel_count(p, width, height, "PFM file")
     if scale == 0.0 or not np.isfinite(scale):
         raise DataError(f"{p}: bad PFM header: scale {ss!r} must be a non-zero number (its sign gives the byte order)")
     dtype = np.dtype("<f4") if scale < 0 else np.dtype(">f4")
@@ -102,7 +104,16 @@ def read_pfm(path: str | Path, backend: Literal["numpy", "oiio"] = "numpy") -> n
         return pixels[:, :, 0] if pixels.shape[2] == 1 else pixels
     if backend != "numpy":
         raise ValueError(f"unknown PFM backend {backend!r}; use 'numpy' or 'oiio'")
-    return decode_pfm(p.read_bytes(), p)
+    with open(p, "rb") as f:  # parse the header first: a huge claimed size is refused before the data is read
+        head = f.read(_MAX_HEADER)
+        try:
+            tokens, _ = _header_tokens(head, p)
+            if tokens[0] in (b"PF", b"Pf"):
+                check_pixel_count(p, int(tokens[1]), int(tokens[2]), "PFM file")
+        except ValueError:
+            pass  # decode_pfm gives the precise header error
+        data = head + f.read()
+    return decode_pfm(data, p)
 
 
 def write_pfm(path: str | Path, arr: np.ndarray, little_endian: bool = True) -> Path:

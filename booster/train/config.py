@@ -78,6 +78,7 @@ class TrainConfig(Config):
     max_failures: int = Field(1, ge=0, description="restarts from the last checkpoint after a worker dies")
     mlflow: MlflowSpec = Field(default_factory=MlflowSpec)
     seed: int = Field(0, description="model init, sampler order and augmentation")
+    progress: bool = Field(True, description="tqdm progress bar on rank 0")
     output_dir: str = Field("runs/train", description="Ray storage path (run dir = output_dir/name)")
     name: str | None = Field(None, description="run name (default: train-<config hash>)")
 

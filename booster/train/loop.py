@@ -223,6 +223,10 @@ def train_worker(cfg: TrainConfig, ctx: WorkerContext | None = None) -> TrainSta
     window_src = torch.zeros(2, n_sources, dtype=torch.float64)
     window_steps, t_window = 0, time.perf_counter()
     _set_train_mode(model, cfg.freeze_bn)
+    from tqdm.auto import tqdm
+
+    bar = tqdm(total=cfg.steps, initial=state.step, desc="train", unit="step", disable=rank != 0 or not cfg.progress,
+               dynamic_ncols=True, mininterval=2.0)
 
     while state.step < cfg.steps:
         step = state.step + 1
@@ -233,7 +237,8 @@ def train_worker(cfg: TrainConfig, ctx: WorkerContext | None = None) -> TrainSta
             batch = _to_device(stream.next(), device)
             with _autocast(cfg, device):
                 outputs = model(batch["left"], batch["right"], iters=cfg.iters)
-            outputs = {k: ([t.float() for t in v] if isinstance(v, list) else v.float()) for k, v in outputs.items()}
+            outputs = {k: ([t.float() for t in v] if isinstance(v, (list, tuple)) else
+                           v.float() if torch.is_tensor(v) else v) for k, v in outputs.items()}
             loss, terms = total_loss(outputs, batch, cfg.loss)
             (loss / cfg.grad_accum).backward()
             for k in ("total", "sequence", "init", "dssi", "epe"):
@@ -256,6 +261,8 @@ def train_worker(cfg: TrainConfig, ctx: WorkerContext | None = None) -> TrainSta
         window_steps += 1
         if ctx.on_step is not None:
             ctx.on_step(step, metrics)
+        bar.update(1)
+        bar.set_postfix(loss=f"{sums['total']:.3f}", epe=f"{sums['epe']:.2f}", refresh=False)
 
         last = step == cfg.steps
         if step % cfg.mlflow.log_every == 0 or last:
@@ -280,6 +287,7 @@ def train_worker(cfg: TrainConfig, ctx: WorkerContext | None = None) -> TrainSta
         if step % cfg.checkpoint_every == 0 or last:
             _checkpoint(cfg, ctx, model, optimizer, scheduler, stream, state, extra, ckpt_root, config_json,
                         distributed, metrics)
+    bar.close()
     return state
 
 

@@ -112,7 +112,9 @@ class Workflow:
 
     @property
     def output_root(self) -> Path:
-        return Path(self.spec.output_dir)
+        """Absolute (stage tasks may run in another working directory). On a multi-node cluster this must
+        be a filesystem every node mounts (``--set output_dir=/mnt/shared/booster``)."""
+        return Path(self.spec.output_dir).expanduser().resolve()
 
     def dependents(self, stage_id: str) -> list[str]:
         return [s.id for s in self.stages.values() if stage_id in s.deps]

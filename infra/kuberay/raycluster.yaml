@@ -1,6 +1,8 @@
 # KubeRay RayCluster for BooSTer: a CPU head and three worker groups (gpu-generate, gpu-train, cpu-warp).
 #   kubectl apply -f infra/kuberay/raycluster.yaml
-# The MLflow URI and S3 credentials come from the Secret `booster-mlflow` (see infra/README.md).
+# The MLflow URI and S3 credentials come from the Secret `booster-mlflow` (see infra/README.md). Every node
+# mounts the datasets at /data and a shared volume at /mnt/shared: workflow outputs must be visible to all
+# nodes, so run workflows with --set output_dir=/mnt/shared/booster.
 apiVersion: ray.io/v1
 kind: RayCluster
 metadata:
@@ -27,6 +29,14 @@ spec:
               - {containerPort: 6379, name: gcs}
               - {containerPort: 8265, name: dashboard}
               - {containerPort: 10001, name: client}
+            volumeMounts:
+              - {name: booster-data, mountPath: /data, readOnly: true}
+              - {name: booster-shared, mountPath: /mnt/shared}
+        volumes:
+          - name: booster-data
+            persistentVolumeClaim: {claimName: booster-data}
+          - name: booster-shared
+            persistentVolumeClaim: {claimName: booster-shared}
   workerGroupSpecs:
     - groupName: gpu-generate
       replicas: 0
@@ -45,6 +55,14 @@ spec:
                 requests: {cpu: "8", memory: 32Gi, nvidia.com/gpu: 1}
               envFrom:
                 - secretRef: {name: booster-mlflow}
+              volumeMounts:
+                - {name: booster-data, mountPath: /data, readOnly: true}
+                - {name: booster-shared, mountPath: /mnt/shared}
+          volumes:
+            - name: booster-data
+              persistentVolumeClaim: {claimName: booster-data}       # datasets (ReadOnlyMany / ReadWriteMany)
+            - name: booster-shared
+              persistentVolumeClaim: {claimName: booster-shared}     # workflow outputs (ReadWriteMany)
     - groupName: gpu-train
       replicas: 0
       minReplicas: 0
@@ -63,8 +81,14 @@ spec:
               envFrom:
                 - secretRef: {name: booster-mlflow}
               volumeMounts:
+                - {name: booster-data, mountPath: /data, readOnly: true}
+                - {name: booster-shared, mountPath: /mnt/shared}
                 - {name: dshm, mountPath: /dev/shm}
           volumes:
+            - name: booster-data
+              persistentVolumeClaim: {claimName: booster-data}       # datasets (ReadOnlyMany / ReadWriteMany)
+            - name: booster-shared
+              persistentVolumeClaim: {claimName: booster-shared}     # workflow outputs (ReadWriteMany)
             - name: dshm
               emptyDir: {medium: Memory, sizeLimit: 64Gi}
     - groupName: cpu-warp
@@ -83,3 +107,11 @@ spec:
                 requests: {cpu: "32", memory: 64Gi}
               envFrom:
                 - secretRef: {name: booster-mlflow}
+              volumeMounts:
+                - {name: booster-data, mountPath: /data, readOnly: true}
+                - {name: booster-shared, mountPath: /mnt/shared}
+          volumes:
+            - name: booster-data
+              persistentVolumeClaim: {claimName: booster-data}       # datasets (ReadOnlyMany / ReadWriteMany)
+            - name: booster-shared
+              persistentVolumeClaim: {claimName: booster-shared}     # workflow outputs (ReadWriteMany)

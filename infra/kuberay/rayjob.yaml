@@ -1,30 +1,31 @@
-# KubeRay RayJob: runs the Table 3 workflow on its own RayCluster (same groups as raycluster.yaml) and
-# tears it down afterwards. The image already holds the code and workflows/ (runtimeEnv working_dir points
-# at it); the tracking URI and credentials come from the Secret `booster-mlflow`.
+# KubeRay RayJob: runs the Table 3 workflow on its own RayCluster (the groups and volumes of raycluster.yaml)
+# and tears it down afterwards. The image already holds the code and workflows/ (runtimeEnv working_dir
+# points at it); the tracking URI and credentials come from the Secret `booster-mlflow`; outputs go to the
+# shared volume so every node sees them. The dashboard listens on the pod network here (the submitter pod
+# must reach it) behind Ray's token auth; no Service exposes it outside the cluster.
 #   kubectl apply -f infra/kuberay/rayjob.yaml
 apiVersion: ray.io/v1
 kind: RayJob
 metadata:
   name: booster-zero-shot
-  labels:
-    app: booster
+  labels: {app: booster}
 spec:
-  entrypoint: booster workflow run workflows/zero_shot.yaml --set data_root=/data
-  runtimeEnvYAML: "# `ray job submit --working-dir . --runtime-env infra/ray/runtime_env.yaml -- booster workflow run ...`\n\
-    # Ships the code and workflow files of the working dir; dependencies come from the image (no `pip:`).\nworking_dir: \"\
-    /home/ray/booster\"\nexcludes:\n  - \".git\"\n  - \".venv\"\n  - \"runs\"\n  - \"benchmarks/out\"\n  - \"**/__pycache__\"\
-    \n  - \"*.safetensors\"\n  - \"*.parquet\"\nenv_vars:\n  MLFLOW_DISABLE_TELEMETRY: \"true\"\n  RAY_USAGE_STATS_ENABLED:\
-    \ \"0\"\n  TOKENIZERS_PARALLELISM: \"false\"\n  # MLFLOW_TRACKING_URI is taken from the cluster nodes' environment (set\
-    \ from the booster-mlflow secret /\n  # the launcher's worker env), never written here.\n"
+  entrypoint: booster workflow run workflows/zero_shot.yaml --set data_root=/data --set output_dir=/mnt/shared/booster
+  submissionMode: K8sJobMode
   shutdownAfterJobFinishes: true
   ttlSecondsAfterFinished: 3600
-  submissionMode: K8sJobMode
+  runtimeEnvYAML: |
+    working_dir: /home/ray/booster
+    env_vars:
+      MLFLOW_DISABLE_TELEMETRY: "true"
+      RAY_USAGE_STATS_ENABLED: "0"
+      TOKENIZERS_PARALLELISM: "false"
   rayClusterSpec:
     rayVersion: 2.61.0
     enableInTreeAutoscaling: true
     headGroupSpec:
       rayStartParams:
-        dashboard-host: 127.0.0.1
+        dashboard-host: 0.0.0.0
         num-cpus: '4'
       template:
         spec:
@@ -48,6 +49,19 @@ spec:
               name: dashboard
             - containerPort: 10001
               name: client
+            volumeMounts:
+            - name: booster-data
+              mountPath: /data
+              readOnly: true
+            - name: booster-shared
+              mountPath: /mnt/shared
+          volumes:
+          - name: booster-data
+            persistentVolumeClaim:
+              claimName: booster-data
+          - name: booster-shared
+            persistentVolumeClaim:
+              claimName: booster-shared
     workerGroupSpecs:
     - groupName: gpu-generate
       replicas: 0
@@ -73,6 +87,19 @@ spec:
             envFrom:
             - secretRef:
                 name: booster-mlflow
+            volumeMounts:
+            - name: booster-data
+              mountPath: /data
+              readOnly: true
+            - name: booster-shared
+              mountPath: /mnt/shared
+          volumes:
+          - name: booster-data
+            persistentVolumeClaim:
+              claimName: booster-data
+          - name: booster-shared
+            persistentVolumeClaim:
+              claimName: booster-shared
     - groupName: gpu-train
       replicas: 0
       minReplicas: 0
@@ -98,9 +125,20 @@ spec:
             - secretRef:
                 name: booster-mlflow
             volumeMounts:
+            - name: booster-data
+              mountPath: /data
+              readOnly: true
+            - name: booster-shared
+              mountPath: /mnt/shared
             - name: dshm
               mountPath: /dev/shm
           volumes:
+          - name: booster-data
+            persistentVolumeClaim:
+              claimName: booster-data
+          - name: booster-shared
+            persistentVolumeClaim:
+              claimName: booster-shared
           - name: dshm
             emptyDir:
               medium: Memory
@@ -126,3 +164,16 @@ spec:
             envFrom:
             - secretRef:
                 name: booster-mlflow
+            volumeMounts:
+            - name: booster-data
+              mountPath: /data
+              readOnly: true
+            - name: booster-shared
+              mountPath: /mnt/shared
+          volumes:
+          - name: booster-data
+            persistentVolumeClaim:
+              claimName: booster-data
+          - name: booster-shared
+            persistentVolumeClaim:
+              claimName: booster-shared

@@ -11,7 +11,7 @@ docker:
   image: ghcr.io/booster-stereo/booster:0.1.0
   container_name: booster
   pull_before_run: true
-  run_options: ["--ulimit nofile=65536:65536", "--shm-size=16g"]
+  run_options: ["--ulimit nofile=65536:65536", "--shm-size=16g", "-v /data:/data:ro", "-v /mnt/shared:/mnt/shared"]
 
 provider:
   type: aws
@@ -58,9 +58,15 @@ head_node_type: head
 
 file_mounts: {}
 initialization_commands: []
+# mount the shared filesystem for datasets and workflow outputs on every node (EFS example; see README):
+#   sudo mkdir -p /data /mnt/shared && sudo mount -t efs <fs-id>:/ /mnt/shared
 setup_commands: []
-head_setup_commands: []
-worker_setup_commands: []
+head_# mount the shared filesystem for datasets and workflow outputs on every node (EFS example; see README):
+#   sudo mkdir -p /data /mnt/shared && sudo mount -t efs <fs-id>:/ /mnt/shared
+setup_commands: []
+worker_# mount the shared filesystem for datasets and workflow outputs on every node (EFS example; see README):
+#   sudo mkdir -p /data /mnt/shared && sudo mount -t efs <fs-id>:/ /mnt/shared
+setup_commands: []
 
 # the dashboard / job server listens on the head's loopback only; reach it with `ray dashboard cluster.yaml`
 head_start_ray_commands:

@@ -49,15 +49,13 @@ def test_logged_then_reused_then_forced(mlflow_uri, tmp_path):
     assert not forced.reused and forced.run_id != first.run_id
     assert len(eval_runs()) == 2
 
-
-def test_different_predictor_or_pairs_is_a_new_run(mlflow_uri):
-    a = evaluate(OraclePredictor(), EvalConfig(local=True, figures=False))
+    # other predictor or other pair list -> new runs
     b = evaluate(OraclePredictor(offset=1.0), EvalConfig(local=True, figures=False))
-    c = evaluate(OraclePredictor(), EvalConfig(local=True, figures=False, limit=2))
-    assert len({a.run_id, b.run_id, c.run_id}) == 3 and not (b.reused or c.reused)
+    c = evaluate(pred, EvalConfig(local=True, figures=False, limit=2))
+    assert len({first.run_id, forced.run_id, b.run_id, c.run_id}) == 4 and not (b.reused or c.reused)
 
 
-def test_child_of_training_run(mlflow_uri):
+def test_child_of_training_run_or_only_tagged(mlflow_uri):
     exp = mlflow.create_experiment("train-exp")
     with mlflow.start_run(experiment_id=exp, run_name="train") as train:
         pass
@@ -69,10 +67,10 @@ def test_child_of_training_run(mlflow_uri):
     assert run.data.tags[TAG_TRAIN_RUN] == train.info.run_id
     assert run.data.tags["mlflow.parentRunId"] == train.info.run_id
 
-
-def test_unknown_training_run_is_only_tagged(mlflow_uri):
-    pred = OraclePredictor()
-    pred.train_run_id = "0" * 32  # a checkpoint trained against another tracking store
+    # a checkpoint trained against another tracking store: tagged, not nested, default experiment
+    # (another predictor: the same one would be reused, the reuse key is about weights, not lineage)
+    pred = OraclePredictor(offset=0.5)
+    pred.train_run_id = "0" * 32
     r = evaluate(pred, EvalConfig(local=True, figures=False, experiment="evals"))
     run = mlflow.get_run(r.run_id)
     assert run.data.tags[TAG_TRAIN_RUN] == "0" * 32 and "mlflow.parentRunId" not in run.data.tags
@@ -86,3 +84,25 @@ def test_read_train_run_id(tmp_path):
     assert read_train_run_id(tmp_path) == "abc"
     (tmp_path / "model.json").write_text(json.dumps({"name": "booster", "config": {}, "train_run_id": "xyz"}))
     assert read_train_run_id(tmp_path) == "xyz"
+
+
+def test_checkpoint_evaluation_is_child_of_its_training_run(mlflow_uri, tiny_checkpoint, tmp_path):
+    import shutil
+
+    from booster.evaluate.predictors import CheckpointPredictor
+    from booster.evaluate.protocols import get_protocol
+
+    exp = mlflow.create_experiment("training")
+    with mlflow.start_run(experiment_id=exp) as train:
+        pass
+    ck = tmp_path / "ck"
+    shutil.copytree(tiny_checkpoint[0], ck)
+    (ck / "metadata.json").write_text(json.dumps({"train_run_id": train.info.run_id}))
+    proto = get_protocol("procedural", count=1, height=64, width=128)
+    cfg = EvalConfig(local=True, figures=False, iters=1)
+    r = evaluate_model(CheckpointPredictor(ck), proto, cfg)
+    run = mlflow.get_run(r.run_id)
+    assert run.data.tags["mlflow.parentRunId"] == train.info.run_id and run.info.experiment_id == exp
+    assert run.data.tags["booster.weights_sha256"] == r.identity["weights_sha256"]
+    again = evaluate_model(CheckpointPredictor(ck), proto, cfg)  # same weights file content -> reused
+    assert again.reused and again.run_id == r.run_id

@@ -83,3 +83,15 @@ def test_store_mono_off_drops_the_redundant_column():
     s = single_view_to_stereo(img, mono, cfg, "q")
     assert s.mono is None
     np.testing.assert_allclose(s.disp / s.provenance["alpha"], mono, rtol=1e-6)
+
+
+def test_presets_load():
+    from pathlib import Path
+
+    from booster.config import load_config
+
+    root = Path(__file__).resolve().parents[2] / "booster" / "generate" / "presets"
+    demo = load_config(GenerateConfig, root / "demo.yaml")
+    paper = load_config(GenerateConfig, root / "paper.yaml")
+    assert demo.depth == "given" and demo.inpaint == "telea"
+    assert paper.depth == "depth_anything" and paper.inpaint == "sd" and paper.ea

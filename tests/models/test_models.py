@@ -102,3 +102,13 @@ def test_dinov2_resize_modes_both_give_the_1_32_grid():
         model = build_model("booster", {"size": "tiny", "hybrid": {"dino": {"resize_mode": mode}}})
         x = torch.randn(2, 3, 96, 160)
         assert model.encoder.dino(x).shape == (2, 32, 3, 5)
+
+
+def test_transformers_is_imported_only_by_the_booster_builder():
+    import subprocess
+    import sys
+
+    code = ("import sys; from booster.models import build_model; build_model('stereobase', {'size': 'tiny'}); "
+            "print('transformers' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"
