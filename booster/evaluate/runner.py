@@ -134,6 +134,18 @@ def _gpus_per_worker(predictor: Predictor, cfg: EvalConfig) -> float:
     return 1.0 if torch.cuda.is_available() else 0.0
 
 
+def actor_count(requested: int, n_shards: int, cpus: float, gpus: float, resources: dict[str, float]) -> int:
+    """Actors that can all run at once: an actor that never starts would hold its shard for ever."""
+    fit = int(resources.get("CPU", 0) // cpus) if cpus > 0 else requested
+    if gpus > 0:
+        fit = min(fit, int(resources.get("GPU", 0) // gpus))
+    if fit < 1:
+        raise UserError(f"the Ray cluster cannot place one evaluation actor ({cpus} CPU, {gpus} GPU; it has "
+                        f"{resources.get('CPU', 0)} CPU, {resources.get('GPU', 0)} GPU): lower cpus_per_worker / "
+                        f"gpus_per_worker")
+    return max(1, min(requested, n_shards, fit))
+
+
 def ensure_ray() -> None:
     import os
 
@@ -163,10 +175,11 @@ def run_pairs(predictor: Predictor, loader: PairLoader, ids: list[str], protocol
             from ray.util import ActorPool
 
             ensure_ray()
-            worker_cls = ray.remote(num_cpus=cfg.cpus_per_worker, num_gpus=_gpus_per_worker(predictor, cfg))(
-                _ShardWorker)
+            gpus = _gpus_per_worker(predictor, cfg)
+            worker_cls = ray.remote(num_cpus=cfg.cpus_per_worker, num_gpus=gpus)(_ShardWorker)
             refs = [ray.put(x) for x in (predictor, loader, protocol, cfg)]
-            actors = [worker_cls.remote(*refs, pred_dir) for _ in range(min(cfg.num_workers, len(shards)))]
+            n_actors = actor_count(cfg.num_workers, len(shards), cfg.cpus_per_worker, gpus, ray.cluster_resources())
+            actors = [worker_cls.remote(*refs, pred_dir) for _ in range(n_actors)]
             try:
                 pool = ActorPool(actors)
                 for part in pool.map_unordered(lambda a, s: a.run.remote(s), shards):

@@ -81,3 +81,14 @@ def test_ray_mode_equals_local_mode(ray_session):
     on_ray = run(pred, EvalConfig(local=False, mlflow=False, figures=False, shard_size=1, num_workers=2))
     assert on_ray.summary == local.summary
     assert list(on_ray.per_image["id"]) == list(local.per_image["id"])
+
+
+def test_actor_count_never_exceeds_what_the_cluster_can_place():
+    from booster.errors import UserError
+    from booster.evaluate.runner import actor_count
+
+    assert actor_count(2, 10, 0.5, 0.0, {"CPU": 2.0}) == 2
+    assert actor_count(4, 10, 0.5, 1.0, {"CPU": 16.0, "GPU": 1.0}) == 1  # one GPU: one actor
+    assert actor_count(4, 3, 0.5, 0.0, {"CPU": 8.0}) == 3  # no more actors than shards
+    with pytest.raises(UserError, match="cannot place"):
+        actor_count(2, 10, 4.0, 0.0, {"CPU": 2.0})
