@@ -11,7 +11,7 @@ Measures
 * bytes per stored sample,
 * the plain loop once more at the end, to show how much the shared machine's load moved meanwhile.
 
-Usage: OMP_NUM_THREADS=1 .venv/bin/python benchmarks/generate.py [--n 32]
+Usage: OMP_NUM_THREADS=1 .venv/bin/python benchmarks/generate.py [--n 32] [--models]
 """
 
 from __future__ import annotations
@@ -78,10 +78,46 @@ def plain_loop(items, cfg, out: Path) -> tuple[float, dict]:
     return time.perf_counter() - t_all, stage_t
 
 
+def model_costs() -> None:
+    """CPU cost of the two model stages at real architecture size (random weights: same FLOPs)."""
+    import torch
+    from diffusers import UNet2DConditionModel
+    from transformers import DepthAnythingConfig, DepthAnythingForDepthEstimation
+
+    from booster.generate.depth.depth_anything import model_input_size
+
+    h, w = model_input_size(480, 640)
+    da = DepthAnythingForDepthEstimation(DepthAnythingConfig()).eval()  # V2-Small architecture
+    x = torch.randn(1, 3, h, w)
+    with torch.inference_mode():
+        da(pixel_values=x)
+        t = time.perf_counter()
+        da(pixel_values=x)
+        dt = time.perf_counter() - t
+    print(f"Depth Anything V2-S ({sum(p.numel() for p in da.parameters()) / 1e6:.1f} M) at {h}x{w}, CPU: {dt:.2f} s/image")
+    del da
+    unet = UNet2DConditionModel(  # the SD-2 inpainting UNet architecture
+        sample_size=64, in_channels=9, out_channels=4, layers_per_block=2, block_out_channels=(320, 640, 1280, 1280),
+        down_block_types=("CrossAttnDownBlock2D",) * 3 + ("DownBlock2D",),
+        up_block_types=("UpBlock2D",) + ("CrossAttnUpBlock2D",) * 3,
+        cross_attention_dim=1024, attention_head_dim=(5, 10, 20, 20), use_linear_projection=True).eval()
+    lat = torch.randn(2, 9, 60, 80)  # 480x640 image, classifier-free guidance doubles the batch
+    with torch.inference_mode():
+        t = time.perf_counter()
+        unet(lat, torch.tensor([500]), encoder_hidden_states=torch.randn(2, 77, 1024))
+        dt = time.perf_counter() - t
+    print(f"SD-2 inpainting UNet ({sum(p.numel() for p in unet.parameters()) / 1e6:.0f} M), one CFG step at 480x640, CPU: "
+          f"{dt:.1f} s -> 25 steps ~ {25 * dt / 60:.0f} min/image")
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, default=32)
+    ap.add_argument("--models", action="store_true",
+                    help="also time Depth Anything V2-S and one SD-2 inpainting UNet step on CPU (slow, ~4 GB)")
     args = ap.parse_args()
+    if args.models:
+        model_costs()
     import ray
 
     from booster.generate.config import GenerateConfig
@@ -107,11 +143,14 @@ def main() -> int:
         for workers in (1, 2):
             c = cfg.model_copy(update={"inpaint_workers": workers, "depth_workers": workers})
             t = time.perf_counter()
-            man = run_generate(items, tmp / f"ray{workers}", c, {"bench": workers}, progress=False)
+            stats: dict = {}
+            man = run_generate(items, tmp / f"ray{workers}", c, {"bench": workers}, progress=False, stats=stats)
             dt = time.perf_counter() - t
             assert man.rows == n
             print(f"ray, {workers} worker(s) per pool: {dt:6.2f} s  {n / dt:6.2f} images/s  "
-                  f"(x{(n / dt) / loop_rate:.2f} of the first plain loop; includes actor start-up)")
+                  f"(x{(n / dt) / loop_rate:.2f} of the first plain loop); start-up to first result "
+                  f"{stats['first_result_s']:.1f} s, then {stats['steady_rate']:.2f} images/s "
+                  f"(x{stats['steady_rate'] / loop_rate:.2f})")
         ray.shutdown()
         wall2, _ = plain_loop(items, cfg, tmp / "plain2")
         print(f"plain loop again (load check): {wall2:6.2f} s  {n / wall2:6.2f} images/s")

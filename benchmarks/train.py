@@ -97,12 +97,13 @@ def main() -> None:
         tmp = Path(tmp)
         t = time.perf_counter()
         store = build_store(tmp / "store", 24, *args.image)
-        print(f"store: 24 procedural scenes {args.image[0]}x{args.image[1]} ({time.perf_counter() - t:.1f} s)")
+        print(f"store: 24 procedural scenes {args.image[0]}x{args.image[1]} ({time.perf_counter() - t:.1f} s), "
+              f"load average {os.getloadavg()[0]:.1f}", flush=True)
         print(f"crop {args.crop[0]}x{args.crop[1]}, batch {args.batch}, {args.iters} GRU iters, "
-              f"'{args.size}' presets, {args.threads} torch threads, {os.cpu_count()} CPUs")
+              f"'{args.size}' presets, {args.threads} torch threads, {os.cpu_count()} CPUs", flush=True)
         cfg0 = make_config(store, args, "stereobase", tmp / "out")
         loader_sps = bench_loader(cfg0, args.loader_batches)
-        print(f"data loader ({args.loader_workers} workers, full augmentation): {loader_sps:8.2f} samples/s")
+        print(f"data loader ({args.loader_workers} workers, full augmentation): {loader_sps:8.2f} samples/s", flush=True)
         for model in args.models.split(","):
             cfg = make_config(store, args, model, tmp / "out")
             cfg = cfg.model_copy(update={"num_workers": 0})  # the step alone: no loader processes competing
@@ -110,7 +111,7 @@ def main() -> None:
             ratio = loader_sps / sps
             verdict = "OK (>= 3x)" if ratio >= 3 else "TOO SLOW (< 3x)"
             print(f"train step {model:10s} ({n / 1e6:.2f} M params): {sps:8.3f} samples/s   "
-                  f"loader/step = {ratio:6.1f}x  {verdict}")
+                  f"loader/step = {ratio:6.1f}x  {verdict}  (load avg {os.getloadavg()[0]:.1f})", flush=True)
 
 
 if __name__ == "__main__":

@@ -13,7 +13,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--tracking-uri", default=None, help="sqlite:///path/mlflow.db or http://host:5000 (default $MLFLOW_TRACKING_URI or runs/mlflow.db)")
     p.add_argument("--out", default=None, help="directory for tables.md, tables.csv and charts/<benchmark>.png")
     p.add_argument("--workflow-run", default=None, help="a workflow (parent) run id; default the newest")
-    p.add_argument("--metrics", default=None, help="comma-separated metrics to keep (e.g. epe,bad_2)")
+    p.add_argument("--metrics", default=None, help="comma-separated metrics (default epe,bad_2,d1; 'all' = every logged metric)")
 
 
 def run(args: argparse.Namespace) -> int:

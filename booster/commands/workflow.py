@@ -56,6 +56,8 @@ def run(args: argparse.Namespace) -> int:
     print(summary.table())
     if summary.tracking_uri:
         print(f"MLflow: workflow run {summary.workflow_run_id} in {summary.tracking_uri}")
+        print(f"  tables: booster compare {wf.experiment} --tracking-uri {summary.tracking_uri}")
+        print(f"  UI:     mlflow ui --backend-store-uri {summary.tracking_uri} --host 127.0.0.1 --port 5000")
     for f in summary.failures():
         if f.status == "failed":
             print(f"FAILED {f.error}")

@@ -21,6 +21,7 @@ from booster.data.procedural import ProceduralConfig, render_scene
 from booster.data.sample import StereoSample
 from booster.data.store_writer import StoreWriter
 from booster.errors import DataError, UserError
+from booster.io.limits import pixel_limit
 
 PROCEDURAL = "procedural"
 
@@ -33,11 +34,18 @@ class IngestConfig(Config):
     seed: int = Field(0, description="procedural: base seed; scene i uses a seed derived from (seed, i)")
     procedural: ProceduralConfig = Field(default_factory=ProceduralConfig)
     shard_size: int = Field(64, ge=1, description="rows per Parquet shard")
+    max_pixels: int | None = Field(None, ge=1,
+                                   description="an image whose header claims more pixels (width*height) is rejected "
+                                               "before it is decoded; None = $BOOSTER_MAX_IMAGE_PIXELS or "
+                                               "booster.io.DEFAULT_MAX_PIXELS (100_000_000 = 100 MP)")
+    min_side: int = Field(8, ge=1, description="a sample smaller than this on either side is rejected (px)")
 
     def store_hash(self) -> str:
-        """Hash of what determines the samples (not how many, nor the shard size): a store can be
-        resumed with a larger ``n`` or a different shard size."""
-        return self.model_copy(update={"n": None, "shard_size": 64}).config_hash()
+        """Hash of what determines the samples (not how many, the shard size or the input limits): a
+        store can be resumed with a larger ``n``, another shard size or other limits (inputs rejected
+        earlier stay rejected)."""
+        return self.model_copy(update={"n": None, "shard_size": 64, "max_pixels": None,
+                                       "min_side": 8}).config_hash()
 
 
 def procedural_seed(base_seed: int, index: int) -> int:
@@ -71,18 +79,26 @@ def source_items(cfg: IngestConfig) -> list[tuple[str, Callable[[], StereoSample
 
 
 def ingest_items(items: Iterable[tuple[str, Callable[[], StereoSample]]], out: str | Path, config_hash: str,
-                 shard_size: int = 64, resume: bool = False, progress: bool = True) -> Manifest:
-    """Load each (id, loader) not already done into the store at ``out``; failures become rejects."""
+                 shard_size: int = 64, resume: bool = False, progress: bool = True,
+                 max_pixels: int | None = None, min_side: int = 1) -> Manifest:
+    """Load each (id, loader) not already done into the store at ``out``; failures become rejects.
+
+    ``max_pixels``: images whose header claims more pixels are refused before decoding (None: the
+    :mod:`booster.io.limits` default); ``min_side``: samples smaller than this on either side are rejected.
+    """
     from tqdm.auto import tqdm
 
     items = list(items)
-    with StoreWriter(out, config_hash, shard_size=shard_size, resume=resume) as writer:
+    with StoreWriter(out, config_hash, shard_size=shard_size, resume=resume) as writer, pixel_limit(max_pixels):
         todo = [(i, f) for i, f in items if i not in writer.done_ids]
         for item_id, load in tqdm(todo, desc=f"ingest -> {Path(out).name}", unit="sample", disable=not progress):
             try:
                 sample = load()
                 if sample.id != item_id:
                     sample = dataclasses.replace(sample, id=item_id)
+                h, w = np.shape(sample.left)[:2]
+                if min(h, w) < min_side:
+                    raise DataError(f"too small: {h}x{w} px, need at least {min_side} px on each side (min_side)")
                 writer.add(sample)  # validates: shapes, dtypes, left/right and disparity sizes
             except Exception as err:  # a bad sample must not stop the ingest; the reason is kept
                 msg = str(err).strip().splitlines()
@@ -98,4 +114,5 @@ def ingest(cfg: IngestConfig, out: str | Path, resume: bool = False, progress: b
     items = procedural_items(cfg) if cfg.source == PROCEDURAL else source_items(cfg)
     if not items:
         raise DataError(f"{cfg.source}: no samples found under {cfg.root}")
-    return ingest_items(items, out, cfg.store_hash(), cfg.shard_size, resume=resume, progress=progress)
+    return ingest_items(items, out, cfg.store_hash(), cfg.shard_size, resume=resume, progress=progress,
+                        max_pixels=cfg.max_pixels, min_side=cfg.min_side)

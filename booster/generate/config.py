@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import ClassVar, Literal
 
 from pydantic import Field, model_validator
 
@@ -45,6 +45,8 @@ class GenerateConfig(Config):
     source: str = "diffmfs"
     min_side: int = Field(32, ge=8, description="smaller images are rejected")
     max_side: int = Field(1600, ge=32, description="larger images are downscaled to this long side")
+    max_pixels: int = Field(150_000_000, ge=1, description="images with more pixels (per the file header) are "
+                                                          "rejected before decoding (decompression bombs)")
     shard_size: int = Field(64, ge=1)
     store_mono: bool = Field(True, description="store the mono map (a third of a sample's bytes; for DiffMFS it "
                                                "equals disp / provenance.alpha, so false loses nothing)")
@@ -54,6 +56,19 @@ class GenerateConfig(Config):
     cpus_per_worker: float = Field(0.5, gt=0.0)
     gpus_per_worker: float | None = Field(None, ge=0.0, description="None: 1 if the cluster has GPUs, else 0")
     batch_size: int = Field(4, ge=1, description="rows per Ray Data batch")
+
+    EXECUTION_FIELDS: ClassVar[tuple[str, ...]] = ("depth_workers", "inpaint_workers", "cpus_per_worker", "gpus_per_worker", "batch_size",
+                        "depth_batch_size", "sd_batch_size")
+
+    def content_hash(self, length: int = 16) -> str:
+        """Hash of the fields that decide the samples (not worker counts or batch sizes): a store can be
+        resumed on a different cluster size and still match."""
+        import hashlib
+        import json
+
+        data = {k: v for k, v in self.model_dump(mode="json").items() if k not in self.EXECUTION_FIELDS}
+        payload = f"GenerateConfig-content:{json.dumps(data, sort_keys=True, separators=(',', ':'))}".encode()
+        return hashlib.sha256(payload).hexdigest()[:length]
 
     @model_validator(mode="after")
     def _check_range(self) -> "GenerateConfig":

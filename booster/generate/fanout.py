@@ -28,7 +28,7 @@ from booster.generate.stages import DepthStage, InpaintStage, read_batch, warp_b
 
 def job_hash(cfg: GenerateConfig, inputs_desc: dict) -> str:
     """Store hash: the generator config plus what the inputs are (root / procedural count and shape)."""
-    payload = json.dumps({"gen": cfg.config_hash(), "inputs": inputs_desc}, sort_keys=True).encode()
+    payload = json.dumps({"gen": cfg.content_hash(), "inputs": inputs_desc}, sort_keys=True).encode()
     return hashlib.sha256(payload).hexdigest()[:16]
 
 
@@ -120,10 +120,12 @@ def warp_batch_fn(batch, cfg_json):
 
 
 def run_generate(items: list[dict], out: str | Path, cfg: GenerateConfig, inputs_desc: dict,
-                 proc_shape=(256, 512), progress: bool = True, fail_after: int | None = None):
+                 proc_shape=(256, 512), progress: bool = True, fail_after: int | None = None,
+                 stats: dict | None = None):
     """Generate every item into the store at ``out`` (resuming it if present). Returns the Manifest.
 
     ``fail_after``: raise after that many new samples were handed to the writer (crash tests).
+    ``stats``: filled with n, wall_s, first_result_s (start-up) and steady_rate (images/s after the first).
     """
     import ray
     from tqdm import tqdm
@@ -144,8 +146,10 @@ def run_generate(items: list[dict], out: str | Path, cfg: GenerateConfig, inputs
         if todo:
             ds = build_dataset(todo, cfg, items, proc_shape)
             bar = tqdm(total=len(todo), unit="img", desc="generate", disable=not progress, smoothing=0.1)
-            t0, n = time.perf_counter(), 0
+            t0, n, t_first = time.perf_counter(), 0, None
             for batch in ds.iter_batches(batch_size=None, batch_format="numpy", prefetch_batches=1):
+                if t_first is None:
+                    t_first, n_first = time.perf_counter(), len(batch["id"])
                 for sid, pay, err in zip(batch["id"], batch["payload"], batch["error"]):
                     if err:
                         writer.reject(str(sid), str(err))
@@ -156,8 +160,12 @@ def run_generate(items: list[dict], out: str | Path, cfg: GenerateConfig, inputs
                     if fail_after is not None and n >= fail_after:
                         raise RuntimeError(f"fail_after={fail_after}: simulated crash")
             bar.close()
-            rate = n / max(time.perf_counter() - t0, 1e-9)
+            t_end = time.perf_counter()
+            rate = n / max(t_end - t0, 1e-9)
+            steady = (n - n_first) / max(t_end - t_first, 1e-9) if t_first is not None and n > n_first else rate
+            if stats is not None:
+                stats.update(n=n, wall_s=t_end - t0, first_result_s=(t_first or t_end) - t0, steady_rate=steady)
             if progress:
-                print(f"generated {n} inputs at {rate:.2f} images/s")
+                print(f"generated {n} inputs at {rate:.2f} images/s ({steady:.2f} images/s after start-up)")
         manifest = writer.close()
     return manifest

@@ -6,6 +6,7 @@ or raises :class:`InputRejected` with a reason that goes into the store manifest
 
 * corrupt / truncated / not an image / empty file -> rejected, reason names the decoder error
 * smaller than ``min_side`` on either side -> rejected
+* more than ``max_pixels`` pixels according to the file header -> rejected before decoding
 * larger than ``max_side`` on the long side -> downscaled (area filter), noted in provenance
 * grayscale, 16-bit, CMYK, alpha -> converted to 8-bit RGB by :func:`booster.io.read_image`
 * ``depth: given`` for files: the depth is a sibling ``<name>.depth.npy`` / ``.depth.pfm`` / ``.depth.exr`` /
@@ -67,6 +68,23 @@ def _resize(a: np.ndarray, h: int, w: int, interp) -> np.ndarray:
     return cv2.resize(a, (w, h), interpolation=interp)
 
 
+def header_size(path: Path) -> tuple[int, int] | None:
+    """(height, width) from the file header via OpenImageIO without decoding pixels; None if unknown."""
+    try:
+        import OpenImageIO as oiio
+
+        inp = oiio.ImageInput.open(str(path))
+        if inp is None:
+            return None
+        try:
+            spec = inp.spec()
+            return int(spec.height), int(spec.width)
+        finally:
+            inp.close()
+    except Exception:  # noqa: BLE001 - the real decode below reports the error
+        return None
+
+
 def load_item(item: dict, cfg: GenerateConfig, proc_shape: tuple[int, int] = (256, 512)):
     """-> (image (H, W, 3) uint8, depth (H, W) float32 or None, provenance dict); InputRejected if unusable."""
     import cv2
@@ -88,6 +106,9 @@ def load_item(item: dict, cfg: GenerateConfig, proc_shape: tuple[int, int] = (25
         raise InputRejected("empty file (0 bytes)")
     from booster.io import read_image
 
+    hw = header_size(path)
+    if hw is not None and hw[0] * hw[1] > cfg.max_pixels:
+        raise InputRejected(f"too large to decode safely: {hw[0]}x{hw[1]} px > max_pixels={cfg.max_pixels}")
     try:
         img = read_image(path)
     except Exception as err:  # noqa: BLE001 - any decoder failure quarantines the input

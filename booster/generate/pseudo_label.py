@@ -49,7 +49,8 @@ class PseudoLabelStage:
 
 
 def _new_hash(old_hash: str, cfg: PseudoLabelConfig) -> str:
-    payload = f"{old_hash}|pseudo-label|{cfg.config_hash()}".encode()
+    """What the rows depend on (not worker counts or devices), so a partial result resumes across them."""
+    payload = f"{old_hash}|pseudo-label|{cfg.model}|{cfg.short_side}|{cfg.overwrite}".encode()
     return hashlib.sha256(payload).hexdigest()[:16]
 
 

@@ -73,7 +73,7 @@ def assemble(sample_id: str, image: np.ndarray, wp: Warped, right: np.ndarray, c
         "inpaint_model": config.sd_model if config.inpaint == "sd" else None,
         "ea": bool(config.ea), "tau": float(config.tau), "ea_width": int(config.ea_width),
         "hole_fraction": float(wp.holes_plain.mean()), "inpainted_fraction": float(wp.holes.mean()),
-        "config_hash": config.config_hash(),
+        "config_hash": config.content_hash(),
     }
     if extra_prov:
         prov.update(extra_prov)

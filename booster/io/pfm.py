@@ -108,8 +108,9 @@ def read_pfm(path: str | Path, backend: Literal["numpy", "oiio"] = "numpy") -> n
         head = f.read(_MAX_HEADER)
         try:
             tokens, _ = _header_tokens(head, p)
-            if tokens[0] in (b"PF", b"Pf"):
-                check_pixel_count(p, int(tokens[1]), int(tokens[2]), "PFM file")
+            w, h = int(tokens[1]), int(tokens[2])
+            if tokens[0] in (b"PF", b"Pf") and w > 0 and h > 0:
+                check_pixel_count(p, w, h, "PFM file")
         except ValueError:
             pass  # decode_pfm gives the precise header error
         data = head + f.read()

@@ -20,8 +20,8 @@ from typing import Any
 from booster import tracking as T
 from booster.errors import UserError
 
-#: metrics where larger is better (everything else, errors, is lower-is-better)
-HIGHER_IS_BETTER: set[str] = set()
+#: shown unless ``metrics`` says otherwise (``["all"]`` keeps every logged metric)
+DEFAULT_METRICS = ("epe", "bad_2", "d1")
 
 
 @dataclass
@@ -188,7 +188,8 @@ def compare(experiment: str, *, tracking_uri: str | None = None, out_dir: str | 
     """Build the tables (Markdown + CSV) and charts; returns {"markdown", "csv", "charts", "workflow_run"}."""
     client = T.get_client(tracking_uri)
     records, parent = collect_records(client, experiment, workflow_run_id)
-    if metrics:
+    metrics = list(DEFAULT_METRICS) if metrics is None else metrics
+    if metrics != ["all"]:
         records = [r for r in records if r.metric in metrics]
         if not records:
             raise UserError(f"none of the metrics {metrics} were logged in '{experiment}'")

@@ -8,13 +8,14 @@ RUN apt-get update && apt-get install -y --no-install-recommends libgl1 libglib2
 USER ray
 WORKDIR /home/ray/booster
 
-# dependencies first (cached layer): CUDA torch from the PyTorch index, then the rest from pyproject
+# dependencies first (a cached layer that only changes with pyproject.toml): CUDA torch from the PyTorch
+# index, then the package's own dependency list installed from pyproject.toml against an empty package,
+# plus what the cluster needs beyond it (PostgreSQL / S3 clients for the MLflow server).
 COPY --chown=ray:users pyproject.toml README.md ./
 RUN pip install --no-cache-dir --index-url https://download.pytorch.org/whl/cu124 "torch>=2.3" && \
-    pip install --no-cache-dir "ray[data,train,default]==2.61.0" "pyarrow>=15" "opencv-python-headless>=4.8" \
-        "OpenImageIO>=3.0" "mlflow>=3.0" "psycopg2-binary>=2.9" "boto3>=1.34" "pydantic>=2.5" \
-        "transformers>=4.45" "diffusers>=0.30" "safetensors>=0.4" "numpy>=1.26" "pyyaml>=6" "tqdm>=4.60" \
-        "matplotlib>=3.8" "pandas>=2.0" "pillow>=10" "scikit-image>=0.22"
+    mkdir -p booster && touch booster/__init__.py && \
+    pip install --no-cache-dir . "ray[data,train,default]==2.61.0" "psycopg2-binary>=2.9" "boto3>=1.34" && \
+    pip uninstall -y booster && rm -rf booster build *.egg-info
 
 COPY --chown=ray:users booster ./booster
 COPY --chown=ray:users workflows ./workflows

@@ -44,7 +44,9 @@ def test_generate_procedural_resume_after_crash_equals_uninterrupted(ray_session
 
     part = read_manifest(tmp_path / "crash")
     assert not part.complete and 0 < part.rows < 7
-    resumed = run_generate(items, tmp_path / "crash", cfg, desc, proc_shape=PROC, progress=False)
+    # resume with other batching / worker settings: they are not part of the store's hash nor of the samples
+    resumed = run_generate(items, tmp_path / "crash", _cfg(batch_size=3, inpaint_workers=2), desc, proc_shape=PROC,
+                           progress=False)
     assert resumed.complete and resumed.rows == 7
     a, st_a = _by_id(tmp_path / "full")
     b, st_b = _by_id(tmp_path / "crash")

@@ -95,3 +95,21 @@ def test_presets_load():
     paper = load_config(GenerateConfig, root / "paper.yaml")
     assert demo.depth == "given" and demo.inpaint == "telea"
     assert paper.depth == "depth_anything" and paper.inpaint == "sd" and paper.ea
+
+
+def test_inputs_rejects_by_header_size_before_decoding(tmp_path):
+    import cv2
+
+    from booster.generate.inputs import InputRejected, header_size, load_item
+
+    p = tmp_path / "big.png"
+    cv2.imwrite(str(p), np.zeros((64, 96, 3), np.uint8))
+    assert header_size(p) == (64, 96)
+    item = {"id": "big.png", "path": str(p), "proc_seed": -1}
+    with pytest.raises(InputRejected, match="max_pixels"):
+        load_item(item, GenerateConfig(depth="given", max_pixels=1000))
+    with pytest.raises(InputRejected, match="depth: given"):  # passes the size check, has no depth file
+        load_item(item, GenerateConfig(depth="given"))
+    np.save(tmp_path / "big.depth.npy", np.random.default_rng(0).random((64, 96)).astype(np.float32))
+    img, depth, prov = load_item(item, GenerateConfig(depth="given"))
+    assert img.shape == (64, 96, 3) and depth.shape == (64, 96)

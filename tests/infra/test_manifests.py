@@ -86,14 +86,16 @@ def test_ray_versions_match_the_installed_ray():
 
 
 def test_dockerfile_installs_the_package_and_its_runtime_dependencies():
+    """Dependencies come from pyproject.toml itself (no second list to drift), torch from the CUDA index,
+    and the package is installed from the copied source."""
     dockerfile = (INFRA / "docker" / "Dockerfile").read_text()
+    assert "COPY --chown=ray:users pyproject.toml README.md ./" in dockerfile
+    assert re.search(r"pip install --no-cache-dir \. ", dockerfile)  # pyproject's dependencies
+    assert "download.pytorch.org/whl/cu" in dockerfile
     assert "COPY --chown=ray:users booster ./booster" in dockerfile and "pip install --no-cache-dir --no-deps ." in dockerfile
-    import tomllib
-
-    deps = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["dependencies"]
-    for dep in deps:
-        name = re.split(r"[<>=\[ ]", dep)[0].lower()
-        assert name in dockerfile.lower(), f"dependency {name} of pyproject.toml is not baked into the image"
+    assert dockerfile.index("pyproject.toml README.md") < dockerfile.index("COPY --chown=ray:users booster ")
+    for extra in ("psycopg2-binary", "boto3"):  # MLflow server backends (infra/mlflow)
+        assert extra in dockerfile
 
 
 def test_worker_groups_exist_in_every_cluster_definition():

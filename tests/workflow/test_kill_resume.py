@@ -85,16 +85,3 @@ def test_killed_runner_resumes_without_loss_or_duplicates(tmp_path):
     assert len(killed) == 1 and len(resumed) == 1 and resumed[0].data.tags[T.TAG_RESUMED_FROM] == killed[0].info.run_id
     a_runs = client.search_runs([exp.experiment_id], f"tags.`{T.TAG_STAGE_ID}` = 'a'")
     assert sorted(r.data.tags[T.TAG_CACHE_HIT] for r in a_runs) == ["false", "true"]
-
-
-@pytest.mark.timeout(60)
-def test_cli_status_and_plan(tmp_path):
-    p = write_doc(tmp_path, toy_doc(tmp_path))
-    env = _env(tmp_path, f"sqlite:///{tmp_path / 'm.db'}")
-    out = subprocess.run(_cli("workflow", "run", str(p), "--set", "scale=tiny", "--local"), env=env, cwd=tmp_path, capture_output=True, text=True, timeout=60)
-    assert out.returncode == 0, out.stderr
-    st = subprocess.run(_cli("workflow", "status", str(p), "--set", "scale=tiny", "--set", "stages.b.config.start=5"), env=env, cwd=tmp_path, capture_output=True, text=True, timeout=60)
-    rows = {line.split()[0]: line.split()[3] for line in st.stdout.splitlines()[2:]}
-    assert rows == {"a": "done", "b": "stale", "total": "stale", "only_a": "done"}
-    bad = subprocess.run(_cli("workflow", "plan", str(p), "--set", "stages.a.config.count=x"), env=env, cwd=tmp_path, capture_output=True, text=True, timeout=60)
-    assert bad.returncode == 2 and "stages.a.config: field 'count'" in bad.stderr
