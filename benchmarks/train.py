@@ -40,6 +40,7 @@ def make_config(store: Path, args, model: str, out: Path):
         augment={"crop_size": tuple(args.crop)},
         batch_size=args.batch, steps=args.steps + 1, iters=args.iters, checkpoint_every=10_000,
         num_workers=args.loader_workers, output_dir=str(out), mlflow={"enabled": False, "log_every": 1000},
+        progress=False,
     ))
 
 

@@ -77,12 +77,21 @@ def experiment_id(client, name: str) -> str:
             client.restore_experiment(exp.experiment_id)
         return exp.experiment_id
     try:
-        return client.create_experiment(name)
+        return client.create_experiment(name, artifact_location=default_artifact_location(client))
     except Exception:  # created concurrently by another process
         exp = client.get_experiment_by_name(name)
         if exp is None:
             raise
         return exp.experiment_id
+
+
+def default_artifact_location(client) -> str | None:
+    """For a SQLite store ``.../mlflow.db``: ``file://.../artifacts`` beside it (MLflow's default would be
+    ``./mlruns`` under whatever the current directory is). None (server default) otherwise."""
+    uri = getattr(getattr(client, "_tracking_client", None), "tracking_uri", "") or ""
+    if uri.startswith("sqlite:///"):
+        return (Path(uri[len("sqlite:///"):]).resolve().parent / "artifacts").as_uri()
+    return None
 
 
 def start_workflow_run(client, experiment: str, workflow: str, *, file: str, params: dict[str, str]) -> str:

@@ -21,7 +21,7 @@ defaults:
   generate_diffmfs:
     images: ${data_root}/single_view          # COCO / ADE20K / ... images
     generate: {depth: depth_anything, depth_model: "${depth_model}", sd_model: "${sd_model}", ea: true, inpaint: sd}
-  pseudo_label: {mono: depth_anything, depth_model: "${depth_model}", source_name: drivingstereo}
+  pseudo_label: {mono: depth_anything, depth: {model: "${depth_model}", workers: 4, gpus_per_worker: 1.0}, source_name: drivingstereo}
   train:
     train:
       model: {name: booster, config: {size: full}}

@@ -28,7 +28,7 @@ defaults:
       depth_workers: 8
       inpaint_workers: 8
       gpus_per_worker: 1.0
-  pseudo_label: {mono: depth_anything, depth_model: "${depth_model}", source_name: drivingstereo}
+  pseudo_label: {mono: depth_anything, depth: {model: "${depth_model}", workers: 4, gpus_per_worker: 1.0}, source_name: drivingstereo}
   train:
     train:
       model: {name: booster, config: {size: full}}

@@ -67,14 +67,50 @@ def default_examples(cfg: GenerateConfig | None = None) -> list[tuple[str, Gener
     return out
 
 
+def ea_comparison(examples: list[tuple[str, Generated]] | None = None, method: str = "telea",
+                  crop_width: int = 160) -> np.ndarray:
+    """The paper's figure 'Inpainting': warped view with holes | inpainted w/o EA | inpainted w/ EA,
+    cropped around the widest hole of each example (columns x2 enlarged)."""
+    import cv2
+
+    from booster.viz import image_grid
+
+    rows, labels = [], []
+    for name, g in examples or default_examples():
+        cfg = GenerateConfig(**{**_cfg_of(g), "inpaint": method})
+        left, mono = g.sample.left, g.sample.mono
+        a = generate_pair(left, mono, cfg.model_copy(update={"ea": False}), g.sample.id)
+        b = generate_pair(left, mono, cfg.model_copy(update={"ea": True}), g.sample.id)
+        w = left.shape[1]
+        inner = a.holes_plain.copy()
+        inner[:, w - int(np.ceil(a.sample.disp.max())) - 2:] = False  # ignore the right-border strip
+        col = int(np.argmax(inner.sum(axis=0))) if inner.any() else w // 2
+        x0 = int(np.clip(col - crop_width // 2, 0, max(0, w - crop_width)))
+        tiles = [holes_tile(a)[:, x0:x0 + crop_width], a.sample.right[:, x0:x0 + crop_width],
+                 b.sample.right[:, x0:x0 + crop_width]]
+        tiles = [cv2.resize(t, (t.shape[1] * 2, t.shape[0] * 2), interpolation=cv2.INTER_NEAREST) for t in tiles]
+        rows.append(tiles)
+        labels.append(f"{name}: holes | {method} w/o EA | {method} w/ EA")
+    return image_grid(rows, labels)
+
+
+def _cfg_of(g: Generated) -> dict:
+    p = g.sample.provenance
+    a = float(p["alpha"])
+    return dict(depth="given", dmin=a, dmax=a, unit="px", tau=p["tau"], ea_width=p["ea_width"], seed=p["seed"])
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default="docs/img/diffmfs_examples.png")
+    ap.add_argument("--ea-out", default="docs/img/diffmfs_ea_comparison.png")
     args = ap.parse_args(argv)
     from booster.viz import save_png
 
-    save_png(args.out, render(default_examples()))
-    print(args.out)
+    examples = default_examples()
+    save_png(args.out, render(examples))
+    save_png(args.ea_out, ea_comparison(examples))
+    print(args.out, args.ea_out)
     return 0
 
 

@@ -144,22 +144,29 @@ def run_generate(items: list[dict], out: str | Path, cfg: GenerateConfig, inputs
         done = writer.done_ids
         todo = [it for it in items if it["id"] not in done]
         if todo:
-            ds = build_dataset(todo, cfg, items, proc_shape)
-            bar = tqdm(total=len(todo), unit="img", desc="generate", disable=not progress, smoothing=0.1)
-            t0, n, t_first = time.perf_counter(), 0, None
-            for batch in ds.iter_batches(batch_size=None, batch_format="numpy", prefetch_batches=1):
-                if t_first is None:
-                    t_first, n_first = time.perf_counter(), len(batch["id"])
-                for sid, pay, err in zip(batch["id"], batch["payload"], batch["error"]):
-                    if err:
-                        writer.reject(str(sid), str(err))
-                    else:
-                        writer.add(pickle.loads(pay))
-                    n += 1
-                    bar.update(1)
-                    if fail_after is not None and n >= fail_after:
-                        raise RuntimeError(f"fail_after={fail_after}: simulated crash")
-            bar.close()
+            import ray.data
+
+            ctx = ray.data.DataContext.get_current()
+            saved = (ctx.execution_options.preserve_order, ctx.enable_progress_bars)
+            try:
+                ds = build_dataset(todo, cfg, items, proc_shape)
+                bar = tqdm(total=len(todo), unit="img", desc="generate", disable=not progress, smoothing=0.1)
+                t0, n, t_first = time.perf_counter(), 0, None
+                for batch in ds.iter_batches(batch_size=None, batch_format="numpy", prefetch_batches=1):
+                    if t_first is None:
+                        t_first, n_first = time.perf_counter(), len(batch["id"])
+                    for sid, pay, err in zip(batch["id"], batch["payload"], batch["error"]):
+                        if err:
+                            writer.reject(str(sid), str(err))
+                        else:
+                            writer.add(pickle.loads(pay))
+                        n += 1
+                        bar.update(1)
+                        if fail_after is not None and n >= fail_after:
+                            raise RuntimeError(f"fail_after={fail_after}: simulated crash")
+                bar.close()
+            finally:
+                ctx.execution_options.preserve_order, ctx.enable_progress_bars = saved  # as found
             t_end = time.perf_counter()
             rate = n / max(t_end - t0, 1e-9)
             steady = (n - n_first) / max(t_end - t_first, 1e-9) if t_first is not None and n > n_first else rate

@@ -75,6 +75,7 @@ def pseudo_label_store(store: str | Path, cfg: PseudoLabelConfig, progress: bool
     ``backend``: a loaded depth backend to use in-process (tests); otherwise a Ray actor pool.
     """
     import ray
+    import ray.data
     from tqdm import tqdm
 
     from booster.data.store import StereoStore, StoreWriter, read_manifest, read_ray_dataset
@@ -119,20 +120,25 @@ def pseudo_label_store(store: str | Path, cfg: PseudoLabelConfig, progress: bool
         elif len(done & set(src.ids)) < total:
             if not ray.is_initialized():
                 ray.init(configure_logging=False, log_to_driver=False)
-            ray.data.DataContext.get_current().execution_options.preserve_order = True
-            gpus = cfg.gpus_per_worker
-            if gpus is None:
-                gpus = 1.0 if ray.cluster_resources().get("GPU", 0) > 0 else 0.0
-            ds = read_ray_dataset(store)
-            if done:
-                done_set = frozenset(done)
-                ds = ds.filter(lambda r: r["id"] not in done_set)
-            ds = ds.map_batches(PseudoLabelStage, batch_size=cfg.batch_size,
-                                compute=ray.data.ActorPoolStrategy(size=cfg.workers), num_cpus=cfg.cpus_per_worker,
-                                num_gpus=gpus, fn_constructor_kwargs={"cfg_json": cfg.model_dump_json()})
-            for batch in ds.iter_batches(batch_size=None, batch_format="numpy"):
-                for pay in batch["payload"]:
-                    emit(pickle.loads(pay))
+            ctx = ray.data.DataContext.get_current()
+            saved = ctx.execution_options.preserve_order
+            ctx.execution_options.preserve_order = True  # shards keep the input store's order
+            try:
+                gpus = cfg.gpus_per_worker
+                if gpus is None:
+                    gpus = 1.0 if ray.cluster_resources().get("GPU", 0) > 0 else 0.0
+                ds = read_ray_dataset(store)
+                if done:
+                    done_set = frozenset(done)
+                    ds = ds.filter(lambda r: r["id"] not in done_set)
+                ds = ds.map_batches(PseudoLabelStage, batch_size=cfg.batch_size,
+                                    compute=ray.data.ActorPoolStrategy(size=cfg.workers), num_cpus=cfg.cpus_per_worker,
+                                    num_gpus=gpus, fn_constructor_kwargs={"cfg_json": cfg.model_dump_json()})
+                for batch in ds.iter_batches(batch_size=None, batch_format="numpy"):
+                    for pay in batch["payload"]:
+                        emit(pickle.loads(pay))
+            finally:
+                ctx.execution_options.preserve_order = saved
         bar.close()
         manifest = writer.close()
     if manifest.rows != old.rows:

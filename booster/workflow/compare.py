@@ -127,8 +127,9 @@ def _fmt(v: float, signed: bool = False) -> str:
 
 def to_markdown(df, title: str) -> str:
     lines = [f"# {title}", ""]
+    metric_order = {m: i for i, m in enumerate(dict.fromkeys([*DEFAULT_METRICS, *sorted(df["metric"].unique())]))}
     for group, (wide, baselines) in group_tables(df).items():
-        cols = sorted({(b, m) for (_, b, m) in wide.columns})
+        cols = sorted({(b, m) for (_, b, m) in wide.columns}, key=lambda bm: (bm[0], metric_order[bm[1]]))
         lines.append(f"## {group}")
         lines.append("")
         header = "| arm | baseline | " + " | ".join(f"{b} {m}" for b, m in cols) + " |"

@@ -110,6 +110,7 @@ class _Tracker:
         rel = result.get("dataset")
         if rel is not None and (Path(out_dir) / rel / "manifest.json").is_file():
             tracking.log_dataset(self.client, run_id, Path(out_dir) / rel, s.id, "output")
+            self.client.log_artifact(run_id, str(Path(out_dir) / rel / "manifest.json"), "dataset")
 
     def close_orphans(self, s: ResolvedStage, status: str) -> list[str]:
         """Stage runs of this output left RUNNING by a runner that was killed: mark them ``status``
@@ -136,8 +137,11 @@ class _Tracker:
 
 
 def _ensure_ray(address: str | None):
+    """Join ``address`` / ``$RAY_ADDRESS`` (a cluster, which may autoscale) or start a local cluster.
+    Returns (ray, fixed): ``fixed`` = the cluster cannot grow (a missing resource will never appear)."""
     import ray
 
+    fixed = False
     if not ray.is_initialized():
         os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
         addr = address or os.environ.get("RAY_ADDRESS")
@@ -146,7 +150,10 @@ def _ensure_ray(address: str | None):
         else:
             # oversubscribe logical CPUs: stage tasks + nested Ray Data / Train workers never deadlock
             ray.init(num_cpus=max(4, os.cpu_count() or 1), include_dashboard=False, log_to_driver=False)
-    return ray
+            fixed = True
+    else:
+        fixed = not (address or os.environ.get("RAY_ADDRESS"))  # an in-process local cluster (tests, notebooks)
+    return ray, fixed
 
 
 def _check_resources(s: ResolvedStage, available: dict[str, float]) -> str | None:
@@ -266,6 +273,7 @@ def run_workflow(
                 on_result(s, run_id, execute_stage(payload), t0)
         else:
             ray = None  # started only when a stage has to run (a fully cached rerun needs no cluster)
+            fixed_cluster = True
             available: dict[str, float] = {}
             remote_exec = None
             in_flight: dict[Any, tuple[ResolvedStage, str | None, float]] = {}
@@ -281,14 +289,16 @@ def run_workflow(
                         continue
                     if read_done(stage_dir(wf.output_root, s.kind, s.key)) is None:
                         if ray is None:
-                            ray = _ensure_ray(ray_address)
+                            ray, fixed_cluster = _ensure_ray(ray_address)
                             available = ray.cluster_resources()
                             remote_exec = ray.remote(max_retries=0)(execute_stage)
                         problem = _check_resources(s, available)
-                        if problem:
+                        if problem and fixed_cluster:  # nothing will ever provide it: fail now, not hang
                             on_result(s, None, {"ok": False, "error": problem, "log": None}, time.time())
                             progressed = True
                             continue
+                        if problem:  # a cluster that may autoscale: say what we are waiting for
+                            echo(f"{stamp()} … {s.id}: waiting for the cluster to provide it ({problem.split(': ')[0]})")
                     started = start(s)
                     progressed = True
                     if started is None:

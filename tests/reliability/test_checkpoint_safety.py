@@ -202,3 +202,21 @@ def test_no_code_path_unpickles_files():
                 if isinstance(st, ast.Constant) and st.value is False:
                     problems.append(f"{where}: from_pretrained(use_safetensors=False)")
     assert problems == []
+
+
+@pytest.mark.xfail(strict=False, reason="reported to models/train: a refused pickle surfaces as UnpicklingError / "
+                   "SafetensorError (a CLI traceback), not a DataError naming the file")
+def test_tampered_checkpoint_is_a_data_error_naming_the_file(training_checkpoint, tmp_path):
+    from booster.errors import DataError
+    from booster.models import load_checkpoint
+    from booster.train.checkpoint import read_state
+
+    d = _copy(training_checkpoint, tmp_path / "tampered")
+    marker = tmp_path / "marker_tampered"
+    _plant(d / "state.pt", marker)
+    _plant(d / "model.safetensors", marker, wrap=lambda e: {"weight": e})
+    with pytest.raises(DataError, match="state.pt"):
+        read_state(d)
+    with pytest.raises(DataError, match="model.safetensors"):
+        load_checkpoint(d)
+    assert not marker.exists()

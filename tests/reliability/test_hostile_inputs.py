@@ -41,6 +41,17 @@ def test_huge_image_refused_from_header_without_decoding(tmp_path, kind, reader)
     assert str(p) in msg and "header" in msg
 
 
+def test_booster_limit_stops_what_openimageio_would_try_to_decode(tmp_path):
+    """An 11000x11000 header in ~80 bytes passes OpenImageIO's own plausibility check (measured); the
+    booster limit (100 MP default) is what refuses it, before 363 MB of RGB are allocated."""
+    from booster.io import read_image
+
+    p = tmp_path / "eleven.png"
+    p.write_bytes(crafted_huge_png(11000, 11000))
+    with pytest.raises(DataError, match=r"header claims 11000x11000 = 121.0 MP, over the limit of 100 MP"):
+        read_image(p)
+
+
 def test_pixel_limit_is_checked_on_the_header_before_pixels(tmp_path, monkeypatch):
     """A truncated 64x64 PNG: under a 4095-pixel limit the reason is the limit (the header was read,
     the missing pixels never were); with the default limit it is the truncation."""
@@ -258,3 +269,36 @@ def test_booster_generate_images_on_hostile_folder(ray_session, tmp_path, capsys
     for s in st:
         assert s.left.shape == (48, 64, 3) and s.right.shape == (48, 64, 3) and np.isfinite(s.disp).all()
     assert f"{len(ok)} samples" in capsys.readouterr().out
+
+
+@pytest.mark.timeout(60)
+def test_ingest_sceneflow_tree_with_hostile_pfms_and_a_loop(tmp_path):
+    """SceneFlow layout (recursive listing): a directory symlink loop inside the frames folder, and PFM
+    disparities that are a size bomb, empty, truncated, or a PNG in disguise."""
+    from booster.data.ingest import IngestConfig, ingest
+    from booster.data.store import StereoStore
+    from tests.sources.trees import sceneflow_tree
+
+    root = tmp_path / "sf"
+    truth = sceneflow_tree(root)
+    os.symlink("..", root / "Monkaa" / "frames_finalpass" / "eating_x2" / "loop")  # -> frames_finalpass
+    disp = lambda mid, f: root / "FlyingThings3D" / "disparity" / mid / "left" / f"{f}.pfm"  # noqa: E731
+    disp("TRAIN/A/0000", "0006").write_bytes(f"Pf\n{HUGE} {HUGE}\n-1.0\n".encode() + b"\0" * 100)
+    disp("TRAIN/A/0000", "0007").write_bytes(b"")
+    p = disp("TRAIN/B/0001", "0006")
+    p.write_bytes(truncate(p.read_bytes(), 0.7))
+    md = root / "Monkaa" / "disparity" / "a_rain_of_stones_x2" / "left" / "0000.pfm"
+    md.write_bytes(write_png(tmp_path / "x.png", rgb(8, 12, 0)).read_bytes())
+    m = ingest(IngestConfig(source="sceneflow", root=str(root), options={"split": "all"}), tmp_path / "st",
+               progress=False)
+    reasons = {r.id.split("/", 3)[-1]: r.reason for r in m.rejected}
+    assert reasons.keys() == {"TRAIN/A/0000/0006", "TRAIN/A/0000/0007", "TRAIN/B/0001/0006", "a_rain_of_stones_x2/0000"}
+    assert "over the limit" in reasons["TRAIN/A/0000/0006"]
+    assert "empty" in reasons["TRAIN/A/0000/0007"]
+    assert "truncated" in reasons["TRAIN/B/0001/0006"]
+    assert "PFM" in reasons["a_rain_of_stones_x2/0000"]
+    st = StereoStore(tmp_path / "st")
+    assert len(st) == m.rows == 3 and len(set(st.ids)) == 3  # the loop added no duplicates
+    for s in st:
+        key = s.id.split("/", 1)[1]
+        assert np.array_equal(s.disp, truth[key]), s.id

@@ -78,13 +78,10 @@ def _check_listed_shards_intact(out: Path):
 
 @pytest.mark.timeout(120)
 def test_sigkill_mid_shard_twice_then_resume(tmp_path):
-    import pyarrow.parquet as pq
-
     from booster.cli import main
     from booster.data.ingest import procedural_seed
-    from booster.data.manifest import sha256_file
     from booster.data.procedural import ProceduralConfig, render_scene
-    from booster.data.store import StereoStore, read_manifest
+    from booster.data.store import StereoStore
 
     script = tmp_path / "driver.py"
     script.write_text(DRIVER.format(n=N, shard=SHARD, size=SIZE))
@@ -100,21 +97,71 @@ def test_sigkill_mid_shard_twice_then_resume(tmp_path):
                "--width", str(SIZE["width"]), "--max-disp", str(SIZE["max_disp"]), "--out", str(out), "--resume",
                "--quiet"])
     assert rc == 0
-    m = read_manifest(out)
-    assert m.complete and kept2.items() <= {s.name: s.sha256 for s in m.shards}.items()
-    # the manifest equals the directory: no temp files, no unlisted shards, rows / sizes / checksums exact
+    m = _manifest_matches_files(out, [f"procedural/s0-{i:06d}" for i in range(N)])  # none lost, none duplicated
+    assert kept2.items() <= {s.name: s.sha256 for s in m.shards}.items()
     assert sorted(p.name for p in out.iterdir()) == sorted(["manifest.json"] + [s.name for s in m.shards])
+    assert m.source_counts == {"procedural": N} and m.rejected == []
+    st = StereoStore(out, check_sha256=True)
+    cfg = ProceduralConfig(**SIZE)
+    for s in st:
+        t = render_scene(procedural_seed(0, int(s.id.rsplit("-", 1)[1])), cfg)
+        assert np.array_equal(s.left, t.left) and np.array_equal(s.right, t.right) and np.array_equal(s.disp, t.disp)
+
+
+def _manifest_matches_files(out: Path, want_ids: list[str]):
+    import pyarrow.parquet as pq
+
+    from booster.data.manifest import sha256_file
+    from booster.data.store import read_manifest
+
+    m = read_manifest(out)
+    assert m.complete
+    assert sorted(p.name for p in out.glob("shard-*")) == sorted(s.name for s in m.shards)  # no temp files/orphans
     ids = collections.Counter()
     for s in m.shards:
         path = out / s.name
         assert pq.ParquetFile(path).metadata.num_rows == s.rows
         assert path.stat().st_size == s.size_bytes and sha256_file(path) == s.sha256
         ids.update(pq.read_table(path, columns=["id"]).column("id").to_pylist())
-    want = [f"procedural/s0-{i:06d}" for i in range(N)]
-    assert sorted(ids) == want and set(ids.values()) == {1}  # none lost, none duplicated
-    assert m.rows == N and m.source_counts == {"procedural": N} and m.rejected == []
-    st = StereoStore(out, check_sha256=True)
-    cfg = ProceduralConfig(**SIZE)
-    for s in st:
-        t = render_scene(procedural_seed(0, int(s.id.rsplit("-", 1)[1])), cfg)
-        assert np.array_equal(s.left, t.left) and np.array_equal(s.right, t.right) and np.array_equal(s.disp, t.disp)
+    assert sorted(ids) == sorted(want_ids) and set(ids.values()) == {1}
+    assert m.rows == len(want_ids)
+    return m
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(400)
+def test_generate_sigkill_mid_shard_then_rerun(tmp_path):
+    """`booster generate --procedural` killed (whole process group, SIGKILL) after 2 shards, rerun: the
+    shards listed before the kill are kept unchanged, and the manifest equals the files."""
+    pytest.importorskip("booster.generate.fanout")
+    from booster.data.store import StereoStore, read_manifest
+
+    n = 10
+    cfg = tmp_path / "gen.yaml"
+    cfg.write_text("inpaint: telea\nshard_size: 2\nbatch_size: 1\ncpus_per_worker: 0.25\nseed: 4\n"
+                   "dmin: 2\ndmax: 6\nunit: px\n")
+    out = tmp_path / "store"
+    (tmp_path / "home").mkdir()
+    env = dict(os.environ, PYTHONPATH=str(REPO), OMP_NUM_THREADS="1", HOME=str(tmp_path / "home"))
+    env.pop("RAY_ADDRESS", None)
+    argv = [sys.executable, "-m", "booster.cli", "generate", "--procedural", str(n), "--procedural-size", "48x64",
+            "--config", str(cfg), "--out", str(out), "--no-progress"]
+    proc = subprocess.Popen(argv, env=env, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    deadline = time.time() + 240
+    while _listed_rows(out) < 4:
+        if proc.poll() is not None:
+            pytest.fail(f"generate ended before the kill (rc {proc.returncode}): {proc.stderr.read().decode()[-800:]}")
+        if time.time() > deadline:
+            os.killpg(proc.pid, signal.SIGKILL)
+            pytest.fail("generate made no progress")
+        time.sleep(0.02)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait(timeout=30)
+    before = read_manifest(out)
+    assert not before.complete and 4 <= before.rows < n
+    kept = {s.name: s.sha256 for s in before.shards}
+    r = subprocess.run(argv, env=env, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr[-800:]
+    m = _manifest_matches_files(out, [f"procedural-sv-{i:06d}" for i in range(n)])
+    assert kept.items() <= {s.name: s.sha256 for s in m.shards}.items()
+    assert StereoStore(out, check_sha256=True).verify() == []

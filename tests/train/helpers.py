@@ -38,7 +38,7 @@ def tiny_config(stores: list[dict], out: Path, **over) -> TrainConfig:
         stores=stores,
         augment={"crop_size": (64, 128), "min_log2_scale": 0.0, "max_log2_scale": 0.2},
         batch_size=2, steps=6, lr=1e-3, iters=2, valid_iters=2, checkpoint_every=3, num_workers=0,
-        workers=1, output_dir=str(out), seed=0, mlflow={"enabled": False, "log_every": 1},
+        workers=1, output_dir=str(out), seed=0, mlflow={"enabled": False, "log_every": 1}, progress=False,
     )
     base.update(over)
     return TrainConfig.model_validate(base)

@@ -52,7 +52,7 @@ def test_tables_and_deltas(store, tmp_path):
     assert df.loc[("mixture", "SF", "kitti", "epe"), "delta"] == 0.0
     md = res["markdown"]
     assert "## mixture" in md and "## inpainting" in md
-    assert "| SF+MONO | SF | 1.250 (+0.250) | 14.000 (-6.000) | 1.500 (-0.500) |" in md
+    assert "| SF+MONO | SF | 1.250 (+0.250) | 1.500 (-0.500) | 14.000 (-6.000) |" in md  # eth3d epe, kitti epe, bad_2
     assert (tmp_path / "cmp" / "tables.csv").read_text().count("\n") == len(res["frame"]) + 1
     charts = sorted(p.name for p in res["charts"])
     assert charts == ["eth3d.png", "kitti.png"]

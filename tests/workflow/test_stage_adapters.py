@@ -3,6 +3,8 @@ names the bad field at workflow load time; one small in-process run of the data 
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -81,3 +83,33 @@ def test_data_stages_in_process(tmp_path):
         assert b.source == "sparse_real" and kept.mean() < 0.1
         assert np.array_equal(b.disp[kept], a.disp[kept]) and np.array_equal(b.mono, a.mono)
     assert s.stages["real"].result["rows"] == 3
+
+
+@pytest.mark.slow
+@pytest.mark.ray
+@pytest.mark.timeout(300)
+def test_pseudo_label_with_depth_anything_leaves_the_input_store_alone(tmp_path, ray_session):
+    """mono: depth_anything runs booster.generate's pseudo-labeller (tiny random Depth Anything saved with
+    save_pretrained, loaded by path) on the stage's own copy; the consumed store is unchanged."""
+    from booster.data.store import StereoStore
+    from booster.workflow.runner import run_workflow
+    from tests.generate.tiny_models import save_tiny_depth_anything
+
+    da = save_tiny_depth_anything(tmp_path / "tiny-da")
+    doc = _doc(tmp_path, {
+        "raw": {"kind": "ingest_source", "config": {"source": "procedural", "n": 2, "procedural": {"height": 64, "width": 128}}},
+        "ds": {"kind": "pseudo_label", "inputs": {"data": "raw"},
+               "config": {"mono": "depth_anything", "depth": {"model": str(da), "short_side": 28, "cpus_per_worker": 0.25},
+                          "sparsify": {"density": 0.1}}},
+    })
+    s = run_workflow(load_workflow(write_doc(tmp_path, doc)), track=False, echo=lambda m: None)
+    assert s.ok, [f.error for f in s.failures()]
+    raw = {x.id: x for x in StereoStore(Path(s.stages["raw"].out_dir) / "store")}
+    out = list(StereoStore(Path(s.stages["ds"].out_dir) / "store"))
+    assert sorted(x.id for x in out) == sorted(raw)
+    for x in out:
+        assert x.provenance["mono_model"] == str(da)
+        assert x.mono.shape == x.disp.shape and 0.0 <= x.mono.min() <= x.mono.max() <= 1.0
+        assert not np.allclose(x.mono, raw[x.id].mono)  # the model's, not the given depth
+        assert (x.disp > 0).mean() < 0.2
+    assert all(r.mono is not None and r.provenance.get("mono_model") is None for r in raw.values())

@@ -43,6 +43,7 @@ def test_stage_runs_are_linked_and_cache_hits_point_to_producers(tmp_path, mlflo
     assert {t.value for d in total_inputs for t in d.tags if t.key == "mlflow.data.context"} == {"values"}
     a_out = client.get_run(kids["a"].info.run_id).inputs.dataset_inputs
     assert [json.loads(d.dataset.profile)["rows"] for d in a_out] == [3]
+    assert [f.path for f in client.list_artifacts(kids["a"].info.run_id, "dataset")] == ["dataset/manifest.json"]
 
     # rerun: every stage a cache hit linking to the run that produced it; no metrics re-logged
     s2 = run_workflow(load_workflow(p, ["scale=tiny"]), local=True, tracking_uri=mlflow_uri, echo=lambda m: None)

@@ -11,6 +11,7 @@ from pydantic import Field
 from booster.config import Config
 from booster.data.ingest import IngestConfig
 from booster.data.procedural import ProceduralConfig
+from booster.generate.config import PseudoLabelConfig as GenPseudoLabelConfig
 from booster.workflow.registry import Resources, stage
 
 STORE = "store"
@@ -59,8 +60,9 @@ class SparsifyConfig(Config):
 class PseudoLabelConfig(Config):
     mono: Literal["given", "depth_anything", "none"] = Field(
         "given", description="mono label: keep the source's (given depth), Depth Anything on the left image, or drop it")
-    depth_model: str = "depth-anything/Depth-Anything-V2-Small-hf"
-    depth_short_side: int = Field(518, ge=14)
+    depth: GenPseudoLabelConfig = Field(
+        default_factory=GenPseudoLabelConfig,
+        description="mono: depth_anything -> booster.generate.pseudo_label settings (model, workers, GPUs)")
     sparsify: SparsifyConfig | None = Field(None, description="thin the disparity to a LiDAR-like pattern")
     source_name: str = Field("pseudo", description="source name of the written samples")
     seed: int = 0
@@ -106,30 +108,36 @@ def pseudo_label_sample(sample, cfg: PseudoLabelConfig, mono: np.ndarray | None)
 
 
 @stage("pseudo_label", config=PseudoLabelConfig, inputs=("data",), version="1", resumable=True,
-       resources=Resources(cpu=0.5), code=("booster.data.store",))
+       resources=Resources(cpu=0.5), code=("booster.data.store", "booster.generate.pseudo_label", "booster.generate.depth"))
 def pseudo_label(cfg: PseudoLabelConfig, inputs, ctx):
     """A store -> the same pairs with mono pseudo-labels (given or Depth Anything) and optionally
     LiDAR-sparse disparity: the "real" source of the mixture (DrivingStereo-like)."""
     from booster.data.store import StereoStore, StoreWriter
 
-    src = StereoStore(inputs["data"].path / inputs["data"].result.get("dataset", STORE))
-    backend = None
-    if cfg.mono == "depth_anything":
-        from booster.generate.depth import build_depth_backend, minmax_normalize
+    src = StereoStore(inputs["data"].dataset_path or inputs["data"].path / STORE)
+    out = ctx.out_dir / STORE
+    swap_started = any((ctx.out_dir / f"{STORE}{suffix}").exists() for suffix in (".pseudo-label.partial", ".pseudo-label.old"))
+    if not (_labelled(ctx.out_dir) or swap_started):
+        # pass 1: copy the pairs (thinned if asked), mono kept (given) or dropped; resumable by sample id
+        with StoreWriter(out, cfg.config_hash(), shard_size=cfg.shard_size, resume=ctx.resume) as w:
+            done = w.done_ids
+            for i in ctx.progress(range(len(src)), total=len(src), desc="pseudo-label"):
+                s = src[i]
+                if s.id in done:
+                    continue
+                w.add(pseudo_label_sample(s, cfg, s.mono if cfg.mono == "given" else None))
+            w.close()
+    if cfg.mono == "depth_anything" and not _labelled(ctx.out_dir):
+        # pass 2: Depth Anything on every left image through the generator's Ray Data actor pool; it rewrites
+        # *this stage's own* store with a safe swap that resumes if cut off (the input store is never touched)
+        from booster.generate.pseudo_label import pseudo_label_store
 
-        backend = build_depth_backend("depth_anything", model=cfg.depth_model, short_side=cfg.depth_short_side)
-    with StoreWriter(ctx.out_dir / STORE, cfg.config_hash(), shard_size=cfg.shard_size, resume=ctx.resume) as w:
-        done = w.done_ids
-        for i in ctx.progress(range(len(src)), total=len(src), desc="pseudo-label"):
-            s = src[i]
-            if s.id in done:
-                continue
-            if cfg.mono == "given":
-                mono = s.mono
-            elif cfg.mono == "none":
-                mono = None
-            else:
-                mono = minmax_normalize(backend([s.left])[0]).astype(np.float32)
-            w.add(pseudo_label_sample(s, cfg, mono))
-        manifest = w.close()
-    return _store_result(manifest, ctx)
+        pseudo_label_store(out, cfg.depth.model_copy(update={"overwrite": True}), progress=True)
+        (ctx.out_dir / ".mono_done").write_text(cfg.depth.config_hash())
+    from booster.data.store import read_manifest
+
+    return _store_result(read_manifest(out), ctx)
+
+
+def _labelled(out_dir) -> bool:
+    return (out_dir / ".mono_done").is_file()
