@@ -13,6 +13,7 @@ from .helpers import make_store
 pytestmark = pytest.mark.timeout(180)
 
 
+@pytest.mark.slow  # ~35 s with the machine under load (MLflow's first DB creation alone took 13 s)
 def test_cli_local_train_logs_to_mlflow(tmp_path, mlflow_uri, capsys):
     from mlflow import MlflowClient
 
