@@ -96,7 +96,10 @@ def records_frame(records: list[Record]):
         return row["value"] - base.get((row["group"], row["baseline"], row["benchmark"], row["metric"]), math.nan)
 
     df["delta"] = df.apply(delta, axis=1) if len(df) else []
-    return df.sort_values(["group", "benchmark", "metric", "arm"]).reset_index(drop=True)
+    # groups and arms keep the order of the workflow file (records arrive in stage declaration order)
+    group_rank = {g: i for i, g in enumerate(dict.fromkeys(df["group"]))}
+    df["_g"], df["_o"] = df["group"].map(group_rank), range(len(df))
+    return df.sort_values(["_g", "benchmark", "metric", "_o"]).drop(columns=["_g", "_o"]).reset_index(drop=True)
 
 
 def _arm_order(sub) -> list[str]:
@@ -160,7 +163,8 @@ def bar_charts(df, out_dir: Path) -> list[Path]:
     out_dir.mkdir(parents=True, exist_ok=True)
     paths = []
     for bench, sub in df.groupby("benchmark"):
-        metrics = list(dict.fromkeys(sub["metric"]))
+        rank = {m: i for i, m in enumerate(DEFAULT_METRICS)}
+        metrics = sorted(dict.fromkeys(sub["metric"]), key=lambda m: (rank.get(m, len(rank)), m))
         fig, axes = plt.subplots(1, len(metrics), figsize=(max(4.0, 1.0 + 0.55 * sub["arm"].nunique()) * len(metrics) ** 0.5 + 2.5 * len(metrics), 3.8), squeeze=False)
         for ax, metric in zip(axes[0], metrics):
             m = sub[sub["metric"] == metric]

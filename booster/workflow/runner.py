@@ -9,7 +9,6 @@ run links to the run that produced it. A failed stage fails its dependents; the 
 from __future__ import annotations
 
 import os
-import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path

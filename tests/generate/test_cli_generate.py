@@ -50,7 +50,7 @@ def test_sigkill_then_same_command_finishes_identically(tmp_path):
     env["HOME"] = str(tmp_path / "home")
     env.pop("RAY_AUTH_TOKEN_PATH", None)
     (tmp_path / "home").mkdir()
-    n = 10
+    n = 16
     args = ["generate", "--procedural", str(n), "--procedural-size", "64x96", "--config", str(cfg), "--no-progress"]
 
     def run(out, kill_after_shards=None):

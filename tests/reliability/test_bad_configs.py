@@ -144,3 +144,20 @@ def test_real_process_exit_status_2_without_traceback(tmp_path):
         err = r.stderr.strip().splitlines()
         assert "Traceback" not in r.stderr and len(err) == 1 and needle in err[0], r.stderr
     assert not (tmp_path / "o").exists()
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(300)
+def test_cli_train_missing_store_names_it(tmp_path, capsys, mlflow_uri):
+    """A store path that does not exist: exit 2, the path named, no traceback. (Before the error, the
+    training sets up MLflow, whose INFO lines also reach stderr: reported to the train owner.)"""
+    pytest.importorskip("booster.train.local")
+    cfg = tmp_path / "train.yaml"
+    cfg.write_text(yaml.safe_dump({"stores": [{"path": str(tmp_path / "no_store")}], "output_dir": str(tmp_path / "runs"),
+                                   "model": {"name": "stereobase", "config": {"size": "tiny"}}, "steps": 1}))
+    capsys.readouterr()
+    assert main(["train", "--local", "--config", str(cfg)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "Traceback" not in err
+    ours = [ln for ln in err.splitlines() if ln.startswith("booster train: error: ")]
+    assert len(ours) == 1 and str(tmp_path / "no_store") in ours[0], err

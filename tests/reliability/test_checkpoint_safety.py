@@ -98,7 +98,7 @@ def test_training_state_pickle_is_refused(training_checkpoint, tmp_path):
     with pytest.raises(Exception) as e:
         read_state(d)
     assert "weights_only" in str(e.value) or "Unsupported global" in str(e.value) or "state.pt" in str(e.value)
-    with pytest.raises(Exception):
+    with pytest.raises(Exception, match="(?i)weights.only|state.pt"):
         load_training_checkpoint(d, build_model("stereobase", {"size": "tiny"}))
     assert not marker.exists()
 
@@ -125,6 +125,23 @@ def test_evaluate_checkpoint_predictor_refuses_pickles(training_checkpoint, tmp_
     with pytest.raises(Exception):
         predictor.setup()
     assert not marker.exists()
+
+
+@pytest.mark.timeout(120)
+def test_training_worker_restore_refuses_a_planted_state(training_checkpoint, tmp_path):
+    """The restore path a restarted Ray Train worker takes (train_worker with restore_dir)."""
+    loop = pytest.importorskip("booster.train.loop")
+    from tests.train.helpers import make_store, tiny_config
+
+    store = make_store(tmp_path / "store", n=2, h=64, w=128)
+    cfg = tiny_config([{"path": str(store)}], tmp_path / "out", model={"name": "stereobase", "config": {"size": "tiny"}})
+    d = _copy(training_checkpoint, tmp_path / "evil_restore")
+    marker = tmp_path / "marker_restore"
+    _plant(d / "state.pt", marker)
+    with pytest.raises(Exception, match="(?i)weights.only|state.pt"):
+        loop.train_worker(cfg, loop.WorkerContext(restore_dir=str(d), checkpoint_root=str(tmp_path / "ck")))
+    assert not marker.exists()
+    assert not (tmp_path / "ck").exists() or not any((tmp_path / "ck").iterdir())  # no step was trained
 
 
 def test_vgg19_pth_pickle_is_refused(tmp_path):

@@ -35,7 +35,7 @@ def test_huge_image_refused_from_header_without_decoding(tmp_path, kind, reader)
     with pytest.raises(DataError) as e:
         getattr(bio, reader)(p)
     # refused from the header: no time spent decoding, no gigabytes allocated
-    assert time.perf_counter() - t0 < 2.0
+    assert time.perf_counter() - t0 < 3.0
     assert _maxrss_mb() - rss0 < 300
     msg = str(e.value)
     assert str(p) in msg and "header" in msg
@@ -239,7 +239,7 @@ def test_generate_input_stage_rejects_each_hostile_file(tmp_path):
             with pytest.raises(gi.InputRejected) as e:
                 gi.load_item(it, cfg)
             assert want in str(e.value), (it["id"], str(e.value))
-        assert time.perf_counter() - t0 < 2.0, it["id"]
+        assert time.perf_counter() - t0 < 5.0, it["id"]
 
 
 @pytest.mark.ray

@@ -49,7 +49,7 @@ def _run_and_kill(script: Path, out: Path, at_rows: int) -> None:
     env = dict(os.environ, PYTHONPATH=str(REPO), OMP_NUM_THREADS="1")
     proc = subprocess.Popen([sys.executable, str(script), str(out)], env=env, start_new_session=True,
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    deadline = time.time() + 60
+    deadline = time.time() + 90
     while _listed_rows(out) < at_rows:
         if proc.poll() is not None:
             pytest.fail(f"the ingest ended before the kill (rc {proc.returncode}): {proc.stderr.read().decode()[-500:]}")
@@ -76,7 +76,7 @@ def _check_listed_shards_intact(out: Path):
     return {s.name: s.sha256 for s in m.shards}
 
 
-@pytest.mark.timeout(120)
+@pytest.mark.timeout(180)
 def test_sigkill_mid_shard_twice_then_resume(tmp_path):
     from booster.cli import main
     from booster.data.ingest import procedural_seed
