@@ -74,7 +74,8 @@ def train_loop(config: dict[str, Any]) -> None:
         if ckpt is not None:
             restore = ckpt.to_directory(os.path.join(tmp, "restore"))
         ctx = WorkerContext(rank=rank, world_size=world, device=device, restore_dir=restore, report=report,
-                            log_metrics=sink, checkpoint_root=os.path.join(tmp, "out"))
+                            log_metrics=sink, checkpoint_root=os.path.join(tmp, "out"),
+                            train_run_id=config.get("mlflow_run_id"))
         train_worker(cfg, ctx)
 
 

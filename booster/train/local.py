@@ -34,7 +34,8 @@ def run_local(cfg: TrainConfig, config_path: str | None = None) -> TrainResult:
 
     sink = ttrack.MetricSink(run_id, uri) if run_id else None
     try:
-        train_worker(cfg, WorkerContext(report=report, log_metrics=sink, checkpoint_root=str(run_dir)))
+        train_worker(cfg, WorkerContext(report=report, log_metrics=sink, checkpoint_root=str(run_dir),
+                                         train_run_id=run_id))
     except BaseException:
         if run_id:
             ttrack.finish(run_id, uri, "FAILED")

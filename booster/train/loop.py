@@ -59,6 +59,9 @@ class WorkerContext:
     model_fn: Callable[[TrainConfig], torch.nn.Module] | None = None  # default: booster.models.build_model
     stores: list[Any] | None = None  # already-open stores (tests); default: open cfg.stores
     on_step: Callable[[int, dict[str, float]], None] | None = None  # every step (tests, progress)
+    #: MLflow run id of this training; written into every checkpoint (state.pt extra.mlflow_run_id) so that
+    #: evaluations of the checkpoint link back to the run that trained it
+    train_run_id: str | None = None
 
 
 @dataclass
@@ -212,6 +215,8 @@ def train_worker(cfg: TrainConfig, ctx: WorkerContext | None = None) -> TrainSta
             log.info("resumed from %s at step %d", ctx.restore_dir, state.step)
             if ctx.log_metrics is not None:
                 ctx.log_metrics({"resumed_from": float(state.step)}, state.step)
+    if ctx.train_run_id:
+        extra["mlflow_run_id"] = ctx.train_run_id
 
     val_items = None
     if cfg.validation_store and rank == 0:

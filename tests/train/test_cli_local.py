@@ -49,6 +49,10 @@ def test_cli_local_train_logs_to_mlflow(tmp_path, mlflow_uri, capsys):
 
     ck = out.split("checkpoint:")[1].split()[0]
     assert load_checkpoint(ck).name == "stereobase"
+    # the checkpoint names the run that trained it, so evaluations link back to it
+    from booster.evaluate.predictors import read_train_run_id
+
+    assert read_train_run_id(ck) == run_id
 
 
 def test_cli_bad_config_is_one_line_error(tmp_path, capsys):
