@@ -72,7 +72,11 @@ def load_weights_into(model, directory: str | Path, map_location: str | torch.de
     from safetensors.torch import load_file
 
     d = Path(directory)
-    state = load_file(str(d / WEIGHTS), device=str(map_location))
+    try:
+        state = load_file(str(d / WEIGHTS), device=str(map_location))
+    except Exception as err:  # SafetensorError, OSError: a damaged or non-safetensors file
+        raise DataError(f"{d / WEIGHTS}: not a readable safetensors file ({type(err).__name__}: {err}); "
+                        "weights are only ever read as safetensors") from None
     diff = describe_mismatch(model.state_dict(), state)
     if diff:
         raise DataError(f"checkpoint {d} does not fit the '{getattr(model, 'name', type(model).__name__)}' "

@@ -101,9 +101,15 @@ def read_state(directory: str | Path) -> dict[str, Any]:
     path = Path(directory) / STATE_FILE
     if not path.is_file():
         raise DataError(f"{directory}: not a training checkpoint (no {STATE_FILE}); pass a checkpoint directory")
-    state = torch.load(path, map_location="cpu", weights_only=True)
-    if state.get("format_version") != FORMAT_VERSION:
-        raise DataError(f"{path}: checkpoint format {state.get('format_version')} != {FORMAT_VERSION}")
+    try:
+        state = torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as err:  # UnpicklingError for anything beyond tensors and plain containers
+        first = str(err).strip().splitlines()[0] if str(err).strip() else ""
+        raise DataError(f"{path}: refused to load training state ({type(err).__name__}: {first[:160]}); "
+                        "state files may hold only tensors and plain Python data") from None
+    found = state.get("format_version") if isinstance(state, dict) else type(state).__name__
+    if found != FORMAT_VERSION:
+        raise DataError(f"{path}: checkpoint format {found} != {FORMAT_VERSION}")
     return state
 
 

@@ -221,8 +221,6 @@ def test_no_code_path_unpickles_files():
     assert problems == []
 
 
-@pytest.mark.xfail(strict=False, reason="reported to models/train: a refused pickle surfaces as UnpicklingError / "
-                   "SafetensorError (a CLI traceback), not a DataError naming the file")
 def test_tampered_checkpoint_is_a_data_error_naming_the_file(training_checkpoint, tmp_path):
     from booster.errors import DataError
     from booster.models import load_checkpoint
