@@ -32,6 +32,11 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     g.add_argument("--width", type=int, default=512, help="image width in pixels (default 512)")
     g.add_argument("--max-disp", type=float, default=48.0, help="largest disparity in pixels (default 48)")
     g.add_argument("--seed", type=int, default=0, help="base seed; the same seed gives the same scenes (default 0)")
+    p.add_argument("--max-pixels", type=int, default=None, metavar="N",
+                   help="reject images whose header claims more than N pixels, before decoding them "
+                        "(default: $BOOSTER_MAX_IMAGE_PIXELS or 100 MP)")
+    p.add_argument("--min-side", type=int, default=None, metavar="PX",
+                   help="reject images with a side shorter than PX pixels (default 8)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
 
 
@@ -71,6 +76,10 @@ def run(args: argparse.Namespace) -> int:
         "seed": args.seed,
         "shard_size": args.shard_size,
     }
+    if args.max_pixels is not None:
+        data["max_pixels"] = args.max_pixels
+    if args.min_side is not None:
+        data["min_side"] = args.min_side
     if data["source"] == "procedural":
         data["procedural"] = {"height": args.height, "width": args.width, "max_disp": args.max_disp}
     cfg = parse_config(IngestConfig, data, source="ingest options")

@@ -90,7 +90,12 @@ class TrainConfig(Config):
     def _check(self) -> "TrainConfig":
         from booster.data.mixing import validate_ratios
 
-        validate_ratios({self.store_name(i): s.ratio for i, s in enumerate(self.stores)}, field="stores")
+        from booster.errors import ConfigError
+
+        try:
+            validate_ratios({self.store_name(i): s.ratio for i, s in enumerate(self.stores)}, field="stores")
+        except ConfigError as err:  # re-raised as ValueError so pydantic reports it with the file name
+            raise ValueError(str(err)) from None
         if self.batch_size % (self.workers * self.grad_accum):
             raise ValueError(
                 f"batch_size {self.batch_size} must be divisible by workers x grad_accum "

@@ -24,6 +24,15 @@ from booster.data.augment import StereoAugment, center_crop
 from booster.data.mixing import MixedDataset, MixedSampler
 
 
+def check_stores(cfg) -> None:
+    """Open every training (and validation) store once, so a missing or damaged one is a DataError naming
+    its path before any worker, MLflow run or output directory is created."""
+    for s in cfg.stores:
+        open_store(s.path)
+    if getattr(cfg, "validation_store", None):
+        open_store(cfg.validation_store)
+
+
 def open_store(path: str):
     from booster.data.store import StereoStore
 

@@ -121,6 +121,9 @@ def run_training(
     elif cfg is None:
         raise ConfigError("run_training needs a TrainConfig or resume=<run dir>")
 
+    from booster.train.data import check_stores
+
+    check_stores(cfg)
     storage = Path(cfg.output_dir).resolve()
     name = cfg.run_name()
     run_dir = storage / name

@@ -18,6 +18,9 @@ def run_local(cfg: TrainConfig, config_path: str | None = None) -> TrainResult:
     if cfg.workers != 1:
         cfg = cfg.model_copy(update={"workers": 1})
         TrainConfig.model_validate(cfg.model_dump())  # batch divisibility re-checked
+    from booster.train.data import check_stores
+
+    check_stores(cfg)
     run_dir = Path(cfg.output_dir).resolve() / cfg.run_name()
     if (run_dir / RUN_FILE).exists():
         raise UserError(f"run directory {run_dir} already exists; set a different `name`")
