@@ -70,9 +70,12 @@ def test_sigkill_then_same_command_finishes_identically(tmp_path):
         proc.wait(timeout=30)
 
     run(tmp_path / "a", kill_after_shards=1)
-    from booster.data.store import read_manifest
+    from booster.data.store import MANIFEST_NAME, read_manifest
 
-    assert not read_manifest(tmp_path / "a").complete
+    # the kill may land between the first shard's rename and its manifest update: then there is no
+    # manifest yet and the resume adopts the renamed shard
+    if (tmp_path / "a" / MANIFEST_NAME).exists():
+        assert not read_manifest(tmp_path / "a").complete
     run(tmp_path / "a")
     run(tmp_path / "b")
     a, b = _samples(tmp_path / "a"), _samples(tmp_path / "b")

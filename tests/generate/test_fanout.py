@@ -44,6 +44,8 @@ def test_generate_procedural_resume_after_crash_equals_uninterrupted(ray_session
 
     part = read_manifest(tmp_path / "crash")
     assert not part.complete and 0 < part.rows < 7
+    # the worst moment of a kill: shards renamed, manifest never written; the resume adopts the shards
+    (tmp_path / "crash" / "manifest.json").unlink()
     # resume with other batching / worker settings: they are not part of the store's hash nor of the samples
     resumed = run_generate(items, tmp_path / "crash", _cfg(batch_size=3, inpaint_workers=2), desc, proc_shape=PROC,
                            progress=False)

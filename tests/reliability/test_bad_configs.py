@@ -60,8 +60,11 @@ def test_mixing_ratios_rejected_naming_the_field(ratios, field):
 
 def test_train_config_zero_ratio_sum_names_stores():
     tc = pytest.importorskip("booster.train.config")
-    with pytest.raises(ConfigError, match="field 'stores'.*sum to 0"):
-        tc.TrainConfig(stores=[{"path": "a", "ratio": 0}, {"path": "b", "ratio": 0.0}])
+    from booster.config import parse_config
+
+    with pytest.raises(ConfigError, match="train.yaml.*field 'stores'.*sum to 0"):
+        parse_config(tc.TrainConfig, {"stores": [{"path": "a", "ratio": 0}, {"path": "b", "ratio": 0.0}]},
+                     source="train.yaml")
 
 
 def test_source_options_and_roots(tmp_path):

@@ -41,4 +41,6 @@ def tiny_config(stores: list[dict], out: Path, **over) -> TrainConfig:
         workers=1, output_dir=str(out), seed=0, mlflow={"enabled": False, "log_every": 1}, progress=False,
     )
     base.update(over)
-    return TrainConfig.model_validate(base)
+    from booster.config import parse_config
+
+    return parse_config(TrainConfig, base, source="tiny train config")  # the user path: ConfigError on bad input

@@ -1,0 +1,60 @@
+"""End-to-end check of the geometric conventions: a tiny StereoBase learns to match a textured
+random-dot scene (a random background disparity plus a nearer rectangle) well beyond what any constant
+prediction can reach. A sign or scale error anywhere (volumes, lookup, upsampling) would stall it at
+the constant's error."""
+
+import pytest
+import torch
+import torch.nn.functional as F
+
+from booster.models import build_model
+
+
+def random_dot_pair(gen: torch.Generator, h: int = 64, w: int = 128):
+    """left[x] = right[x - d]: background disparity in [2, 12], a 24x28 rectangle 4-8 px nearer."""
+    def texture(hh, ww):  # smooth enough to survive the 1/4 resolution of the cost volume
+        return F.interpolate(torch.rand(1, 3, hh // 2, ww // 2, generator=gen), scale_factor=2, mode="bilinear")[0] * 255
+
+    bg = int(torch.randint(2, 13, (1,), generator=gen))
+    fg = bg + int(torch.randint(4, 9, (1,), generator=gen))
+    right = texture(h, w + 32)[:, :, 32:].contiguous()
+    disp = torch.full((h, w), float(bg))
+    y0 = int(torch.randint(8, h - 40, (1,), generator=gen))
+    x0 = int(torch.randint(24, w - 30, (1,), generator=gen))
+    disp[y0:y0 + 24, x0:x0 + 28] = fg
+    src = (torch.arange(w).view(1, -1) - disp.long()).clamp(min=0)
+    left = torch.gather(right, 2, src.unsqueeze(0).expand(3, h, w)).clone()
+    patch = texture(24, 28)
+    left[:, y0:y0 + 24, x0:x0 + 28] = patch
+    right[:, y0:y0 + 24, x0 - fg:x0 - fg + 28] = patch
+    return left, right, disp.unsqueeze(0)
+
+
+def batch(gen, n):
+    ls, rs, ds = zip(*(random_dot_pair(gen) for _ in range(n)))
+    return torch.stack(ls), torch.stack(rs), torch.stack(ds)
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(900)
+def test_tiny_stereobase_learns_to_match():
+    torch.manual_seed(0)
+    gen = torch.Generator().manual_seed(0)
+    model = build_model("stereobase", {"size": "tiny"}).train()
+    opt = torch.optim.AdamW(model.parameters(), lr=1e-3)
+    valid = (torch.arange(128) >= 20).view(1, 1, 1, -1).float()  # left border: no partner in the right view
+    for _ in range(160):
+        left, right, gt = batch(gen, 2)
+        out = model(left, right, iters=3)
+        loss = ((out["init_disp"] - gt).abs() * valid).mean()
+        loss = loss + sum(0.9 ** (2 - i) * ((p - gt).abs() * valid).mean() for i, p in enumerate(out["disp_preds"]))
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+    model.eval()
+    left, right, gt = batch(torch.Generator().manual_seed(123), 6)
+    with torch.no_grad():
+        pred = model(left, right, iters=3)["disp"]
+    epe = (pred - gt).abs()[..., 20:].mean().item()
+    best_constant = (gt - gt[..., 20:].median()).abs()[..., 20:].mean().item()
+    assert epe < 0.75 * best_constant, (epe, best_constant)
