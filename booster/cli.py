@@ -17,6 +17,11 @@ import os
 import pkgutil
 import sys
 
+# OpenMP threads that spin while waiting make torch many times slower whenever another process (a Ray
+# worker, a data loader) shares the cores; passive waiting costs nothing measurable on an idle machine.
+# Set before torch is imported (commands import it lazily); Ray workers inherit it.
+os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
+
 import booster.commands as commands_pkg
 from booster.errors import UserError
 

@@ -20,6 +20,7 @@ os.environ.setdefault("MLFLOW_DISABLE_TELEMETRY", "true")
 os.environ.setdefault("DO_NOT_TRACK", "1")
 os.environ.setdefault("TOKENIZERS_PARALLELISM", "false")
 os.environ.setdefault("RAY_DEDUP_LOGS", "0")
+os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")  # see booster/cli.py
 # Local test clusters listen on loopback only; token auth would need a token file per session.
 os.environ.setdefault("RAY_AUTH_MODE", "disabled")
 
