@@ -65,13 +65,16 @@ def test_ray_job_submit_runs_a_workflow(tmp_path):
             assert time.time() < deadline, probe.stderr[-2000:]
             time.sleep(2)
         out_dir = tmp_path / "outputs"
-        submit = subprocess.run(
-            [str(BIN / "ray"), "job", "submit", "--address", address, "--working-dir", ".",
-             "--runtime-env", "infra/ray/runtime_env.yaml", "--",
-             "booster", "workflow", "run", "workflows/smoke.yaml", "--set", "scale=tiny",
-             "--set", f"output_dir={out_dir}"],
-            cwd=ROOT, env=env, capture_output=True, text=True, timeout=300)
-        log = submit.stdout + submit.stderr
+        cmd = [str(BIN / "ray"), "job", "submit", "--address", address, "--working-dir", ".",
+               "--runtime-env", "infra/ray/runtime_env.yaml", "--",
+               "booster", "workflow", "run", "workflows/smoke.yaml", "--set", "scale=tiny",
+               "--set", f"output_dir={out_dir}"]
+        for _ in range(30):  # the job server answers before the node's dashboard agent is up
+            submit = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True, timeout=300)
+            log = submit.stdout + submit.stderr
+            if "No available agent to submit job" not in log:
+                break
+            time.sleep(3)
         assert submit.returncode == 0, log[-4000:]
         assert "succeeded" in log, log[-4000:]
     finally:
