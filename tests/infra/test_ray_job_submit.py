@@ -65,18 +65,29 @@ def test_ray_job_submit_runs_a_workflow(tmp_path):
             assert time.time() < deadline, probe.stderr[-2000:]
             time.sleep(2)
         out_dir = tmp_path / "outputs"
-        cmd = [str(BIN / "ray"), "job", "submit", "--address", address, "--working-dir", ".",
-               "--runtime-env", "infra/ray/runtime_env.yaml", "--",
+        job_id = f"booster-smoke-{os.getpid()}-{int(time.time())}"
+        cmd = [str(BIN / "ray"), "job", "submit", "--address", address, "--submission-id", job_id, "--no-wait",
+               "--working-dir", ".", "--runtime-env", "infra/ray/runtime_env.yaml", "--",
                "booster", "workflow", "run", "workflows/smoke.yaml", "--set", "scale=tiny",
                "--set", f"output_dir={out_dir}"]
         for _ in range(30):  # the job server answers before the node's dashboard agent is up
-            submit = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True, timeout=300)
-            log = submit.stdout + submit.stderr
-            if "No available agent to submit job" not in log:
+            submit = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True, timeout=120)
+            if "No available agent to submit job" not in submit.stdout + submit.stderr:
                 break
             time.sleep(3)
-        assert submit.returncode == 0, log[-4000:]
-        assert "succeeded" in log, log[-4000:]
+        assert submit.returncode == 0, (submit.stdout + submit.stderr)[-3000:]
+        ray_job = lambda *a: subprocess.run([str(BIN / "ray"), "job", *a, "--address", address, job_id],  # noqa: E731
+                                            env=env, capture_output=True, text=True, timeout=60)
+        deadline = time.time() + 240
+        status = ""
+        while time.time() < deadline:
+            status = ray_job("status").stdout
+            if any(w in status for w in ("SUCCEEDED", "FAILED", "STOPPED")):
+                break
+            time.sleep(3)
+        logs = ray_job("logs").stdout
+        assert "SUCCEEDED" in status, f"job status: {status[-500:]}\nlogs:\n{logs[-4000:]}"
+        assert "✓ total ran" in logs and "MLflow: workflow run" in logs, logs[-3000:]
     finally:
         if head.poll() is None:
             os.killpg(head.pid, signal.SIGTERM)  # `ray start --block` stops what it started
