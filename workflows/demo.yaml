@@ -61,6 +61,18 @@ profiles:
       evaluate:
         benchmark_options: {procedural: {count: 2}}
         eval: {iters: 2, figures: false, keep_predictions: false}
+  # The longer CPU recipe (about an hour on 2 cores): `booster demo --set scale=cpu_hour`.
+  # Larger scenes with disparities up to 64 px (the motorcycle pair reaches 60 px), random scale/stretch
+  # augmentation, 128x256 crops, 2000 steps.
+  cpu_hour:
+    vars: {steps: 2000, height: 192, width: 384}
+    defaults:
+      ingest_source: {n: 160, procedural: {max_disp: 64.0}}
+      generate_diffmfs: {procedural: 160, generate: {dmax: 60.0}}
+      train:
+        train:
+          augment: {crop_size: [128, 256], min_log2_scale: -0.3, max_log2_scale: 0.3, spatial_prob: 1.0}
+          checkpoint_every: 250
 
 stages:
   synthetic:  {kind: ingest_source, config: {seed: 0}}
