@@ -21,9 +21,9 @@ from typing import Any, Callable
 
 import numpy as np
 
+from booster.data.manifest import sha256_file  # one checksum helper for stores and weights
 from booster.data.sample import StereoSample
 from booster.errors import UserError
-
 from booster.evaluate.config import SGBMConfig
 
 
@@ -52,12 +52,6 @@ class Predictor:
         return {"kind": type(self).__name__, "name": self.name}
 
 
-def sha256_file(path: str | Path, chunk: int = 1 << 20) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        while block := f.read(chunk):
-            h.update(block)
-    return h.hexdigest()
 
 
 def _torch_device(device: str | None) -> str:
