@@ -47,11 +47,16 @@ def test_ray_job_submit_runs_a_workflow(tmp_path):
                MLFLOW_TRACKING_URI=uri, MLFLOW_DISABLE_TELEMETRY="true", PYTHONUNBUFFERED="1")
     # token auth is on by default: make this cluster's token (under the temp HOME) before starting it
     subprocess.run([str(BIN / "ray"), "get-auth-token", "--generate"], env=env, check=True, capture_output=True, timeout=60)
+    # every fixed default port (dashboard agent 52365, client server 10001, ...) may be held by another Ray
+    # on this machine: a collision leaves the job server with "No available agent", so pick free ones
     gcs, dash = _free_port(), _free_port()
+    ports = [f"--{name}={_free_port()}" for name in (
+        "ray-client-server-port", "dashboard-agent-listen-port", "dashboard-agent-grpc-port",
+        "runtime-env-agent-port", "metrics-export-port", "node-manager-port", "object-manager-port")]
     head = subprocess.Popen(
         [str(BIN / "ray"), "start", "--head", "--block", f"--port={gcs}", "--node-ip-address=127.0.0.1",
          "--dashboard-host=127.0.0.1", f"--dashboard-port={dash}", "--include-dashboard=true", "--num-cpus=2",
-         f"--temp-dir={short / 'ray'}", "--disable-usage-stats"],
+         f"--temp-dir={short / 'ray'}", "--disable-usage-stats", *ports],
         env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, start_new_session=True)
     try:
         address = f"http://127.0.0.1:{dash}"
@@ -70,7 +75,7 @@ def test_ray_job_submit_runs_a_workflow(tmp_path):
                "--working-dir", ".", "--runtime-env", "infra/ray/runtime_env.yaml", "--",
                "booster", "workflow", "run", "workflows/smoke.yaml", "--set", "scale=tiny",
                "--set", f"output_dir={out_dir}"]
-        for _ in range(30):  # the job server answers before the node's dashboard agent is up
+        for _ in range(20):  # the job server may answer before the node's dashboard agent is up
             submit = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True, timeout=120)
             if "No available agent to submit job" not in submit.stdout + submit.stderr:
                 break
