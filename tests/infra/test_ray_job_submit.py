@@ -86,7 +86,7 @@ def test_ray_job_submit_runs_a_workflow(tmp_path):
         deadline = time.time() + 240
         status = ""
         while time.time() < deadline:
-            status = ray_job("status").stdout
+            status = ray_job("status").stdout.upper()  # "... Job 'id' succeeded" / status SUCCEEDED
             if any(w in status for w in ("SUCCEEDED", "FAILED", "STOPPED")):
                 break
             time.sleep(3)
