@@ -35,13 +35,11 @@ def _size(text: str) -> tuple[int, int]:
 
 
 def run(args: argparse.Namespace) -> int:
-    from pathlib import Path
-
     from booster.config import load_config
     from booster.errors import UserError
     from booster.generate.config import GenerateConfig
     from booster.generate.fanout import run_generate
-    from booster.generate.inputs import file_items, procedural_items
+    from booster.generate.inputs import select_items
 
     overrides = list(args.set)
     if args.procedural is not None:
@@ -53,16 +51,7 @@ def run(args: argparse.Namespace) -> int:
             raise UserError(f"--procedural {args.procedural}: give a positive number of images")
         if cfg.depth != "given":
             raise UserError("--procedural images come with their depth: use depth: given")
-        items = procedural_items(args.procedural, cfg.seed)
-        desc = {"procedural": args.procedural, "shape": list(proc_shape)}
-    else:
-        items = file_items(args.images)
-        if not items:
-            raise UserError(f"no images (jpg/jpeg/png/webp/tif/tiff) under {args.images}")
-        desc = {"images": str(Path(args.images).resolve())}
-    if args.limit is not None:
-        items = items[: args.limit]
-        desc["limit"] = args.limit
+    items, desc = select_items(args.images, args.procedural, cfg.seed, args.limit, proc_shape)
     manifest = run_generate(items, args.out, cfg, desc, proc_shape=proc_shape, progress=not args.no_progress)
     print(f"{args.out}: {manifest.rows} samples in {len(manifest.shards)} shards, {len(manifest.rejected)} inputs rejected")
     for r in manifest.rejected[:10]:

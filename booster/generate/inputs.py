@@ -46,6 +46,27 @@ def procedural_items(n: int, seed: int = 0) -> list[dict]:
     return [{"id": f"procedural-sv-{i:06d}", "path": "", "proc_seed": int(seed) * 1_000_003 + i} for i in range(int(n))]
 
 
+def select_items(images: str | Path | None, procedural: int | None, seed: int,
+                 limit: int | None = None, proc_shape: tuple[int, int] = (256, 512)) -> tuple[list[dict], dict]:
+    """The work list of a generation job and its description (for the manifest): ``procedural`` images
+    (with their given depth) or the image files under ``images``, cut to the first ``limit``.
+    Raises UserError when a folder holds no image."""
+    from booster.errors import UserError
+
+    if procedural is not None:
+        items = procedural_items(procedural, seed)
+        desc: dict = {"procedural": procedural, "shape": list(proc_shape)}
+    else:
+        items = file_items(images)
+        if not items:
+            raise UserError(f"no images (jpg/jpeg/png/webp/tif/tiff) under {images}")
+        desc = {"images": str(Path(images).resolve())}
+    if limit is not None:
+        items = items[:limit]
+        desc["limit"] = limit
+    return items, desc
+
+
 def find_depth(path: Path) -> Path | None:
     for suf in DEPTH_SUFFIXES:
         cand = path.with_name(path.stem + suf)

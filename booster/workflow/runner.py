@@ -55,6 +55,29 @@ class RunSummary:
         return "\n".join(lines)
 
 
+#: seconds between progress lines for running stages
+HEARTBEAT_S = 20.0
+
+
+def last_progress_line(log_path: str | Path, tail_bytes: int = 4096, width: int = 150) -> str:
+    """The newest progress fragment of a stage log: the text after the last newline or carriage return
+    (tqdm redraws its bar with ``\r``), stripped and cut to ``width``; "" when there is no log yet."""
+    try:
+        with open(log_path, "rb") as f:
+            f.seek(0, os.SEEK_END)
+            size = f.tell()
+            f.seek(max(0, size - tail_bytes))
+            text = f.read().decode("utf-8", errors="replace")
+    except OSError:
+        return ""
+    pieces = [p.strip() for p in text.replace("\r", "\n").split("\n")]
+    pieces = [p for p in pieces if p]
+    if not pieces:
+        return ""
+    line = pieces[-1]
+    return line if len(line) <= width else line[: width - 3] + "..."
+
+
 def _short_config(s: ResolvedStage, limit: int = 300) -> str:
     import json
 
@@ -310,7 +333,11 @@ def run_workflow(
                     if not progressed:
                         break
                     continue
-                ready, _ = ray.wait(list(in_flight), num_returns=1)
+                ready, _ = ray.wait(list(in_flight), num_returns=1, timeout=HEARTBEAT_S)
+                if not ready:  # still running: show where each running stage is
+                    for s, _, t0 in in_flight.values():
+                        line = last_progress_line(stage_dir(wf.output_root, s.kind, s.key) / "stage.log")
+                        echo(f"{stamp()} … {s.id} ({time.time() - t0:.0f} s){': ' + line if line else ''}")
                 for ref in ready:
                     s, run_id, t0 = in_flight.pop(ref)
                     keys_in_flight.discard(s.key)

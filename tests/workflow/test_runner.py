@@ -95,3 +95,15 @@ def test_ray_failure_and_missing_resource(tmp_path, ray_session):
     assert s.stages["b"].status == "failed" and "no_such_gpu_pool" in s.stages["b"].error
     assert s.stages["total"].status == "upstream_failed"
     assert s.stages["a"].status == "ran" and s.stages["only_a"].status == "ran"
+
+
+def test_last_progress_line_reads_the_newest_tqdm_fragment(tmp_path):
+    from booster.workflow.runner import last_progress_line
+
+    log = tmp_path / "stage.log"
+    assert last_progress_line(log) == ""  # no log yet
+    log.write_bytes(b"=== stage train\nstarting\ntrain:  1%| 2/300 [00:03<08:12]\rtrain:  2%| 6/300 [00:08<06:53]\r")
+    assert last_progress_line(log) == "train:  2%| 6/300 [00:08<06:53]"
+    log.write_bytes(b"x" * 10000 + b"\nlast line " + b"y" * 300)
+    out = last_progress_line(log, width=40)
+    assert out.startswith("last line y") and out.endswith("...") and len(out) == 40

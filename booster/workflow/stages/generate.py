@@ -7,7 +7,6 @@ from __future__ import annotations
 from pydantic import Field, model_validator
 
 from booster.config import Config
-from booster.errors import ConfigError
 from booster.generate.config import GenerateConfig
 from booster.workflow.registry import Resources, stage
 
@@ -35,23 +34,11 @@ class GenerateStageConfig(Config):
        code=("booster.generate",))
 def generate_diffmfs(cfg: GenerateStageConfig, inputs, ctx):
     """Single-view images -> DiffMFS stereo store (Ray Data: depth / warp / inpaint pools)."""
-    from pathlib import Path
-
     from booster.generate.fanout import run_generate
-    from booster.generate.inputs import file_items, procedural_items
+    from booster.generate.inputs import select_items
 
     shape = (cfg.procedural_height, cfg.procedural_width)
-    if cfg.procedural is not None:
-        items = procedural_items(cfg.procedural, cfg.generate.seed)
-        desc = {"procedural": cfg.procedural, "shape": list(shape)}
-    else:
-        items = file_items(cfg.images)
-        if not items:
-            raise ConfigError(f"generate_diffmfs: no images (jpg/jpeg/png/webp/tif/tiff) under {cfg.images}")
-        desc = {"images": str(Path(cfg.images).resolve())}
-    if cfg.limit is not None:
-        items = items[: cfg.limit]
-        desc["limit"] = cfg.limit
+    items, desc = select_items(cfg.images, cfg.procedural, cfg.generate.seed, cfg.limit, shape)
     manifest = run_generate(items, ctx.out_dir / STORE, cfg.generate, desc, proc_shape=shape, progress=True)
     rows = sum(s.rows for s in manifest.shards)
     ctx.log(f"generated {rows} pairs, {len(manifest.rejected)} inputs rejected")
