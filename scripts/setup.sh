@@ -9,12 +9,14 @@ if [ ! -x .venv/bin/python ]; then
   "$PY" -m venv --system-site-packages .venv
 fi
 VPY=.venv/bin/python
+# pip's own notes about unreachable local index folders are noise; a failing install still fails (pipefail)
+quiet() { grep -v -E "^WARNING: Location .* is ignored" || true; }
 if ! "$VPY" -c "import torch" >/dev/null 2>&1; then
   echo "[setup] no torch found: installing torch==2.13.0"
-  "$VPY" -m pip install -q torch==2.13.0
+  "$VPY" -m pip install -q torch==2.13.0 2>&1 | quiet
 fi
 EXTRA=""
 if [ "${1:-}" = "--test" ]; then EXTRA="[test]"; fi
 echo "[setup] installing booster${EXTRA} and its dependencies"
-"$VPY" -m pip install -q -e ".${EXTRA}" 2>&1 | grep -v -E "^WARNING: Location .* is ignored" || true
+"$VPY" -m pip install -q -e ".${EXTRA}" 2>&1 | quiet
 "$VPY" -c "import booster, torch; print('[setup] booster', booster.__version__, '| torch', torch.__version__)"
