@@ -1,12 +1,16 @@
 """Forward-warp speed at 640x480: the vectorised z-buffer splat against two loop implementations.
 
-* ``forward_warp`` (booster.generate.warp): one np.maximum.at + np.bincount pass, no Python loops.
+* ``forward_warp`` (booster.generate.warp): blocks of rows, np.maximum.at z-buffer + np.add.at on
+  complex128 (two float64 sums per scatter), no per-pixel or per-column Python loops.
 * ``forward_warp_loop``: the straightforward loop over columns and, inside, over pixels (same output).
 * ``column_loop`` (below): a loop over columns only, each column vectorised over its rows; the z-buffer
   and the accumulation each need one pass (same output, checked here).
 
 Usage: OMP_NUM_THREADS=1 .venv/bin/python benchmarks/warp.py [--repeats 10]
-Prints ms per image and the speed-up ratios; exits 1 if the vectorised warp is < 20x the per-pixel loop.
+Prints ms per image and the speed-up ratios; exits 1 if the vectorised warp is < 20x the per-column loop
+or < 20x the per-pixel loop. The two fast candidates are timed interleaved (the shared machine's load
+hits both alike); the ratio of the medians and the ratio of the best times are both printed, the pass
+check uses the ratio of the best times (the least disturbed run of each).
 """
 
 from __future__ import annotations
@@ -82,18 +86,21 @@ def main() -> int:
         t, (col_right, col_holes) = timeit(lambda: column_loop(img, disp), 1)
         tc.append(t)
     t_vec, t_col = float(np.median(tv)), float(np.median(tc))
+    b_vec, b_col = min(tv), min(tc)
     ratios = np.array(tc) / np.array(tv)
     t_loop, loop = timeit(lambda: forward_warp_loop(img, disp), 1)
     assert (col_holes == ref.holes).all() and np.abs(col_right.astype(int) - ref.right).max() <= 1
     assert (loop.holes == ref.holes).all() and np.abs(loop.right.astype(int) - ref.right).max() <= 1
     print(f"640x480 forward warp, disparity up to {disp.max():.1f} px, holes {ref.holes.mean():.3%}")
-    print(f"  vectorised (np.maximum.at + bincount): {t_vec:9.2f} ms/image (median of {args.repeats})")
-    print(f"  per-column loop, rows vectorised    : {t_col:9.2f} ms/image  -> vectorised is {t_col / t_vec:6.1f}x faster"
+    print(f"  vectorised (row blocks, complex add.at): {t_vec:9.2f} ms/image median, {b_vec:8.2f} best of {args.repeats}")
+    print(f"  per-column loop, rows vectorised      : {t_col:9.2f} ms/image median, {b_col:8.2f} best"
+          f"  -> vectorised is {t_col / t_vec:6.1f}x (medians), {b_col / b_vec:6.1f}x (best)"
           f" (paired ratios {ratios.min():.1f}-{ratios.max():.1f}x)")
-    print(f"  per-column per-pixel Python loop    : {t_loop:9.2f} ms/image  -> vectorised is {t_loop / t_vec:6.1f}x faster")
-    ok = t_loop / t_vec >= 20
-    print("PASS" if ok else "FAIL", "(>= 20x against the straightforward per-pixel loop)")
-    return 0 if ok else 1
+    print(f"  per-column per-pixel Python loop      : {t_loop:9.2f} ms/image  -> vectorised is {t_loop / t_vec:6.1f}x faster (medians)")
+    ok_col, ok_loop = b_col / b_vec >= 20, t_loop / t_vec >= 20
+    print("PASS" if ok_col else "FAIL", "(>= 20x against the per-column loop, best times)")
+    print("PASS" if ok_loop else "FAIL", "(>= 20x against the straightforward per-pixel loop)")
+    return 0 if ok_col and ok_loop else 1
 
 
 if __name__ == "__main__":

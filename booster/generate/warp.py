@@ -14,7 +14,9 @@ Outputs: the right image, the hole mask (no accepted contribution reached that r
 left view's non-occlusion mask (the left pixel's nearest-column contribution lies inside the image
 and was accepted, i.e. the pixel is visible in the right view).
 
-Everything is vectorised: one ``np.maximum.at`` builds the z-buffer, ``np.bincount`` accumulates.
+Everything is vectorised, in blocks of rows (every splat stays in its row, so blocks are independent
+and their temporaries stay cache-sized): ``np.maximum.at`` builds the z-buffer, ``np.add.at`` on
+complex128 accumulates two float64 sums (weight and weighted channels) per scatter.
 :func:`forward_warp_loop` is the straightforward per-column, per-pixel Python loop with the same
 semantics; tests use it as an oracle and ``benchmarks/warp.py`` as the baseline.
 """
@@ -41,6 +43,9 @@ def _as_hwc(image: np.ndarray) -> np.ndarray:
     return img[..., None] if img.ndim == 2 else img
 
 
+_CHUNK = 1 << 16  # source pixels per block of rows: keeps the temporaries cache-sized and reused
+
+
 def forward_warp(image: np.ndarray, disp: np.ndarray, valid: np.ndarray | None = None,
                  eps: float = 0.5) -> WarpResult:
     """Warp ``image`` (H, W[, C]) with left-view ``disp`` (H, W, px) to the right view.
@@ -55,86 +60,122 @@ def forward_warp(image: np.ndarray, disp: np.ndarray, valid: np.ndarray | None =
     src_ok = np.isfinite(d)
     if valid is not None:
         src_ok &= np.asarray(valid, bool)
-    d = np.where(src_ok, d, 0.0).astype(np.float32)
 
     n = h * w
     flat_img = img.reshape(-1, c)
+    out = np.empty((n, c))  # (N, C) float64 normalised colour
+    wsum = np.empty(n)  # (N,) accepted weight
+    nonocc = np.zeros(n, bool)
     if src_ok.mean() < 0.5:  # few sources (e.g. the EA carried pixels): work on their indices only
         sel = np.flatnonzero(src_ok)  # (M,)
         dflat = d.reshape(-1)[sel]
-        xcol = (sel % w).astype(np.float32)
-        row_base = sel - sel % w
-        flat_img = flat_img[sel]
-        ok = np.ones(sel.size, bool)
-    else:
-        sel = None
-        dflat = d.reshape(-1)
-        xcol = np.tile(np.arange(w, dtype=np.float32), h)
-        row_base = np.repeat(np.arange(h, dtype=np.int64) * w, w)  # (N,)
-        ok = src_ok.reshape(-1)
-    xt = xcol - dflat  # (N,) target column
-    x0f = np.floor(xt)
-    frac = xt - x0f  # (N,) in [0, 1)
-    x0 = x0f.astype(np.int64)  # (N,)
-
-    # two contributions per left pixel (k = 0: column floor(x_t), k = 1: floor(x_t) + 1); unusable ones
-    # are routed to a dummy bin n with weight 0
-    contrib = []
-    for k, wk in ((0, 1.0 - frac), (1, frac)):
-        tx = x0 + k
-        okk = ok & (tx >= 0) & (tx < w) & (wk > _MIN_W)
-        contrib.append((np.where(okk, row_base + tx, n), wk, okk))  # (N,) target, (N,) weight, (N,) usable
-
-    near = x0 + (frac >= 0.5)  # nearest target column of each source
-    inside = ok & (near >= 0) & (near < w)
-    near_idx = np.where(inside, row_base + near, n)
-
-    # bins: every right pixel + the dummy (dense), or only the pixels reached + the dummy (sparse)
-    if sel is None:
-        bins, nb = None, n + 1
-    else:
-        m = dflat.size
-        bins, inv = np.unique(np.concatenate([contrib[0][0], contrib[1][0], near_idx, [n]]), return_inverse=True)
-        contrib = [(inv[:m], contrib[0][1], contrib[0][2]), (inv[m:2 * m], contrib[1][1], contrib[1][2])]
-        near_idx, nb = inv[2 * m:3 * m], bins.size  # bins[-1] == n is the dummy
-    zbuf = np.full(nb, -np.inf, np.float32)
-    for tgt, _, _ in contrib:
-        np.maximum.at(zbuf, tgt, dflat)
-    zbuf[nb - 1] = np.inf  # the dummy bin never accepts
-
-    chans = [np.ascontiguousarray(flat_img[:, ch], dtype=np.float64) for ch in range(c)]  # C x (N,)
-    wsum = np.zeros(nb)
-    out = np.zeros((c, nb))
-    for tgt, wk, _ in contrib:
-        wacc = np.where(dflat >= zbuf[tgt] - eps, wk, 0.0)  # (N,) accepted weight
-        wsum += np.bincount(tgt, weights=wacc, minlength=nb)
-        for ch in range(c):
-            out[ch] += np.bincount(tgt, weights=wacc * chans[ch], minlength=nb)
-    wsum, out = wsum[: nb - 1], out[:, : nb - 1]
-    if bins is not None:  # back to full size
-        wfull, ofull = np.zeros(n), np.zeros((c, n))
-        wfull[bins[:-1]] = wsum
-        ofull[:, bins[:-1]] = out
-        wsum, out = wfull, ofull  # (H*W,), (C, H*W)
-    holes = wsum <= _MIN_W
-    out *= ~holes / np.maximum(wsum, _MIN_W)  # normalise; holes -> 0
-
-    # non-occlusion: the nearest-column contribution of each left pixel is in the image and accepted
-    vis = inside & (dflat >= zbuf[near_idx] - eps)
-    if sel is None:
-        nonocc = vis
-    else:
-        nonocc = np.zeros(n, bool)
+        col = sel % w
+        vis = _splat(dflat, col.astype(np.float32) - dflat, sel - col, None, flat_img[sel], w, eps, out, wsum)
         nonocc[sel] = vis
+    else:
+        ok = None  # (N,) bool usable sources; None when all are
+        if not src_ok.all():
+            d = np.where(src_ok, d, np.float32(0))
+            ok = src_ok.reshape(-1)
+        dflat = d.reshape(-1)  # (N,)
+        xt = (np.arange(w, dtype=np.float32) - d).reshape(-1)  # (N,) target column
+        # rows are independent (every splat stays in its row): run blocks of rows, indices block-local
+        rows = max(1, _CHUNK // w)
+        base = np.repeat(np.arange(0, rows * w, w, dtype=np.int64), w)  # (rows*W,) row start
+        for r0 in range(0, h, rows):
+            s = slice(r0 * w, min(h, r0 + rows) * w)
+            m = s.stop - s.start
+            nonocc[s] = _splat(dflat[s], xt[s], base[:m], None if ok is None else ok[s], flat_img[s], w, eps,
+                               out[s], wsum[s])
+    holes = wsum <= _MIN_W
 
     if np.issubdtype(img.dtype, np.integer):
-        info = np.iinfo(img.dtype)
-        out = np.clip(np.rint(out, out=out), info.min, info.max, out=out)
-    right = np.ascontiguousarray(out.astype(img.dtype).T).reshape(h, w, c)  # (H, W, C)
+        # a weighted mean stays within its inputs' range (up to float64 rounding), so once rounded it
+        # always fits the integer dtype: no clipping needed
+        np.rint(out, out=out)
+    right = out.astype(img.dtype).reshape(h, w, c)  # (H, W, C)
     if np.asarray(image).ndim == 2:
         right = right[..., 0]
     return WarpResult(right=right, holes=holes.reshape(h, w), nonocc=nonocc.reshape(h, w),
-                      weight=wsum.reshape(h, w).astype(np.float32))
+                      weight=wsum.astype(np.float32).reshape(h, w))
+
+
+def _splat(dflat: np.ndarray, xt: np.ndarray, base: np.ndarray, ok: np.ndarray | None, src: np.ndarray,
+           w: int, eps: float, out: np.ndarray, wsum: np.ndarray) -> np.ndarray:
+    """Z-buffered splat of M sources onto B = len(wsum) target pixels (whole rows of width ``w``).
+
+    dflat (M,) float32 disparity, xt (M,) float32 target column, base (M,) int64 index of the source
+    row's first target pixel, ok (M,) bool or None, src (M, C) colours. Writes out (B, C) float64
+    normalised colour (0 in holes) and wsum (B,) float64 accepted weight; returns vis (M,) bool, the
+    non-occlusion of each source.
+    """
+    nb, c = wsum.size, src.shape[1]
+    x0f = np.floor(xt)
+    w1 = xt - x0f  # (M,) frac in [0, 1): weight of column floor(x_t) + 1
+    w0 = 1.0 - w1  # (M,) weight of column floor(x_t)
+    x0 = x0f.astype(np.int64)  # (M,)
+
+    # two contributions per source (k = 0: column x0, k = 1: x0 + 1); unusable ones go to a dummy
+    # bin nb. "x0 + k in [0, w)" is one unsigned comparison.
+    ok0 = (x0.view(np.uint64) < w) & (w0 > _MIN_W)
+    ok1 = ((x0 + 1).view(np.uint64) < w) & (w1 > _MIN_W)
+    if ok is not None:
+        ok0 &= ok
+        ok1 &= ok
+    t0 = base + x0
+    tg0 = np.where(ok0, t0, nb)  # (M,) target index
+    t0 += 1
+    tg1 = np.where(ok1, t0, nb)
+
+    thr = np.full(nb + 1, -np.inf, np.float32)  # z-buffer: the largest disparity reaching each pixel
+    np.maximum.at(thr, tg0, dflat)
+    np.maximum.at(thr, tg1, dflat)
+    thr -= eps  # (B+1,) acceptance threshold: winner - eps
+    thr[nb] = np.inf  # the dummy bin never accepts
+
+    # accumulate q = (weight, weight * channel 0, ...) per target with np.add.at on complex128,
+    # which sums two float64 quantities per scatter (q[2p] in the real, q[2p+1] in the imaginary part)
+    m, nq = dflat.size, c + 1
+    npair = (nq + 1) // 2
+    sums = np.zeros((npair, nb + 1), np.complex128)
+    val = np.empty(m, np.complex128)  # (M,)
+    exact_pairs = np.issubdtype(src.dtype, np.integer)  # finite colours: no NaN can cross channels
+    if exact_pairs:  # colour pairs as complex numbers: (1, c0), (c1, c2), ...; val = weight * pair
+        pairs = np.zeros((npair, m, 2))
+        pairs[0, :, 0] = 1.0
+        for ch in range(c):
+            pairs[(ch + 1) // 2, :, (ch + 1) % 2] = src[:, ch]
+        pairs = pairs.view(np.complex128)[..., 0]  # (npair, M)
+    else:
+        q = val.view(np.float64).reshape(m, 2)
+    accepted = []
+    for tg, wk in ((tg0, w0), (tg1, w1)):
+        acc = dflat >= thr[tg]  # (M,) contribution accepted
+        accepted.append(acc)
+        wa = wk * acc  # (M,) float32 accepted weight (exactly the weight or 0)
+        for p in range(npair):
+            if exact_pairs:  # (wa + 0i) * (a + bi) = wa*a + (wa*b)i exactly
+                np.multiply(wa, pairs[p], out=val)
+            else:
+                for j, i in enumerate((2 * p, 2 * p + 1)):
+                    if i == 0:
+                        q[:, 0] = wa
+                    elif i <= c:
+                        np.multiply(wa.astype(np.float64), src[:, i - 1], out=q[:, j])
+                    else:
+                        q[:, j] = 0.0
+            np.add.at(sums[p], tg, val)
+    sums = sums.view(np.float64).reshape(npair, nb + 1, 2)
+    wsum[:] = sums[0, :nb, 0]
+    # normalise. Every accepted weight exceeds _MIN_W, so a hole (wsum <= _MIN_W) has no accepted
+    # contribution at all: its sums are exactly 0 and stay 0
+    scale = 1.0 / np.maximum(wsum, _MIN_W)
+    for ch in range(c):
+        np.multiply(sums[(ch + 1) // 2, :nb, (ch + 1) % 2], scale, out=out[:, ch])
+
+    # non-occlusion: the nearest-column contribution of each source is in the image and accepted
+    # (the nearest column is x0 + 1 when frac >= 0.5, and that weight then always passes _MIN_W)
+    return np.where(w1 >= 0.5, accepted[1], accepted[0])
 
 
 def forward_warp_loop(image: np.ndarray, disp: np.ndarray, valid: np.ndarray | None = None,

@@ -102,3 +102,38 @@ def test_motorcycle_warp_reproduces_real_right_view():
     # shifting the disparity by one pixel must be clearly worse (the check is sensitive)
     res1 = forward_warp(left, np.where(valid, disp + 1.0, 0).astype(np.float32), valid=valid)
     assert _psnr(res1.right, right, seen & ~res1.holes) < p_warp - 1.0
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_random_inputs_match_loop_oracle(seed):
+    """Gray / RGB / RGBA, uint8 and float32, NaN and negative disparities, dense and sparse valid masks,
+    row counts that do not divide the block size: equal to the loop oracle."""
+    import booster.generate.warp as warp
+
+    rng = np.random.default_rng(100 + seed)
+    for k in range(8):
+        h, w = rng.integers(1, 24, 2)
+        shape = [(h, w), (h, w, 1), (h, w, 3), (h, w, 4)][k % 4]
+        img = rng.integers(0, 256, shape, dtype=np.uint8)
+        if k % 3 == 2:
+            img = rng.random(shape).astype(np.float32)
+        d = (rng.random((h, w)) * 10 - 1.5).astype(np.float32)
+        if k % 4 == 1:
+            d = np.round(d)
+        d[rng.random((h, w)) < 0.05] = np.nan
+        valid = None if k % 2 else rng.random((h, w)) > rng.random()
+        a, b = forward_warp(img, d, valid=valid), forward_warp_loop(img, d, valid=valid)
+        old = warp._CHUNK
+        try:
+            warp._CHUNK = int(rng.integers(1, 3)) * w  # several blocks of 1-2 rows
+            c = forward_warp(img, d, valid=valid)
+        finally:
+            warp._CHUNK = old
+        assert a.right.shape == b.right.shape == img.shape and a.right.dtype == img.dtype
+        for r in (a, c):
+            assert (r.holes == b.holes).all() and (r.nonocc == b.nonocc).all()
+            tol = 1.0001 if img.dtype == np.uint8 else 1e-5  # integer images: rounding of a float tie
+            np.testing.assert_allclose(r.right.astype(np.float64), b.right.astype(np.float64), atol=tol, rtol=0)
+            np.testing.assert_allclose(r.weight, b.weight, atol=1e-5)
+        # blocking changes nothing
+        assert (a.right == c.right).all() and (a.weight == c.weight).all()
