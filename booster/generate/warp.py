@@ -14,9 +14,16 @@ Outputs: the right image, the hole mask (no accepted contribution reached that r
 left view's non-occlusion mask (the left pixel's nearest-column contribution lies inside the image
 and was accepted, i.e. the pixel is visible in the right view).
 
-Everything is vectorised, in blocks of rows (every splat stays in its row, so blocks are independent
-and their temporaries stay cache-sized): ``np.maximum.at`` builds the z-buffer, ``np.add.at`` on
-complex128 accumulates two float64 sums (weight and weighted channels) per scatter.
+Two implementations of these semantics, selected by ``backend``:
+
+* ``kernel`` (the default when numba is installed): a compiled row kernel,
+  :mod:`booster.generate.warp_kernel`, three passes per row over L1-sized scratch.
+* ``numpy``: vectorised in blocks of rows (every splat stays in its row, so blocks are independent and
+  their temporaries stay cache-sized): ``np.maximum.at`` builds the z-buffer, ``np.add.at`` on
+  complex128 accumulates two float64 sums (weight and weighted channels) per scatter.
+
+Both give exactly the oracle's holes and non-occlusion masks (comparisons are made in float32 as the
+oracle makes them); colours agree within rounding. ``benchmarks/warp.py`` times them.
 :func:`forward_warp_loop` is the straightforward per-column, per-pixel Python loop with the same
 semantics; tests use it as an oracle and ``benchmarks/warp.py`` as the baseline.
 """
@@ -46,12 +53,20 @@ def _as_hwc(image: np.ndarray) -> np.ndarray:
 _CHUNK = 1 << 16  # source pixels per block of rows: keeps the temporaries cache-sized and reused
 
 
+_BACKENDS = ("auto", "kernel", "numpy")
+
+
 def forward_warp(image: np.ndarray, disp: np.ndarray, valid: np.ndarray | None = None,
-                 eps: float = 0.5) -> WarpResult:
+                 eps: float = 0.5, backend: str = "auto") -> WarpResult:
     """Warp ``image`` (H, W[, C]) with left-view ``disp`` (H, W, px) to the right view.
 
     ``valid`` (H, W) bool restricts which left pixels are splatted (others are also nonocc=False).
+    ``backend``: ``kernel`` is the compiled row kernel (:mod:`booster.generate.warp_kernel`, needs numba),
+    ``numpy`` the vectorised numpy path, ``auto`` the kernel when numba is installed, else numpy. Both
+    give the same holes and non-occlusion masks as :func:`forward_warp_loop`.
     """
+    if backend not in _BACKENDS:
+        raise ValueError(f"unknown warp backend {backend!r}; choose one of {', '.join(_BACKENDS)}")
     img = _as_hwc(image)
     h, w, c = img.shape
     d = np.asarray(disp, np.float32)
@@ -61,6 +76,29 @@ def forward_warp(image: np.ndarray, disp: np.ndarray, valid: np.ndarray | None =
     if valid is not None:
         src_ok &= np.asarray(valid, bool)
 
+    from booster.generate import warp_kernel
+
+    kernel_dtype = img.dtype.kind in "ui" or img.dtype in (np.float32, np.float64)
+    if backend == "kernel" and not kernel_dtype:
+        raise ValueError(f"the warp kernel takes integer, float32 or float64 images, not {img.dtype}; "
+                         "use backend='numpy'")
+    if backend == "kernel" or (backend == "auto" and kernel_dtype and warp_kernel.available()):
+        right = np.empty(img.shape, img.dtype)
+        weight = np.empty((h, w), np.float32)
+        holes = np.empty((h, w), bool)
+        nonocc = np.empty((h, w), bool)
+        warp_kernel.warp_rows(np.ascontiguousarray(img), np.ascontiguousarray(d), src_ok, eps, right, weight,
+                              holes, nonocc)
+        if np.asarray(image).ndim == 2:
+            right = right[..., 0]
+        return WarpResult(right=right, holes=holes, nonocc=nonocc, weight=weight)
+    return _forward_warp_numpy(img, d, src_ok, eps, np.asarray(image).ndim == 2)
+
+
+def _forward_warp_numpy(img: np.ndarray, d: np.ndarray, src_ok: np.ndarray, eps: float,
+                        gray: bool) -> WarpResult:
+    """The vectorised numpy path: blocks of rows, z-buffer by np.maximum.at, sums by complex np.add.at."""
+    h, w, c = img.shape
     n = h * w
     flat_img = img.reshape(-1, c)
     out = np.empty((n, c))  # (N, C) float64 normalised colour
@@ -94,7 +132,7 @@ def forward_warp(image: np.ndarray, disp: np.ndarray, valid: np.ndarray | None =
         # always fits the integer dtype: no clipping needed
         np.rint(out, out=out)
     right = out.astype(img.dtype).reshape(h, w, c)  # (H, W, C)
-    if np.asarray(image).ndim == 2:
+    if gray:
         right = right[..., 0]
     return WarpResult(right=right, holes=holes.reshape(h, w), nonocc=nonocc.reshape(h, w),
                       weight=wsum.astype(np.float32).reshape(h, w))
@@ -113,7 +151,8 @@ def _splat(dflat: np.ndarray, xt: np.ndarray, base: np.ndarray, ok: np.ndarray |
     x0f = np.floor(xt)
     w1 = xt - x0f  # (M,) frac in [0, 1): weight of column floor(x_t) + 1
     w0 = 1.0 - w1  # (M,) weight of column floor(x_t)
-    x0 = x0f.astype(np.int64)  # (M,)
+    # columns beyond [-2, w] contribute nothing either way; clipping keeps the int conversion defined
+    x0 = np.clip(x0f, -2, w).astype(np.int64)  # (M,)
 
     # two contributions per source (k = 0: column x0, k = 1: x0 + 1); unusable ones go to a dummy
     # bin nb. "x0 + k in [0, w)" is one unsigned comparison.
