@@ -58,7 +58,7 @@ def plain_loop(items, cfg, out: Path) -> tuple[float, dict]:
     from booster.generate.stages import DepthStage, InpaintStage, read_batch, warp_batch
 
     cj = cfg.model_dump_json()
-    depth, inpaint = DepthStage(cj), InpaintStage(cj, items)
+    depth, inpaint = DepthStage(cj), InpaintStage(cj, items, encode=False)  # encode timed below
     stage_t = {"read+decode": 0.0, "depth (given)": 0.0, "scale+mask+warp": 0.0, "inpaint (telea)": 0.0,
                "encode+write": 0.0}
     t_all = time.perf_counter()

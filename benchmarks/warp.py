@@ -1,16 +1,18 @@
-"""Forward-warp speed at 640x480: the vectorised z-buffer splat against two loop implementations.
+"""Forward-warp speed at 640x480: the two backends of forward_warp against two loop implementations.
 
-* ``forward_warp`` (booster.generate.warp): blocks of rows, np.maximum.at z-buffer + np.add.at on
-  complex128 (two float64 sums per scatter), no per-pixel or per-column Python loops.
-* ``forward_warp_loop``: the straightforward loop over columns and, inside, over pixels (same output).
+* ``forward_warp(backend="kernel")`` (booster.generate.warp_kernel): the compiled numba row kernel, the
+  default when numba is installed.
+* ``forward_warp(backend="numpy")``: blocks of rows, np.maximum.at z-buffer + np.add.at on complex128
+  (two float64 sums per scatter), no Python loop over rows or columns; the fallback without numba.
 * ``column_loop`` (below): a loop over columns only, each column vectorised over its rows; the z-buffer
   and the accumulation each need one pass (same output, checked here).
+* ``forward_warp_loop``: the straightforward loop over columns and, inside, over pixels (same output).
 
 Usage: OMP_NUM_THREADS=1 .venv/bin/python benchmarks/warp.py [--repeats 10]
-Prints ms per image and the speed-up ratios; exits 1 if the vectorised warp is < 20x the per-column loop
-or < 20x the per-pixel loop. The two fast candidates are timed interleaved (the shared machine's load
-hits both alike); the ratio of the medians and the ratio of the best times are both printed, the pass
-check uses the ratio of the best times (the least disturbed run of each).
+Prints ms per image and the speed-up ratios; exits 1 if the default backend is < 20x the per-column loop
+or < 20x the per-pixel loop. The candidates are timed interleaved (the shared machine's load hits all
+alike); the ratio of the medians and of the best times are both printed, the pass check uses the ratio
+of the best times (the least disturbed run of each). Everything runs on one thread.
 """
 
 from __future__ import annotations
@@ -76,30 +78,50 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=10)
     args = ap.parse_args()
+    from booster.generate import warp_kernel
+
     img, disp = scene()
-    forward_warp(img, disp)  # warm-up
-    # interleave the two fast candidates so that the shared machine's changing load hits both alike
-    tv, tc = [], []
+    backends = ["kernel", "numpy"] if warp_kernel.available() else ["numpy"]
+    default = backends[0]
+    t = time.perf_counter()
+    for b in backends:
+        forward_warp(img, disp, backend=b)  # warm-up (the kernel compiles or loads its cache here)
+    print(f"warm-up incl. kernel compile/cache load: {time.perf_counter() - t:.2f} s")
+    # interleave the fast candidates so that the shared machine's changing load hits all alike
+    times = {b: [] for b in backends + ["column"]}
+    results = {}
     for _ in range(args.repeats):
-        t, ref = timeit(lambda: forward_warp(img, disp), 1)
-        tv.append(t)
+        for b in backends:
+            t, results[b] = timeit(lambda: forward_warp(img, disp, backend=b), 1)
+            times[b].append(t)
         t, (col_right, col_holes) = timeit(lambda: column_loop(img, disp), 1)
-        tc.append(t)
-    t_vec, t_col = float(np.median(tv)), float(np.median(tc))
-    b_vec, b_col = min(tv), min(tc)
-    ratios = np.array(tc) / np.array(tv)
+        times["column"].append(t)
     t_loop, loop = timeit(lambda: forward_warp_loop(img, disp), 1)
+    ref = results[default]
+    for r in results.values():
+        assert (r.holes == loop.holes).all() and (r.nonocc == loop.nonocc).all()
+        assert np.abs(r.right.astype(int) - loop.right).max() <= 1
     assert (col_holes == ref.holes).all() and np.abs(col_right.astype(int) - ref.right).max() <= 1
-    assert (loop.holes == ref.holes).all() and np.abs(loop.right.astype(int) - ref.right).max() <= 1
-    print(f"640x480 forward warp, disparity up to {disp.max():.1f} px, holes {ref.holes.mean():.3%}")
-    print(f"  vectorised (row blocks, complex add.at): {t_vec:9.2f} ms/image median, {b_vec:8.2f} best of {args.repeats}")
-    print(f"  per-column loop, rows vectorised      : {t_col:9.2f} ms/image median, {b_col:8.2f} best"
-          f"  -> vectorised is {t_col / t_vec:6.1f}x (medians), {b_col / b_vec:6.1f}x (best)"
-          f" (paired ratios {ratios.min():.1f}-{ratios.max():.1f}x)")
-    print(f"  per-column per-pixel Python loop      : {t_loop:9.2f} ms/image  -> vectorised is {t_loop / t_vec:6.1f}x faster (medians)")
-    ok_col, ok_loop = b_col / b_vec >= 20, t_loop / t_vec >= 20
-    print("PASS" if ok_col else "FAIL", "(>= 20x against the per-column loop, best times)")
-    print("PASS" if ok_loop else "FAIL", "(>= 20x against the straightforward per-pixel loop)")
+    med = {k: float(np.median(v)) for k, v in times.items()}
+    best = {k: min(v) for k, v in times.items()}
+    print(f"640x480 RGB forward warp, disparity up to {disp.max():.1f} px, holes {ref.holes.mean():.3%}, "
+          f"{args.repeats} interleaved runs")
+    names = {"kernel": "compiled row kernel (numba)       ", "numpy": "vectorised numpy (complex add.at) ",
+             "column": "per-column loop, rows vectorised  "}
+    for k in backends + ["column"]:
+        line = f"  {names[k]}: {med[k]:8.2f} ms median, {best[k]:8.2f} best"
+        if k != "column":
+            ratios = np.array(times["column"]) / np.array(times[k])
+            line += (f"  -> {med['column'] / med[k]:5.1f}x (medians), {best['column'] / best[k]:5.1f}x (best)"
+                     f" vs the column loop (paired {ratios.min():.1f}-{ratios.max():.1f}x)")
+        print(line)
+    print(f"  per-column per-pixel Python loop  : {t_loop:8.2f} ms (one run)"
+          + "".join(f"  -> {b} {t_loop / med[b]:6.1f}x" for b in backends))
+    ok_col, ok_loop = best["column"] / best[default] >= 20, t_loop / med[default] >= 20
+    print("PASS" if ok_col else "FAIL", f"(default backend '{default}' >= 20x against the per-column loop, best times)")
+    print("PASS" if ok_loop else "FAIL", f"(default backend '{default}' >= 20x against the per-pixel loop)")
+    if default != "kernel":
+        print("note: numba is not installed, so the default backend is the numpy path")
     return 0 if ok_col and ok_loop else 1
 
 

@@ -126,6 +126,48 @@ def encode_sample(sample: StereoSample) -> dict[str, Any]:
     }
 
 
+_PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
+
+
+def check_row(row: Mapping[str, Any]) -> None:
+    """Check an already-encoded row (e.g. made by :func:`encode_sample` in a worker) without decoding it.
+
+    Raises DataError naming the sample and the column when a column is missing or extra, of the wrong
+    type, or of a byte length that does not match height x width. The PNG payloads are checked by
+    signature only (decoding them would cost what encoding in the worker saved).
+    """
+    if not isinstance(row, Mapping):
+        raise DataError(f"an encoded row must be a dict of the store columns, got {type(row).__name__}")
+    sid = row.get("id", "?")
+    missing, extra = set(COLUMNS) - set(row), set(row) - set(COLUMNS)
+    if missing or extra:
+        raise DataError(f"row '{sid}': columns differ from schema v{SCHEMA_VERSION} "
+                        f"(missing {sorted(missing)}, unexpected {sorted(extra)})")
+    for col in ("id", "source", "provenance"):
+        if not isinstance(row[col], str) or (col != "provenance" and not row[col]):
+            raise DataError(f"row '{sid}': column '{col}' must be a non-empty string")
+    h, w = row["height"], row["width"]
+    if not all(isinstance(v, (int, np.integer)) and not isinstance(v, bool) and v > 0 for v in (h, w)):
+        raise DataError(f"row '{sid}': height and width must be positive integers, got {h!r} x {w!r}")
+    for col in ("left", "right"):
+        if not isinstance(row[col], (bytes, bytearray)) or not bytes(row[col][:8]) == _PNG_MAGIC:
+            raise DataError(f"row '{sid}': column '{col}' is not PNG bytes")
+    sizes = {"disp": 4 * h * w, "mono": 4 * h * w, "valid": (h * w + 7) // 8, "nonocc": (h * w + 7) // 8}
+    for col, size in sizes.items():
+        v = row[col]
+        if v is None:
+            continue
+        if not isinstance(v, (bytes, bytearray)) or len(v) != size:
+            got = f"{len(v)} bytes" if isinstance(v, (bytes, bytearray)) else type(v).__name__
+            raise DataError(f"row '{sid}': column '{col}' must be {size} bytes for {h}x{w}, got {got}")
+    try:
+        prov = json.loads(row["provenance"])
+    except ValueError as err:
+        raise DataError(f"row '{sid}': provenance is not JSON ({err})") from None
+    if not isinstance(prov, dict):
+        raise DataError(f"row '{sid}': provenance must be a JSON object")
+
+
 # ---------------------------------------------------------------- decoding
 
 _IMREAD_RGB = getattr(cv2, "IMREAD_COLOR_RGB", None)

@@ -14,7 +14,7 @@ import pyarrow.parquet as pq
 from booster.data.manifest import (MANIFEST_NAME, Manifest, Reject, ShardInfo, fsync_dir, read_manifest,
                                    sha256_file, write_manifest)
 from booster.data.sample import StereoSample
-from booster.data.schema import COMPRESSION, SCHEMA, SCHEMA_VERSION, encode_sample
+from booster.data.schema import COMPRESSION, SCHEMA, SCHEMA_VERSION, check_row, encode_sample
 from booster.errors import DataError
 
 SHARD_RE = re.compile(r"^shard-(\d{5,})\.parquet$")
@@ -138,12 +138,26 @@ class StoreWriter:
     def add(self, sample: StereoSample) -> None:
         """Encode and buffer a sample; a full buffer becomes a shard. DataError for invalid/duplicate."""
         self._check_open()
-        if sample.id in self._stored_ids or sample.id in self._buffer_ids:
-            raise DataError(f"duplicate sample id '{sample.id}' in store {self.out_dir}")
-        row = encode_sample(sample)
+        self._check_new(sample.id)
+        self._append(encode_sample(sample))
+
+    def add_encoded(self, row: dict) -> None:
+        """Buffer a row that :func:`~booster.data.schema.encode_sample` made elsewhere (a Ray worker), so
+        that the single writer only writes. The row is checked (columns, types, byte sizes) but not
+        decoded; DataError for a malformed or duplicate row, and nothing is buffered then."""
+        self._check_open()
+        check_row(row)
+        self._check_new(row["id"])
+        self._append(dict(row))
+
+    def _check_new(self, sid: str) -> None:
+        if sid in self._stored_ids or sid in self._buffer_ids:
+            raise DataError(f"duplicate sample id '{sid}' in store {self.out_dir}")
+
+    def _append(self, row: dict) -> None:
         self._buffer.append(row)
-        self._buffer_ids.add(sample.id)
-        self._rejected.pop(sample.id, None)
+        self._buffer_ids.add(row["id"])
+        self._rejected.pop(row["id"], None)
         if len(self._buffer) >= self.shard_size:
             self.flush()
 

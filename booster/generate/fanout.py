@@ -5,8 +5,8 @@
     from_items(todo) -> map_batches(read_batch)                       CPU tasks (fractional CPUs)
                      -> map_batches(DepthStage, ActorPoolStrategy)     actors, a GPU each where there is one
                      -> map_batches(warp_batch)                        CPU tasks
-                     -> map_batches(InpaintStage, ActorPoolStrategy)   actors (GPU for SD)
-                     -> driver: StoreWriter.add / .reject              shards + manifest
+                     -> map_batches(InpaintStage, ActorPoolStrategy)   actors (GPU for SD); encode rows
+                     -> driver: StoreWriter.add_encoded / .reject      shards + manifest
 
 Resumable: the writer reopens the store (same job hash), ``done_ids`` are skipped, and because every
 sample depends only on (config, seed, id) and the order is preserved, finishing after a kill gives the
@@ -159,7 +159,7 @@ def run_generate(items: list[dict], out: str | Path, cfg: GenerateConfig, inputs
                         if err:
                             writer.reject(str(sid), str(err))
                         else:
-                            writer.add(pickle.loads(pay))
+                            writer.add_encoded(pickle.loads(pay))  # encoded in the inpaint actor
                         n += 1
                         bar.update(1)
                         if fail_after is not None and n >= fail_after:

@@ -11,6 +11,7 @@ import pickle
 
 import numpy as np
 
+from booster.data.schema import encode_sample
 from booster.generate.config import GenerateConfig
 from booster.generate.inputs import InputRejected, load_item
 from booster.generate.single_view import assemble, donor_index, inpaint_seed, scale_and_warp
@@ -117,13 +118,16 @@ def warp_batch(batch: dict, cfg_json: str) -> dict:
 
 
 class InpaintStage:
-    """Fills the remaining holes and assembles the StereoSample (payload = pickled sample).
+    """Fills the remaining holes and assembles the StereoSample.
 
-    ``donor_items`` (background backend): all input items; the donor of a sample is chosen by
-    :func:`donor_index` from (seed, id), skipping itself and unreadable inputs.
+    The payload is the pickled store row (:func:`~booster.data.schema.encode_sample`: the PNG encoding
+    runs here, in the worker, and the single writer only writes), or the pickled sample when
+    ``encode=False`` (local use). ``donor_items`` (background backend): all input items; the donor of a
+    sample is chosen by :func:`donor_index` from (seed, id), skipping itself and unreadable inputs.
     """
 
-    def __init__(self, cfg_json: str, donor_items: list[dict] | None = None, proc_shape=(256, 512)):
+    def __init__(self, cfg_json: str, donor_items: list[dict] | None = None, proc_shape=(256, 512),
+                 encode: bool = True):
         from booster.generate.inpaint import build_inpainter
 
         self.cfg = GenerateConfig.model_validate_json(cfg_json)
@@ -133,6 +137,7 @@ class InpaintStage:
                                          device=c.device, dtype=c.dtype)
         self.donor_items = donor_items or []
         self.proc_shape = tuple(proc_shape)
+        self.encode = encode
 
     def _donor(self, sid: str) -> tuple[np.ndarray, str]:
         n = len(self.donor_items)
@@ -176,9 +181,13 @@ class InpaintStage:
                 try:
                     sample = assemble(str(ids[i]), d["image"], d["warped"], right, self.cfg,
                                       self.cfg.depth_model if self.cfg.depth == "depth_anything" else "given", prov)
-                    pays[i] = pickle.dumps(sample, protocol=5)
                 except Exception as err:  # noqa: BLE001
                     errs[i], pays[i] = f"assemble failed: {_reason(err)}", b""
+                    continue
+                try:
+                    pays[i] = pickle.dumps(encode_sample(sample) if self.encode else sample, protocol=5)
+                except Exception as err:  # noqa: BLE001
+                    errs[i], pays[i] = f"encode failed: {_reason(err)}", b""
         return _out(ids, pays, errs)
 
 
@@ -190,5 +199,5 @@ def process_items_locally(items: list[dict], cfg: GenerateConfig, proc_shape=(25
     b = read_batch(batch, cj, proc_shape)
     b = DepthStage(cj)(b)
     b = warp_batch(b, cj)
-    b = InpaintStage(cj, donor_items if donor_items is not None else items, proc_shape)(b)
+    b = InpaintStage(cj, donor_items if donor_items is not None else items, proc_shape, encode=False)(b)
     return [(sid, pickle.loads(p) if not e else None, e) for sid, p, e in _rows(b)]

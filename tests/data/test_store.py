@@ -212,3 +212,33 @@ def test_store_pickles_for_workers(tmp_path):
     store[0]
     clone = pickle.loads(pickle.dumps(store))
     assert_same(clone[2], store[2])
+
+
+def test_add_encoded_equals_add_and_checks_rows(tmp_path):
+    """Rows encoded elsewhere (a worker) give the same shards as add(); malformed rows are refused whole."""
+    samples = [procedural(i) for i in range(4)] + [odd_sample()]
+    write_store(tmp_path / "a", samples, shard_size=2)
+    with StoreWriter(tmp_path / "b", "hash0", shard_size=2) as w:
+        for s in samples:
+            w.add_encoded(encode_sample(s))
+        good = encode_sample(procedural(9))
+        bad_cases = {
+            "columns differ": {k: v for k, v in good.items() if k != "mono"},
+            "'disp' must be": {**good, "disp": good["disp"][:-4]},
+            "'valid' must be": {**good, "valid": 3},
+            "not PNG bytes": {**good, "left": b"GIF89a" + good["left"][6:]},
+            "positive integers": {**good, "height": 0},
+            "provenance is not JSON": {**good, "provenance": "{nope"},
+            "non-empty string": {**good, "id": ""},
+            "duplicate sample id": encode_sample(samples[0]),
+        }
+        for msg, row in bad_cases.items():
+            with pytest.raises(DataError, match=msg):
+                w.add_encoded(row)
+        assert w.rows_written == len(samples)  # nothing of a refused row was buffered
+    sa, sb = StereoStore(tmp_path / "a"), StereoStore(tmp_path / "b")
+    assert sb.ids == sa.ids
+    for i in range(len(samples)):
+        assert_same(sb[i], samples[i])
+    for name in ("shard-00000.parquet", "shard-00002.parquet"):  # same bytes on disk
+        assert (tmp_path / "a" / name).read_bytes() == (tmp_path / "b" / name).read_bytes()
