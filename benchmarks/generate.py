@@ -38,7 +38,7 @@ def make_inputs(root: Path, n: int, h: int = 480, w: int = 640) -> None:
     root.mkdir(parents=True)
     seed = 1000
     for i in range(n):
-        while True:  # (some seeds hit a procedural-texture bug at 480x640; skip them, reported to its owner)
+        while True:  # a seed that fails to render is skipped (a photo-crop bug at 480x640, since fixed, did)
             try:
                 img, mono = single_view_image(seed, pc)
                 break
