@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Any, Callable
 
 from booster.workflow.execute import StagePayload, execute_stage, previous_attempt
+from booster.workflow.lock import StageLock
 from booster.workflow.outputs import StageOutput, index_path, read_done, read_index, stage_dir, write_json_atomic
 from booster.workflow.spec import ResolvedStage, Workflow
 
@@ -207,6 +208,7 @@ def run_workflow(
 
     results: dict[str, StageResult] = {}
     outputs: dict[str, StageOutput] = {}
+    locks: dict[str, StageLock] = {}  # stage id -> the lock on its output, held while it runs
     t_start = time.time()
 
     def stamp() -> str:
@@ -239,6 +241,9 @@ def run_workflow(
             fail_dependents(dep)
 
     def on_result(s: ResolvedStage, run_id: str | None, out: dict[str, Any], t0: float) -> None:
+        lock = locks.pop(s.id, None)
+        if lock is not None:
+            lock.release()
         out_dir = str(stage_dir(wf.output_root, s.kind, s.key))
         if out.get("ok"):
             done = out["done"]
@@ -269,6 +274,12 @@ def run_workflow(
             record(s, StageResult(s.id, "cached", s.key, str(out_dir), run_id, done.get("run_id"), result=done.get("result") or {}, log=str(out_dir / "stage.log")), done)
             echo(f"{stamp()} = {s.id} cached (output {s.key} from run {done.get('run_id')})")
             return None
+        lock = StageLock(out_dir)
+        holder = lock.acquire(wf.name, s.id)
+        if holder is not None:
+            on_result(s, None, {"ok": False, "error": holder, "log": None}, time.time())
+            return None
+        locks[s.id] = lock
         prev = previous_attempt(out_dir) if out_dir.is_dir() else None
         orphans = tracker.close_orphans(s, "KILLED")
         resumed_from = (prev or {}).get("run_id") or (orphans[0] if orphans else None)
@@ -350,6 +361,9 @@ def run_workflow(
         if tracker.client is not None and tracker.parent:
             tracker.finish(tracker.parent, "KILLED")
         raise
+    finally:
+        for lock in locks.values():
+            lock.release()
 
     summary = RunSummary(wf.name, tracker.parent, results, tracker.uri)
     if tracker.client is not None:

@@ -72,6 +72,39 @@ def test_failure_names_stage_config_log_and_spares_other_branches(tmp_path):
     assert read_done(Path(s.stages["b"].out_dir)) is None  # no DONE for a failed stage
 
 
+def test_a_stage_another_runner_holds_fails_clearly_and_reruns_as_cache_hit(tmp_path):
+    """A second runner must not write into an output that a first runner is producing."""
+    import fcntl
+    import os
+
+    from booster.workflow.lock import StageLock, lock_path
+
+    p = write_doc(tmp_path, toy_doc(tmp_path))
+    wf = load_workflow(p, ["scale=tiny"])
+    a = wf.stages["a"]
+    other = StageLock(stage_dir(wf.output_root, a.kind, a.key))  # "another runner" holds stage a
+    assert other.acquire("other-workflow", "a") is None
+    try:
+        s = run_workflow(wf, local=True, track=False, echo=lambda m: None)
+        st = {k: r.status for k, r in s.stages.items()}
+        assert st == {"a": "failed", "b": "ran", "total": "upstream_failed", "only_a": "upstream_failed"}
+        err = s.stages["a"].error
+        assert "another runner" in err and f"pid {os.getpid()}" in err and "other-workflow" in err
+        assert not stage_dir(wf.output_root, a.kind, a.key).exists()  # nothing was written for a
+    finally:
+        other.release()
+    s2 = run_workflow(load_workflow(p, ["scale=tiny"]), local=True, track=False, echo=lambda m: None)
+    assert s2.ok and {k: r.status for k, r in s2.stages.items()} == {"a": "ran", "b": "cached", "total": "ran",
+                                                                     "only_a": "ran"}
+    # the runner let go of every lock it took: each can be taken again at once
+    for sid, st in wf.stages.items():
+        fd = os.open(lock_path(stage_dir(wf.output_root, st.kind, st.key)), os.O_RDWR)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        finally:
+            os.close(fd)
+
+
 @pytest.mark.ray
 @pytest.mark.timeout(120)
 def test_ray_runs_independent_stages_concurrently(tmp_path, ray_session):
