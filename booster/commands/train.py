@@ -17,7 +17,8 @@ DESCRIPTION = (
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--config", default=None, help="TrainConfig YAML (required unless --resume)")
     p.add_argument("--resume", default=None, metavar="RUN_DIR",
-                   help="continue the run in RUN_DIR (its saved config is used; --set applies on top)")
+                   help="continue the run in RUN_DIR (its saved config is used; --set applies on top); "
+                        "with --local, from its newest checkpoint in this process")
     p.add_argument("--set", dest="sets", action="append", default=[], metavar="KEY=VALUE",
                    help="override a config field, e.g. --set steps=1000 --set mlflow.log_every=10")
     p.add_argument("--workers", type=int, default=None, help="number of Ray Train workers (overrides config)")
@@ -32,7 +33,11 @@ def run(args: argparse.Namespace) -> int:
     sets = list(args.sets)
     if args.workers is not None:
         sets.append(f"workers={args.workers}")
-    if args.resume:
+    if args.resume and args.local:
+        from booster.train.local import run_local
+
+        result = run_local(None, resume=args.resume, overrides=sets)
+    elif args.resume:
         from booster.train.driver import run_training
 
         result = run_training(None, resume=args.resume, overrides=sets)

@@ -1,6 +1,6 @@
 """Training stage: the consumed stores (with their mixture ratios) -> a checkpoint, through
-``booster.train.run_training`` (Ray Train; resumes a cut-off run from its last checkpoint) or, with
-``local: true``, the same per-worker loop in this process (``booster.train.local.run_local``)."""
+``booster.train.run_training`` (Ray Train) or, with ``local: true``, the same per-worker loop in this
+process (``booster.train.local.run_local``). Either way a cut-off run resumes from its last checkpoint."""
 
 from __future__ import annotations
 
@@ -76,9 +76,13 @@ def train(cfg: TrainStageConfig, inputs, ctx):
     if cfg.local:
         from booster.train.local import run_local
 
-        if run_dir.exists():  # the local loop does not resume: a cut-off attempt starts again
-            shutil.rmtree(run_dir)
-        result = run_local(tcfg)
+        if ctx.resume and (run_dir / "booster_run.json").is_file():
+            ctx.log(f"resuming the cut-off local training run in {run_dir}")
+            result = run_local(None, resume=run_dir)
+        else:
+            if run_dir.exists():
+                shutil.rmtree(run_dir)
+            result = run_local(tcfg)
     else:
         from booster.train import run_training
 
