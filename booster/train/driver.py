@@ -87,6 +87,42 @@ def _read_run_file(run_dir: Path) -> dict[str, Any]:
     return json.loads(p.read_text())
 
 
+def reopen_run(run_dir: str | Path, overrides: list[str] | None = None) -> tuple[TrainConfig, str | None, str | None]:
+    """The saved config of a run directory (``overrides`` applied on top) and its MLflow run id and
+    tracking URI; the MLflow run is marked RUNNING again, so a resumed run logs into the same run."""
+    from booster.config import apply_overrides, parse_config
+
+    run_dir = Path(run_dir).resolve()
+    info = _read_run_file(run_dir)
+    data = apply_overrides(info["config"], overrides or [])
+    # the run dir fixes where the run lives, whatever the saved paths said
+    data.update(name=run_dir.name, output_dir=str(run_dir.parent))
+    cfg = parse_config(TrainConfig, data, source=str(run_dir / RUN_FILE))
+    run_id, uri = info.get("mlflow_run_id"), info.get("tracking_uri")
+    if run_id:
+        from booster import tracking
+
+        tracking.get_client(uri).update_run(run_id, status="RUNNING")
+    return cfg, run_id, uri
+
+
+def create_run(cfg: TrainConfig, run_dir: Path, config_path: str | None, resume_hint: str) -> tuple[str | None, str | None]:
+    """Make a new run directory with its run file (config, MLflow run id, tracking URI) and start the
+    MLflow run when tracking is on. An existing run is refused, naming how to continue it."""
+    from booster.train import tracking as ttrack
+
+    if (run_dir / RUN_FILE).exists():
+        raise UserError(f"run directory {run_dir} already exists: continue it with {resume_hint}, "
+                        "or set a different `name`")
+    run_id = uri = None
+    if cfg.mlflow.enabled:
+        run_id, uri = ttrack.start_training_run(cfg, config_path)
+    run_dir.mkdir(parents=True, exist_ok=True)
+    (run_dir / RUN_FILE).write_text(json.dumps(
+        {"config": cfg.model_dump(mode="json"), "mlflow_run_id": run_id, "tracking_uri": uri}, indent=2))
+    return run_id, uri
+
+
 def run_training(
     cfg: TrainConfig,
     resume: str | Path | None = None,
@@ -102,22 +138,11 @@ def run_training(
     from ray.train import CheckpointConfig, FailureConfig, RunConfig, ScalingConfig
     from ray.train.torch import TorchConfig, TorchTrainer
 
-    from booster.config import apply_overrides, parse_config
     from booster.train import tracking as ttrack
 
     run_id = uri = None
     if resume is not None:
-        run_dir = Path(resume).resolve()
-        info = _read_run_file(run_dir)
-        data = apply_overrides(info["config"], overrides or [])
-        # the run dir fixes where the run lives, whatever the saved paths said
-        data.update(name=run_dir.name, output_dir=str(run_dir.parent))
-        cfg = parse_config(TrainConfig, data, source=str(run_dir / RUN_FILE))
-        run_id, uri = info.get("mlflow_run_id"), info.get("tracking_uri")
-        if run_id:
-            from booster import tracking
-
-            tracking.get_client(uri).update_run(run_id, status="RUNNING")
+        cfg, run_id, uri = reopen_run(resume, overrides)
     elif cfg is None:
         raise ConfigError("run_training needs a TrainConfig or resume=<run dir>")
 
@@ -128,14 +153,7 @@ def run_training(
     name = cfg.run_name()
     run_dir = storage / name
     if resume is None:
-        if (run_dir / RUN_FILE).exists():
-            raise UserError(f"run directory {run_dir} already exists: continue it with --resume {run_dir}, "
-                            "or set a different `name`")
-        if cfg.mlflow.enabled:
-            run_id, uri = ttrack.start_training_run(cfg, config_path)
-        run_dir.mkdir(parents=True, exist_ok=True)
-        (run_dir / RUN_FILE).write_text(json.dumps(
-            {"config": cfg.model_dump(mode="json"), "mlflow_run_id": run_id, "tracking_uri": uri}, indent=2))
+        run_id, uri = create_run(cfg, run_dir, config_path, resume_hint=f"--resume {run_dir}")
 
     if not ray.is_initialized():
         ray.init(log_to_driver=True)

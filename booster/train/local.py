@@ -9,14 +9,13 @@ an uninterrupted run.
 
 from __future__ import annotations
 
-import json
 import logging
 import re
 from pathlib import Path
 
 from booster.errors import UserError
 from booster.train.config import TrainConfig
-from booster.train.driver import RUN_FILE, TrainResult
+from booster.train.driver import TrainResult
 
 log = logging.getLogger(__name__)
 _CKPT_RE = re.compile(r"^checkpoint_(\d{8})$")
@@ -39,15 +38,10 @@ def run_local(cfg: TrainConfig | None, config_path: str | None = None, resume: s
     restore = None
     run_id = uri = None
     if resume is not None:
-        from booster.config import apply_overrides, parse_config
-        from booster.train.driver import _read_run_file
+        from booster.train.driver import reopen_run
 
         run_dir = Path(resume).resolve()
-        info = _read_run_file(run_dir)
-        data = apply_overrides(info["config"], overrides or [])
-        data.update(name=run_dir.name, output_dir=str(run_dir.parent))
-        cfg = parse_config(TrainConfig, data, source=str(run_dir / RUN_FILE))
-        run_id, uri = info.get("mlflow_run_id"), info.get("tracking_uri")
+        cfg, run_id, uri = reopen_run(run_dir, overrides)
         restore = latest_checkpoint(run_dir)
         print(f"resuming {run_dir} from {restore.name if restore else 'the start (no complete checkpoint yet)'}",
               flush=True)
@@ -61,18 +55,9 @@ def run_local(cfg: TrainConfig | None, config_path: str | None = None, resume: s
     check_stores(cfg)
     run_dir = Path(cfg.output_dir).resolve() / cfg.run_name()
     if resume is None:
-        if (run_dir / RUN_FILE).exists():
-            raise UserError(f"run directory {run_dir} already exists: continue it with --resume {run_dir} --local, "
-                            "or set a different `name`")
-        if cfg.mlflow.enabled:
-            run_id, uri = ttrack.start_training_run(cfg, config_path)
-        run_dir.mkdir(parents=True, exist_ok=True)
-        (run_dir / RUN_FILE).write_text(json.dumps(
-            {"config": cfg.model_dump(mode="json"), "mlflow_run_id": run_id, "tracking_uri": uri}, indent=2))
-    elif run_id:
-        from booster import tracking
+        from booster.train.driver import create_run
 
-        tracking.get_client(uri).update_run(run_id, status="RUNNING")
+        run_id, uri = create_run(cfg, run_dir, config_path, resume_hint=f"--resume {run_dir} --local")
     last: dict = {}
 
     def report(metrics, path):

@@ -74,25 +74,16 @@ def train(cfg: TrainStageConfig, inputs, ctx):
     run_dir = ctx.out_dir / RUN_NAME
     ctx.log(f"training {tcfg.model.name} for {tcfg.steps} steps on {', '.join(f'{n} x{tcfg.stores[i].ratio:g}' for i, n in enumerate(names))}")
     if cfg.local:
-        from booster.train.local import run_local
-
-        if ctx.resume and (run_dir / "booster_run.json").is_file():
-            ctx.log(f"resuming the cut-off local training run in {run_dir}")
-            result = run_local(None, resume=run_dir)
-        else:
-            if run_dir.exists():
-                shutil.rmtree(run_dir)
-            result = run_local(tcfg)
+        from booster.train.local import run_local as run
     else:
-        from booster.train import run_training
-
-        if ctx.resume and (run_dir / "booster_run.json").is_file():
-            ctx.log(f"resuming the cut-off training run in {run_dir}")
-            result = run_training(None, resume=run_dir)
-        else:
-            if run_dir.exists():
-                shutil.rmtree(run_dir)
-            result = run_training(tcfg)
+        from booster.train import run_training as run
+    if ctx.resume and (run_dir / "booster_run.json").is_file():
+        ctx.log(f"resuming the cut-off training run in {run_dir}")
+        result = run(None, resume=run_dir)
+    else:
+        if run_dir.exists():
+            shutil.rmtree(run_dir)
+        result = run(tcfg)
     if not result.checkpoint_dir:
         raise RuntimeError("training finished without a checkpoint")
     ckpt = Path(result.checkpoint_dir).resolve()
