@@ -9,6 +9,8 @@ or raises :class:`InputRejected` with a reason that goes into the store manifest
 * more than ``max_pixels`` pixels according to the file header -> rejected before decoding
 * larger than ``max_side`` on the long side -> downscaled (area filter), noted in provenance
 * grayscale, 16-bit, CMYK, alpha -> converted to 8-bit RGB by :func:`booster.io.read_image`
+* an EXIF orientation (phone photos) -> turned upright first; a ``given`` depth file beside the image
+  must match the upright image
 * ``depth: given`` for files: the depth is a sibling ``<name>.depth.npy`` / ``.depth.pfm`` / ``.depth.exr`` /
   ``.depth.png`` (relative inverse depth, larger = nearer); missing -> rejected
 """
@@ -131,7 +133,7 @@ def load_item(item: dict, cfg: GenerateConfig, proc_shape: tuple[int, int] = (25
     if hw is not None and hw[0] * hw[1] > cfg.max_pixels:
         raise InputRejected(f"too large to decode safely: {hw[0]}x{hw[1]} px > max_pixels={cfg.max_pixels}")
     try:
-        img = read_image(path)
+        img = read_image(path, orient=True)  # phone photos: upright by their EXIF orientation
     except Exception as err:  # noqa: BLE001 - any decoder failure quarantines the input
         msg = str(err).splitlines()[0] if str(err) else type(err).__name__
         raise InputRejected(f"cannot decode image: {msg}") from None

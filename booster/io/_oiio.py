@@ -36,10 +36,12 @@ def _last_error(obj: Any = None) -> str:
     return msg or "unknown OpenImageIO error"
 
 
-def read_native(path: str | Path, config: dict[str, Any] | None = None, what: str = "image") -> tuple[np.ndarray, list[str]]:
+def read_native(path: str | Path, config: dict[str, Any] | None = None, what: str = "image",
+                orient: bool = False) -> tuple[np.ndarray, list[str]]:
     """Read the first subimage at its native pixel type.
 
     Returns ``(pixels, channel_names)`` with pixels (H, W, C) of dtype uint8/uint16/float16/float32/...
+    ``orient``: turn the pixels upright by the file's EXIF orientation (:mod:`booster.io.orientation`).
     """
     p = check_readable(path, what)
     oiio = _oiio()
@@ -59,6 +61,7 @@ def read_native(path: str | Path, config: dict[str, Any] | None = None, what: st
         pixels = inp.read_image(format=spec.format)
         if pixels is None:
             raise DataError(f"{p}: cannot read {what} (truncated or corrupt?): {_last_error(inp)}")
+        orientation = spec.get_int_attribute("Orientation", 1)
     finally:
         inp.close()
     pixels = np.asarray(pixels)
@@ -66,6 +69,10 @@ def read_native(path: str | Path, config: dict[str, Any] | None = None, what: st
         pixels = pixels[:, :, None]
     if pixels.ndim != 3:
         raise DataError(f"{p}: unsupported {what} layout with shape {pixels.shape} (volume images are not supported)")
+    if orient and orientation != 1:
+        from booster.io.orientation import apply_orientation
+
+        pixels = apply_orientation(pixels, orientation)
     return np.ascontiguousarray(pixels), names
 
 

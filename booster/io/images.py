@@ -58,9 +58,12 @@ def to_rgb8(pixels: np.ndarray, channel_names: list[str] | None = None) -> np.nd
     return np.ascontiguousarray(a8[:, :, :3])  # RGB or RGBA (alpha dropped)
 
 
-def read_image(path: str | Path) -> np.ndarray:
-    """Read any image OIIO can decode -> (H, W, 3) uint8 RGB."""
-    pixels, names = read_native(path, what="image")
+def read_image(path: str | Path, orient: bool = False) -> np.ndarray:
+    """Read any image OIIO can decode -> (H, W, 3) uint8 RGB.
+
+    ``orient=True`` turns it upright by its EXIF orientation (for single-view photos; never for the
+    views of a stereo pair)."""
+    pixels, names = read_native(path, what="image", orient=orient)
     try:
         return to_rgb8(pixels, names)
     except TypeError as err:
