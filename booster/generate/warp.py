@@ -82,21 +82,28 @@ def forward_warp(image: np.ndarray, disp: np.ndarray, valid: np.ndarray | None =
     if backend == "kernel" and not kernel_dtype:
         raise ValueError(f"the warp kernel takes integer, float32 or float64 images, not {img.dtype}; "
                          "use backend='numpy'")
-    if backend == "kernel" or (backend == "auto" and kernel_dtype and warp_kernel.available()):
-        right = np.empty(img.shape, img.dtype)
-        weight = np.empty((h, w), np.float32)
-        holes = np.empty((h, w), bool)
-        nonocc = np.empty((h, w), bool)
-        warp_kernel.warp_rows(np.ascontiguousarray(img), np.ascontiguousarray(d), src_ok, eps, right, weight,
-                              holes, nonocc)
-        if np.asarray(image).ndim == 2:
-            right = right[..., 0]
-        return WarpResult(right=right, holes=holes, nonocc=nonocc, weight=weight)
-    return _forward_warp_numpy(img, d, src_ok, eps, np.asarray(image).ndim == 2)
+    use_kernel = backend == "kernel" or (backend == "auto" and kernel_dtype and warp_kernel.available())
+    res = (_forward_warp_kernel if use_kernel else _forward_warp_numpy)(img, d, src_ok, eps)
+    if np.asarray(image).ndim == 2:
+        res.right = res.right[..., 0]
+    return res
 
 
-def _forward_warp_numpy(img: np.ndarray, d: np.ndarray, src_ok: np.ndarray, eps: float,
-                        gray: bool) -> WarpResult:
+def _forward_warp_kernel(img: np.ndarray, d: np.ndarray, src_ok: np.ndarray, eps: float) -> WarpResult:
+    """The compiled row kernel (:mod:`booster.generate.warp_kernel`) on (H, W, C) arrays."""
+    from booster.generate import warp_kernel
+
+    h, w = d.shape
+    right = np.empty(img.shape, img.dtype)
+    weight = np.empty((h, w), np.float32)
+    holes = np.empty((h, w), bool)
+    nonocc = np.empty((h, w), bool)
+    warp_kernel.warp_rows(np.ascontiguousarray(img), np.ascontiguousarray(d), src_ok, eps, right, weight, holes,
+                          nonocc)
+    return WarpResult(right=right, holes=holes, nonocc=nonocc, weight=weight)
+
+
+def _forward_warp_numpy(img: np.ndarray, d: np.ndarray, src_ok: np.ndarray, eps: float) -> WarpResult:
     """The vectorised numpy path: blocks of rows, z-buffer by np.maximum.at, sums by complex np.add.at."""
     h, w, c = img.shape
     n = h * w
@@ -132,8 +139,6 @@ def _forward_warp_numpy(img: np.ndarray, d: np.ndarray, src_ok: np.ndarray, eps:
         # always fits the integer dtype: no clipping needed
         np.rint(out, out=out)
     right = out.astype(img.dtype).reshape(h, w, c)  # (H, W, C)
-    if gray:
-        right = right[..., 0]
     return WarpResult(right=right, holes=holes.reshape(h, w), nonocc=nonocc.reshape(h, w),
                       weight=wsum.astype(np.float32).reshape(h, w))
 

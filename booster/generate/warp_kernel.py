@@ -12,7 +12,7 @@ row-sized scratch that stays in L1 (z-buffer; acceptance and weights; one pass p
 3.5 ms per 640x480 RGB image on this machine.
 
 numba is optional: :func:`available` says whether it imports, and ``warp.py`` falls back to numpy.
-The first call compiles (about a second per dtype; cached on disk afterwards).
+The first call compiles (about 2 s per dtype; cached on disk afterwards, 0.2-0.3 s to load).
 """
 
 from __future__ import annotations
@@ -24,7 +24,7 @@ _import_error: str | None = None
 
 
 def available() -> bool:
-    """True when numba imports and the kernel compiled (lazily, on the first call of :func:`warp_rows`)."""
+    """True when numba imports (the kernel itself compiles on its first call, or loads from the disk cache)."""
     return _load() is not None
 
 
