@@ -9,7 +9,6 @@ an uninterrupted run.
 
 from __future__ import annotations
 
-import logging
 import re
 from pathlib import Path
 
@@ -17,7 +16,6 @@ from booster.errors import UserError
 from booster.train.config import TrainConfig
 from booster.train.driver import TrainResult
 
-log = logging.getLogger(__name__)
 _CKPT_RE = re.compile(r"^checkpoint_(\d{8})$")
 
 
