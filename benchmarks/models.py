@@ -23,8 +23,10 @@ import time
 
 MODELS = {
     "stereobase": ("stereobase", {"size": "full"}),
-    "booster": ("booster", {"size": "full"}),  # dino.resize_mode = resize (default)
-    "booster-interp": ("booster", {"size": "full", "hybrid": {"dino": {"resize_mode": "interpolate"}}}),
+    # random encoders: the architecture's cost, not its accuracy, is measured here
+    "booster": ("booster", {"size": "full", "allow_random_init": True}),  # dino.resize_mode = resize (default)
+    "booster-interp": ("booster", {"size": "full", "allow_random_init": True,
+                                   "hybrid": {"dino": {"resize_mode": "interpolate"}}}),
 }
 
 

@@ -7,20 +7,23 @@ from :class:`Config`. Every config
 * loads from YAML with :func:`load_config`, where a validation error names the file, the field path
   and what was expected,
 * has a content hash (:meth:`Config.config_hash`) that is the same across processes and machines and
-  does not depend on key order or on whether a default was spelled out or omitted.
+  does not depend on key order or on whether a default was spelled out or omitted,
+* names the fields that only say how the work runs (worker counts, batch sizes of a pool, logging) in
+  ``EXECUTION_FIELDS``; :meth:`Config.result_dump` and :meth:`Config.result_hash` leave them out, at every
+  level of nesting, so a cache key built from them survives a cluster resize.
 """
 
 from __future__ import annotations
 
-import hashlib
 import json
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import Any, ClassVar, TypeVar
 
 import yaml
 from pydantic import BaseModel, ConfigDict, ValidationError
 
 from booster.errors import ConfigError
+from booster.runtime.digest import canonical_json, digest_json
 
 C = TypeVar("C", bound="Config")
 
@@ -30,17 +33,58 @@ class Config(BaseModel):
 
     model_config = ConfigDict(extra="forbid", validate_assignment=True)
 
+    #: fields of this class that say how the work runs, not what it computes (excluded from result_dump)
+    EXECUTION_FIELDS: ClassVar[tuple[str, ...]] = ()
+
     def canonical_json(self) -> str:
         """All fields (defaults included), keys sorted, no whitespace: the thing that is hashed."""
-        return json.dumps(self.model_dump(mode="json"), sort_keys=True, separators=(",", ":"), allow_nan=False)
+        return canonical_json(self.model_dump(mode="json"))
 
     def config_hash(self, length: int = 16) -> str:
         """sha256 over the class name and :meth:`canonical_json`; ``length`` hex digits."""
-        payload = f"{type(self).__name__}:{self.canonical_json()}".encode()
-        return hashlib.sha256(payload).hexdigest()[:length]
+        return digest_json(self.model_dump(mode="json"), length, salt=type(self).__name__)
+
+    def result_dump(self) -> dict[str, Any]:
+        """:meth:`model_dump` (JSON mode) without the ``EXECUTION_FIELDS`` of this config and of every
+        config nested in it (directly, or in a list or dict): the settings that decide the results."""
+        out = self.model_dump(mode="json")
+        for name in type(self).model_fields:
+            if name in type(self).EXECUTION_FIELDS:
+                out.pop(name, None)
+            else:
+                out[name] = _result_value(getattr(self, name), out[name])
+        return out
+
+    def result_hash(self, length: int = 16) -> str:
+        """sha256 over the class name and :meth:`result_dump`: equal for configs that differ only in how
+        the work runs."""
+        return digest_json(self.result_dump(), length, salt=f"{type(self).__name__}-result")
+
+    def execution_paths(self, prefix: str = "") -> list[str]:
+        """Dotted paths of every execution-only field, nested configs included (what a plan reports as
+        left out of the cache key)."""
+        paths: list[str] = []
+        for name in type(self).model_fields:
+            path = f"{prefix}{name}"
+            if name in type(self).EXECUTION_FIELDS:
+                paths.append(path)
+            elif isinstance(getattr(self, name), Config):
+                paths.extend(getattr(self, name).execution_paths(f"{path}."))
+        return paths
 
     def to_yaml(self, path: str | Path) -> None:
         Path(path).write_text(yaml.safe_dump(self.model_dump(mode="json"), sort_keys=True))
+
+
+def _result_value(value: Any, dumped: Any) -> Any:
+    """The result-relevant dump of one field value (nested configs lose their execution fields)."""
+    if isinstance(value, Config):
+        return value.result_dump()
+    if isinstance(value, (list, tuple)) and any(isinstance(v, Config) for v in value):
+        return [_result_value(v, d) for v, d in zip(value, dumped)]
+    if isinstance(value, dict) and any(isinstance(v, Config) for v in value.values()):
+        return {k: _result_value(v, dumped[k]) for k, v in value.items()}
+    return dumped
 
 
 def format_validation_error(err: ValidationError, source: str) -> str:

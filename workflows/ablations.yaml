@@ -15,6 +15,16 @@ vars:
   data_root: /data
   sd_model: stabilityai/stable-diffusion-2-inpainting
   depth_model: depth-anything/Depth-Anything-V2-Small-hf
+  # The hybrid encoder's pretrained weights (paper, Sec. 3.3). DINOv2 ViT-S/14 (21 M parameters, frozen): the
+  # paper names DINOv2 but not its size; ViT-S keeps a 2-sample-per-GPU batch at 320x736 within a 24 GB 4090
+  # (the paper's cards) and its 384-channel tokens feed the 1/32 adapter. --set dino_model=facebook/dinov2-base
+  # for ViT-B. VGG19: torchvision's ImageNet file (download it once; the hub has no from_pretrained copy).
+  dino_model: facebook/dinov2-small
+  vgg_weights: /data/weights/vgg19-dcbb9e9d.pth
+  model_size: full
+  # the booster model with its pretrained encoders, named by the booster arms (*booster); the StereoBase arm
+  # has no hybrid encoder, so this cannot live in defaults.train
+  booster_model: &booster {name: booster, config: {size: "${model_size}", hybrid: {dino: {path: "${dino_model}"}, vgg: {weights: "${vgg_weights}"}}}}
 
 defaults:
   ingest_source: {shard_size: 64}
@@ -24,7 +34,7 @@ defaults:
   pseudo_label: {mono: depth_anything, depth: {model: "${depth_model}", workers: 4, gpus_per_worker: 1.0}, source_name: drivingstereo}
   train:
     train:
-      model: {name: booster, config: {size: full}}
+      model: {config: {size: "${model_size}"}}
       steps: 200000                            # ablation budget (the paper trains its final model 600K)
       batch_size: 8
       use_gpu: true
@@ -37,6 +47,7 @@ defaults:
 
 profiles:
   tiny:
+    vars: {dino_model: null, vgg_weights: null, model_size: tiny}   # tiny random encoders (no weights here)
     defaults:
       ingest_source: {n: 8, shard_size: 8, procedural: {height: 64, width: 128, max_disp: 12.0}}
       generate_diffmfs:
@@ -49,7 +60,6 @@ profiles:
       train:
         local: true
         train:
-          model: {name: booster, config: {size: tiny}}
           augment: {crop_size: [64, 128], min_log2_scale: 0.0, max_log2_scale: 0.0, spatial_prob: 0.0, erase_prob: 0.0}
           steps: 2
           batch_size: 2
@@ -82,18 +92,18 @@ stages:
   gen_ea_sd: {kind: generate_diffmfs, config: {generate: {ea: true, inpaint: sd}}}
 
   # ---- (a) data mixture (model: ours) ---------------------------------------------------------------
-  train_sf:         {kind: train, inputs: {data: [sf]}}
-  train_mono:       {kind: train, inputs: {data: [gen_ea_sd]}}
-  train_sf_mono:    {kind: train, inputs: {data: [sf, gen_ea_sd]}, config: {ratios: {sf: 5, gen_ea_sd: 6}}}
-  train_sf_mono_ds: {kind: train, inputs: {data: [sf, gen_ea_sd, ds]}, config: {ratios: {sf: 5, gen_ea_sd: 6, ds: 1}}}
+  train_sf:         {kind: train, inputs: {data: [sf]}, config: {train: {model: *booster}}}
+  train_mono:       {kind: train, inputs: {data: [gen_ea_sd]}, config: {train: {model: *booster}}}
+  train_sf_mono:    {kind: train, inputs: {data: [sf, gen_ea_sd]}, config: {ratios: {sf: 5, gen_ea_sd: 6}, train: {model: *booster}}}
+  train_sf_mono_ds: {kind: train, inputs: {data: [sf, gen_ea_sd, ds]}, config: {ratios: {sf: 5, gen_ea_sd: 6, ds: 1}, train: {model: *booster}}}
   eval_sf:          {kind: evaluate, inputs: {checkpoint: train_sf}, tags: {group: data mixture, arm: SF, baseline: SF}}
   eval_mono:        {kind: evaluate, inputs: {checkpoint: train_mono}, tags: {group: data mixture, arm: MONO, baseline: SF}}
   eval_sf_mono:     {kind: evaluate, inputs: {checkpoint: train_sf_mono}, tags: {group: data mixture, arm: SF+MONO, baseline: SF}}
   eval_sf_mono_ds:  {kind: evaluate, inputs: {checkpoint: train_sf_mono_ds}, tags: {group: data mixture, arm: SF+MONO+DS, baseline: SF}}
 
   # ---- (b) inpainting (trained on MONO only) --------------------------------------------------------
-  train_inpaint_none: {kind: train, inputs: {data: [gen_none]}}
-  train_inpaint_sd:   {kind: train, inputs: {data: [gen_sd]}}
+  train_inpaint_none: {kind: train, inputs: {data: [gen_none]}, config: {train: {model: *booster}}}
+  train_inpaint_sd:   {kind: train, inputs: {data: [gen_sd]}, config: {train: {model: *booster}}}
   eval_inpaint_none:  {kind: evaluate, inputs: {checkpoint: train_inpaint_none}, tags: {group: inpainting, arm: none, baseline: none}}
   eval_inpaint_sd:    {kind: evaluate, inputs: {checkpoint: train_inpaint_sd}, tags: {group: inpainting, arm: SD, baseline: none}}
   eval_inpaint_ea_sd: {kind: evaluate, inputs: {checkpoint: train_mono}, tags: {group: inpainting, arm: EA+SD, baseline: none}}

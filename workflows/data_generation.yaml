@@ -14,6 +14,15 @@ vars:
   data_root: /data
   sd_model: stabilityai/stable-diffusion-2-inpainting
   depth_model: depth-anything/Depth-Anything-V2-Small-hf
+  # The hybrid encoder's pretrained weights (paper, Sec. 3.3). DINOv2 ViT-S/14 (21 M parameters, frozen): the
+  # paper names DINOv2 but not its size; ViT-S keeps a 2-sample-per-GPU batch at 320x736 within a 24 GB 4090
+  # (the paper's cards) and its 384-channel tokens feed the 1/32 adapter. --set dino_model=facebook/dinov2-base
+  # for ViT-B. VGG19: torchvision's ImageNet file (download it once; the hub has no from_pretrained copy).
+  dino_model: facebook/dinov2-small
+  vgg_weights: /data/weights/vgg19-dcbb9e9d.pth
+  model_size: full
+  # the booster model with its pretrained encoders, named by the booster arms (*booster)
+  booster_model: &booster {name: booster, config: {size: "${model_size}", hybrid: {dino: {path: "${dino_model}"}, vgg: {weights: "${vgg_weights}"}}}}
 
 defaults:
   generate_diffmfs:
@@ -21,7 +30,7 @@ defaults:
     generate: {depth: depth_anything, depth_model: "${depth_model}", sd_model: "${sd_model}", gpus_per_worker: 1.0}
   train:
     train:
-      model: {config: {size: full}}
+      model: {config: {size: "${model_size}"}}
       steps: 200000
       batch_size: 8
       use_gpu: true
@@ -33,6 +42,7 @@ defaults:
 
 profiles:
   tiny:
+    vars: {dino_model: null, vgg_weights: null, model_size: tiny}   # tiny random encoders (no weights here)
     defaults:
       ingest_source: {n: 8, shard_size: 8, procedural: {height: 64, width: 128, max_disp: 12.0}}
       generate_diffmfs:
@@ -44,7 +54,6 @@ profiles:
       train:
         local: true
         train:
-          model: {config: {size: tiny}}
           augment: {crop_size: [64, 128], min_log2_scale: 0.0, max_log2_scale: 0.0, spatial_prob: 0.0, erase_prob: 0.0}
           steps: 2
           batch_size: 2
@@ -72,9 +81,9 @@ stages:
   train_stereobase_sf:      {kind: train, inputs: {data: [sceneflow]}, config: {train: {model: {name: stereobase}}}}
   train_stereobase_mfs:     {kind: train, inputs: {data: [mfs]}, config: {train: {model: {name: stereobase}}}}
   train_stereobase_diffmfs: {kind: train, inputs: {data: [diffmfs]}, config: {train: {model: {name: stereobase}}}}
-  train_booster_sf:         {kind: train, inputs: {data: [sceneflow]}, config: {train: {model: {name: booster}}}}
-  train_booster_mfs:        {kind: train, inputs: {data: [mfs]}, config: {train: {model: {name: booster}}}}
-  train_booster_diffmfs:    {kind: train, inputs: {data: [diffmfs]}, config: {train: {model: {name: booster}}}}
+  train_booster_sf:         {kind: train, inputs: {data: [sceneflow]}, config: {train: {model: *booster}}}
+  train_booster_mfs:        {kind: train, inputs: {data: [mfs]}, config: {train: {model: *booster}}}
+  train_booster_diffmfs:    {kind: train, inputs: {data: [diffmfs]}, config: {train: {model: *booster}}}
 
   eval_stereobase_sf:      {kind: evaluate, inputs: {checkpoint: train_stereobase_sf}, tags: {group: StereoBase, arm: SceneFlow, baseline: SceneFlow}}
   eval_stereobase_mfs:     {kind: evaluate, inputs: {checkpoint: train_stereobase_mfs}, tags: {group: StereoBase, arm: MfS, baseline: SceneFlow}}

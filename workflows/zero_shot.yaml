@@ -14,7 +14,12 @@ vars:
   data_root: /data
   sd_model: stabilityai/stable-diffusion-2-inpainting
   depth_model: depth-anything/Depth-Anything-V2-Small-hf
+  # The hybrid encoder's pretrained weights (paper, Sec. 3.3). DINOv2 ViT-S/14 (21 M parameters, frozen): the
+  # paper names DINOv2 but not its size; ViT-S keeps a 2-sample-per-GPU batch at 320x736 within a 24 GB 4090
+  # (the paper's cards) and its 384-channel tokens feed the 1/32 adapter. --set dino_model=facebook/dinov2-base
+  # for ViT-B. VGG19: torchvision's ImageNet file (download it once; the hub has no from_pretrained copy).
   dino_model: facebook/dinov2-small
+  vgg_weights: /data/weights/vgg19-dcbb9e9d.pth
 
 defaults:
   generate_diffmfs:
@@ -31,11 +36,11 @@ defaults:
   pseudo_label: {mono: depth_anything, depth: {model: "${depth_model}", workers: 4, gpus_per_worker: 1.0}, source_name: drivingstereo}
   train:
     train:
-      model: {name: booster, config: {size: full}}
-      steps: 600000
-      batch_size: 8
+      model: {name: booster, config: {size: full, hybrid: {dino: {path: "${dino_model}"}, vgg: {weights: "${vgg_weights}"}}}}
+      steps: 600000       # the paper's recipe: AdamW wd 0.05, clip 0.1 (TrainConfig defaults), 600K steps,
+      batch_size: 8       # global batch 8 over the paper's 4 GPUs = 2 per GPU, BatchNorm synchronised
       use_gpu: true
-      workers: 8
+      workers: 4
       cpus_per_worker: 4
   evaluate:
     benchmarks: [kitti2012, kitti2015, eth3d, middlebury]
@@ -43,6 +48,7 @@ defaults:
 
 profiles:
   tiny:
+    vars: {dino_model: null, vgg_weights: null}   # tiny random encoders (no weights on a laptop)
     defaults:
       ingest_source: {n: 8, shard_size: 8, procedural: {height: 64, width: 128, max_disp: 12.0}}
       generate_diffmfs:

@@ -32,10 +32,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     _common(s)
     pl = sub.add_parser("plan", help="what a run would do and why")
     _common(pl)
+    pl.add_argument("--json", action="store_true",
+                    help="print {\"stages\": [...]}: per stage its key, inputs and fully resolved effective config")
 
 
 def run(args: argparse.Namespace) -> int:
-    from booster.workflow.plan import format_plan, make_plan
+    from booster.workflow.plan import format_plan, make_plan, plan_document
     from booster.workflow.spec import load_workflow
 
     wf = load_workflow(args.file, args.sets)
@@ -45,6 +47,11 @@ def run(args: argparse.Namespace) -> int:
         return 0
     if args.action == "plan":
         entries = make_plan(wf)
+        if args.json:
+            import json
+
+            print(json.dumps(plan_document(wf, entries), indent=2))
+            return 0
         print(f"workflow {wf.name}: {sum(e.action in ('run', 'resume') for e in entries)} of {len(entries)} stages would run")
         print(format_plan(entries, verbose=True))
         return 0

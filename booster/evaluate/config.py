@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import ClassVar, Literal
 
 from pydantic import Field
 
@@ -34,6 +34,11 @@ class SGBMConfig(Config):
 
 class EvalConfig(Config):
     """How an evaluation runs (what is measured is the protocol's business)."""
+
+    #: where and with how many actors it runs, and whether MLflow sees it: left out of cache keys
+    EXECUTION_FIELDS: ClassVar[tuple[str, ...]] = (
+        "local", "num_workers", "shard_size", "cpus_per_worker", "gpus_per_worker", "device", "mlflow", "force",
+        "experiment")
 
     iters: int | None = Field(None, description="test-time refinement iterations of the model (None = model default)")
     local: bool = Field(False, description="plain loop in this process instead of Ray actors")

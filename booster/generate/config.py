@@ -80,6 +80,8 @@ class GenerateConfig(Config):
 class PseudoLabelConfig(Config):
     """``booster pseudo-label STORE``: Depth Anything on every left image -> the ``mono`` column."""
 
+    EXECUTION_FIELDS: ClassVar[tuple[str, ...]] = ("batch_size", "workers", "cpus_per_worker", "gpus_per_worker")
+
     model: str = "depth-anything/Depth-Anything-V2-Small-hf"
     short_side: int = Field(518, ge=14)
     batch_size: int = Field(4, ge=1)

@@ -158,11 +158,36 @@ class _Preset(Config):
 
 
 class BoosterConfig(_Preset):
-    """BooSTer: VGG19 + DINOv2 hybrid encoder with the StereoBase refinement."""
+    """BooSTer: VGG19 + DINOv2 hybrid encoder with the StereoBase refinement.
+
+    The paper's model starts from pretrained encoders (ImageNet VGG19, DINOv2). A ``full``-size model
+    whose DINOv2 or VGG19 would start from random weights is refused when it is built for training
+    (:meth:`check_pretrained`) unless ``allow_random_init`` says that is intended; ``tiny`` and ``small``
+    (tests, the CPU demo) are random by design.
+    """
 
     PRESETS: ClassVar[dict[str, dict[str, Any]]] = BOOSTER_PRESETS
     hybrid: HybridConfig = HybridConfig()
     refinement: RefinementConfig = RefinementConfig()
+    allow_random_init: bool = Field(
+        False, description="accept a full-size model whose DINOv2 / VGG19 start from random weights")
+
+    def random_encoders(self) -> list[str]:
+        """The config fields that leave an encoder randomly initialised (empty: both pretrained)."""
+        missing = []
+        if self.hybrid.dino.path is None:
+            missing.append("hybrid.dino.path (DINOv2: a hub id such as facebook/dinov2-small, or a local dir)")
+        if self.hybrid.vgg.weights is None:
+            missing.append("hybrid.vgg.weights (ImageNet VGG19: torchvision's vgg19-dcbb9e9d.pth)")
+        return missing
+
+    def check_pretrained(self) -> None:
+        """Raise ValueError if a full-size model would train from random encoders without saying so."""
+        missing = self.random_encoders()
+        if self.size == "full" and missing and not self.allow_random_init:
+            raise ValueError(
+                "a full-size booster model needs its pretrained encoders; set " + " and ".join(missing)
+                + ", or allow_random_init: true to train them from random weights on purpose")
 
 
 class StereoBaseConfig(_Preset):

@@ -18,6 +18,11 @@ def _build_booster(cfg: BoosterConfig, extra: dict[str, Any], load_weights: bool
     from booster.models.refinement import StereoBaseRefinement
     from booster.models.stereo_model import StereoModel
 
+    if load_weights:
+        try:
+            cfg.check_pretrained()
+        except ValueError as err:
+            raise ConfigError(f"model 'booster' config: {err}") from None
     if cfg.hybrid.dino.path is None and "dinov2_config" not in extra:
         log.warning("booster: no hybrid.dino.path given; DINOv2 is randomly initialised (%s)",
                     cfg.hybrid.dino.random.model_dump())

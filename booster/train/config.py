@@ -1,14 +1,16 @@
 """Training configuration (YAML -> :class:`TrainConfig`).
 
 Paper defaults ("Implementation Details"): AdamW, weight decay 0.05, gradient norm clipped at 0.1,
-600K iterations, batch size 8, mixed SceneFlow : DiffMFS : DrivingStereo = 5 : 6 : 1. What the paper
+600K iterations, batch size 8, mixed SceneFlow : DiffMFS : DrivingStereo = 5 : 6 : 1 (the ratios are set
+per store by the workflow, ``workflows/zero_shot.yaml``), 4 GPUs (the paper's 4090s; the workflows set
+``workers: 4``, so 2 samples per GPU with synchronised BatchNorm). What the paper
 leaves open follows IGEV / StereoBase (the refinement it builds on): lr 2e-4 with a linear OneCycle
 schedule (1 % warm-up), 22 GRU iterations in training, gamma 0.9, max disparity 192, crop 320x736.
 """
 
 from __future__ import annotations
 
-from typing import Any, Literal
+from typing import Any, ClassVar, Literal
 
 from pydantic import Field, model_validator
 
@@ -47,6 +49,12 @@ class MlflowSpec(Config):
 
 
 class TrainConfig(Config):
+    #: how the run is executed, not what it learns: left out of workflow cache keys (a cluster resize, a
+    #: different logging cadence or more data-loader processes reuse a finished training)
+    EXECUTION_FIELDS: ClassVar[tuple[str, ...]] = (
+        "num_workers", "workers", "use_gpu", "cpus_per_worker", "max_failures", "mlflow", "progress",
+        "output_dir", "name", "checkpoint_every", "keep_checkpoints", "fail_at_step", "fail_rank", "fail_mode")
+
     model: ModelSpec = Field(default_factory=ModelSpec)
     stores: list[StoreSpec] = Field(..., min_length=1, description="training stores with ratios")
     validation_store: str | None = Field(None, description="store for periodic validation EPE")
@@ -64,6 +72,8 @@ class TrainConfig(Config):
     grad_clip: float = Field(0.1, gt=0, description="clip the global gradient norm at this value")
     pct_start: float = Field(0.01, gt=0, lt=1, description="OneCycle warm-up fraction")
     freeze_bn: bool = Field(False, description="keep BatchNorm layers in eval mode (running stats frozen)")
+    sync_bn: Literal["auto", "on", "off"] = Field(
+        "auto", description="synchronised BatchNorm across GPU workers; auto = on with use_gpu and workers > 1")
     amp: Literal["auto", "bf16", "off"] = Field("auto", description="autocast: bf16 on GPU when auto/bf16")
     iters: int = Field(22, ge=1, description="GRU iterations in training")
     valid_iters: int = Field(32, ge=1, description="GRU iterations in validation")
@@ -96,12 +106,33 @@ class TrainConfig(Config):
             validate_ratios({self.store_name(i): s.ratio for i, s in enumerate(self.stores)}, field="stores")
         except ConfigError as err:  # re-raised as ValueError so pydantic reports it with the file name
             raise ValueError(str(err)) from None
+        if self.model.name == "booster":
+            from booster.models.registry import parse_model_config
+
+            try:
+                parse_model_config("booster", self.model.config).check_pretrained()
+            except ConfigError as err:
+                raise ValueError(str(err)) from None
         if self.batch_size % (self.workers * self.grad_accum):
             raise ValueError(
                 f"batch_size {self.batch_size} must be divisible by workers x grad_accum "
                 f"= {self.workers} x {self.grad_accum}"
             )
+        if self.use_bn_sync and self.micro_batch < 2:
+            raise ValueError(
+                f"batch_size {self.batch_size} over {self.workers} GPU workers x {self.grad_accum} accumulation "
+                f"steps leaves 1 sample per forward pass: BatchNorm needs at least 2 (raise batch_size, use "
+                f"fewer workers, or set freeze_bn: true)")
+        if self.sync_bn == "on" and not (self.use_gpu and self.workers > 1):
+            raise ValueError("sync_bn: on needs use_gpu: true and workers > 1 (PyTorch syncs BatchNorm on GPUs only)")
         return self
+
+    @property
+    def use_bn_sync(self) -> bool:
+        """Whether BatchNorm statistics are synchronised across workers (GPU data parallel only)."""
+        if self.freeze_bn or self.sync_bn == "off":
+            return False
+        return self.use_gpu and self.workers > 1
 
     def store_name(self, i: int) -> str:
         s = self.stores[i]

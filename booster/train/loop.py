@@ -189,6 +189,8 @@ def train_worker(cfg: TrainConfig, ctx: WorkerContext | None = None) -> TrainSta
         from booster.models import build_model
 
         model = build_model(cfg.model.name, cfg.model.config)
+    if cfg.use_bn_sync and distributed:
+        model = torch.nn.SyncBatchNorm.convert_sync_batchnorm(model)  # global batch statistics across GPUs
     model.to(device)
     if distributed:
         _broadcast_model(model)

@@ -84,6 +84,29 @@ def make_plan(wf: Workflow) -> list[PlanEntry]:
     return entries
 
 
+def plan_document(wf: Workflow, entries: list[PlanEntry]) -> dict[str, Any]:
+    """``booster workflow plan --json``: per stage its id, kind, key, inputs and fully resolved effective
+    config (defaults filled; what the stage's work runs with), the config paths left out of the key
+    because they only say how the work runs, and what a run would do with it."""
+    by_id = {e.stage_id: e for e in entries}
+    stages = []
+    for s in wf.stages.values():
+        eff = s.effective if s.effective is not None else s.config
+        e = by_id[s.id]
+        stages.append({
+            "id": s.id, "kind": s.kind, "key": s.key,
+            "inputs": s.input_ids,
+            "input_keys": s.key_parts["inputs"],
+            "code_version": s.key_parts["code_version"],
+            "config": eff.model_dump(mode="json"),
+            "execution_fields": eff.execution_paths(),
+            "resources": {"cpu": s.resources.cpu, "gpu": s.resources.gpu, "custom": dict(s.resources.custom)},
+            "tags": dict(s.tags),
+            "status": e.state, "action": e.action, "reason": e.reason, "out_dir": e.out_dir,
+        })
+    return {"workflow": wf.name, "experiment": wf.experiment, "output_dir": str(wf.output_root), "stages": stages}
+
+
 def format_plan(entries: list[PlanEntry], *, verbose: bool = True) -> str:
     w = max([len(e.stage_id) for e in entries] + [5])
     lines = [f"{'stage':<{w}}  {'kind':<18} {'key':<16}  {'status':<8} action"]

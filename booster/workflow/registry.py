@@ -13,22 +13,25 @@ Register with the :func:`stage` decorator::
     @stage("toy.count", config=CountConfig, inputs=(), version="1", resumable=True)
     def count(cfg, inputs, ctx): ...
 
-The code version of a stage is its declared ``version`` plus a hash of the source of its module (and of
-any extra packages named in ``code``), so editing a stage's code invalidates its cached outputs.
+The code version of a stage is its declared ``version`` plus a digest of every booster module its function
+can run, found by following imports (``booster.workflow.code_version``); comments and docstrings do not
+count. ``code`` names extra modules for code a stage reaches without importing it.
+
+A stage whose config is not the config its work runs with (a train stage builds a TrainConfig from its
+inputs) registers ``effective(cfg, inputs) -> Config``: what ``booster workflow plan --json`` shows and what
+the cache key hashes (its ``result_dump``, execution-only fields left out).
 """
 
 from __future__ import annotations
 
-import hashlib
 import importlib
 import inspect
-import sys
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any, Callable
 
 from booster.config import Config
 from booster.errors import ConfigError
+from booster.workflow.code_version import code_digest
 
 #: built-in stage kinds and the module that registers each (imported only when a workflow names the kind,
 #: so a toy workflow does not pay for torch, and a package with a missing dependency only breaks its kinds)
@@ -70,20 +73,21 @@ class StageDef:
     version: str
     resumable: bool
     resources: Resources
-    code: tuple[str, ...]  # extra modules/packages whose source is part of the code version
+    code: tuple[str, ...]  # extra modules whose code is part of the code version (beyond what is imported)
     description: str
+    effective: Callable[[Config, dict[str, list[str]]], Config] | None = None
+
+    def effective_config(self, cfg: Config, inputs: dict[str, list[str]]) -> Config:
+        """The config the stage's work runs with, given its input stage ids per input name."""
+        return cfg if self.effective is None else self.effective(cfg, inputs)
 
     @property
     def all_inputs(self) -> tuple[str, ...]:
         return self.inputs + self.optional_inputs
 
     def code_version(self) -> str:
-        """``<version>-<sha256 of the stage module + extra code>[:12]``."""
-        h = hashlib.sha256()
-        for path in sorted(_source_files(self.fn.__module__, self.code)):
-            h.update(path.name.encode())
-            h.update(path.read_bytes())
-        return f"{self.version}-{h.hexdigest()[:12]}"
+        """``<version>-<digest of the stage module and every booster module it imports>``."""
+        return f"{self.version}-{code_digest((self.fn.__module__, *self.code))}"
 
 
 _REGISTRY: dict[str, StageDef] = {}
@@ -99,6 +103,7 @@ def stage(
     resumable: bool = False,
     resources: Resources | None = None,
     code: tuple[str, ...] = (),
+    effective: Callable[[Config, dict[str, list[str]]], Config] | None = None,
 ) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
     """Register ``fn`` as the stage kind ``kind`` (see module docstring)."""
     if not (isinstance(config, type) and issubclass(config, Config)):
@@ -122,6 +127,7 @@ def stage(
             resources=resources or Resources(),
             code=tuple(code),
             description=(inspect.getdoc(fn) or "").split("\n")[0],
+            effective=effective,
         )
         return fn
 
@@ -169,15 +175,3 @@ def get_stage(kind: str) -> StageDef:
 def registered_kinds() -> list[str]:
     load_builtin_stages()
     return sorted(_REGISTRY)
-
-
-def _source_files(module_name: str, extra: tuple[str, ...]) -> set[Path]:
-    files: set[Path] = set()
-    for name in (module_name, *extra):
-        mod = sys.modules.get(name) or importlib.import_module(name)
-        path = Path(inspect.getfile(mod))
-        if path.name == "__init__.py":  # a package: every .py under it
-            files.update(p for p in path.parent.rglob("*.py") if "__pycache__" not in p.parts)
-        else:
-            files.add(path)
-    return files

@@ -27,7 +27,6 @@ A string ``"${v}"`` is replaced by the var ``v`` (typed); ``"x-${v}"`` by string
 
 from __future__ import annotations
 
-import hashlib
 import json
 import re
 from dataclasses import dataclass, field
@@ -38,6 +37,7 @@ from pydantic import Field, field_validator
 
 from booster.config import Config, apply_overrides, parse_config, read_yaml
 from booster.errors import ConfigError
+from booster.runtime.digest import digest_json
 from booster.workflow.registry import Resources, StageDef, get_stage, import_stage_modules
 
 
@@ -86,6 +86,7 @@ class ResolvedStage:
     tags: dict[str, str]
     key: str = ""
     key_parts: dict[str, Any] = field(default_factory=dict)
+    effective: Config | None = None  # the config the work runs with (see StageDef.effective_config)
 
     @property
     def deps(self) -> list[str]:
@@ -93,6 +94,11 @@ class ResolvedStage:
         for v in self.inputs.values():
             out.extend([v] if isinstance(v, str) else v)
         return out
+
+    @property
+    def input_ids(self) -> dict[str, list[str]]:
+        """Input name -> the ids of the stages feeding it (always a list)."""
+        return {name: [ref] if isinstance(ref, str) else list(ref) for name, ref in self.inputs.items()}
 
 
 @dataclass
@@ -232,6 +238,10 @@ def load_workflow(path: str | Path, sets: list[str] | None = None) -> Workflow:
     order = topological_order({sid: s.deps for sid, s in resolved.items()}, str(path))
     stages = {sid: resolved[sid] for sid in order}
     for s in stages.values():
+        try:
+            s.effective = s.defn.effective_config(s.config, s.input_ids)
+        except ConfigError as err:
+            raise ConfigError(f"{path}: stages.{s.id}: {err}") from None
         s.key_parts = key_parts(s, stages)
         s.key = hash_key(s.key_parts)
     return Workflow(path=path, spec=spec, stages=stages, sets=sets)
@@ -254,14 +264,17 @@ def topological_order(deps: dict[str, list[str]], source: str = "<workflow>") ->
 
 
 def key_parts(s: ResolvedStage, stages: dict[str, ResolvedStage]) -> dict[str, Any]:
+    """What a stage's output depends on: its kind, code version, the result-relevant part of its effective
+    config (execution-only fields left out, see ``Config.EXECUTION_FIELDS``) and its inputs' keys."""
     def k(ref: str | list[str]) -> str | list[str]:
         return stages[ref].key if isinstance(ref, str) else [stages[r].key for r in ref]
 
+    eff = s.effective if s.effective is not None else s.config
     return {
         "kind": s.kind,
         "code_version": s.defn.code_version(),
-        "config_hash": s.config.config_hash(),
-        "config": s.config.model_dump(mode="json"),
+        "config_hash": eff.result_hash(),
+        "config": eff.result_dump(),
         "inputs": {name: k(ref) for name, ref in sorted(s.inputs.items())},
     }
 
@@ -269,6 +282,4 @@ def key_parts(s: ResolvedStage, stages: dict[str, ResolvedStage]) -> dict[str, A
 def hash_key(parts: dict[str, Any], length: int = 16) -> str:
     """Output key: sha256 over kind, code version, config hash and input keys (not the config dump,
     which the config hash already covers)."""
-    material = {k: parts[k] for k in ("kind", "code_version", "config_hash", "inputs")}
-    blob = json.dumps(material, sort_keys=True, separators=(",", ":")).encode()
-    return hashlib.sha256(blob).hexdigest()[:length]
+    return digest_json({k: parts[k] for k in ("kind", "code_version", "config_hash", "inputs")}, length)

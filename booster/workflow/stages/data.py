@@ -32,7 +32,7 @@ def _store_result(manifest, ctx) -> dict:
 
 
 @stage("ingest_procedural", config=ProceduralIngestConfig, version="1", resumable=True,
-       resources=Resources(cpu=0.5), code=("booster.data.ingest", "booster.data.procedural", "booster.data.store"))
+       resources=Resources(cpu=0.5))
 def ingest_procedural(cfg: ProceduralIngestConfig, inputs, ctx):
     """Procedural stereo scenes (exact disparity, occlusion, mono) -> store."""
     from booster.data.ingest import ingest
@@ -42,8 +42,7 @@ def ingest_procedural(cfg: ProceduralIngestConfig, inputs, ctx):
     return _store_result(manifest, ctx)
 
 
-@stage("ingest_source", config=IngestConfig, version="1", resumable=True, resources=Resources(cpu=0.5),
-       code=("booster.data.ingest", "booster.data.sources", "booster.data.store"))
+@stage("ingest_source", config=IngestConfig, version="1", resumable=True, resources=Resources(cpu=0.5))
 def ingest_source(cfg: IngestConfig, inputs, ctx):
     """A dataset reader (sceneflow, drivingstereo, kitti..., motorcycle) -> store."""
     from booster.data.ingest import ingest
@@ -108,7 +107,7 @@ def pseudo_label_sample(sample, cfg: PseudoLabelConfig, mono: np.ndarray | None)
 
 
 @stage("pseudo_label", config=PseudoLabelConfig, inputs=("data",), version="1", resumable=True,
-       resources=Resources(cpu=0.5), code=("booster.data.store", "booster.generate.pseudo_label", "booster.generate.depth"))
+       resources=Resources(cpu=0.5))
 def pseudo_label(cfg: PseudoLabelConfig, inputs, ctx):
     """A store -> the same pairs with mono pseudo-labels (given or Depth Anything) and optionally
     LiDAR-sparse disparity: the "real" source of the mixture (DrivingStereo-like)."""

@@ -38,7 +38,7 @@ class EvaluateStageConfig(Config):
 
 
 @stage("evaluate", config=EvaluateStageConfig, optional_inputs=("checkpoint",), version="1",
-       resources=Resources(cpu=0.5), code=("booster.evaluate",))
+       resources=Resources(cpu=0.5))
 def evaluate(cfg: EvaluateStageConfig, inputs, ctx):
     """Zero-shot evaluation of a checkpoint or SGBM on the configured benchmarks."""
     from booster.evaluate.predictors import CheckpointPredictor, SGBMPredictor

@@ -30,8 +30,7 @@ class GenerateStageConfig(Config):
         return self
 
 
-@stage("generate_diffmfs", config=GenerateStageConfig, version="1", resumable=True, resources=Resources(cpu=0.25),
-       code=("booster.generate",))
+@stage("generate_diffmfs", config=GenerateStageConfig, version="1", resumable=True, resources=Resources(cpu=0.25))
 def generate_diffmfs(cfg: GenerateStageConfig, inputs, ctx):
     """Single-view images -> DiffMFS stereo store (Ray Data: depth / warp / inpaint pools)."""
     from booster.generate.fanout import run_generate

@@ -5,11 +5,12 @@ process (``booster.train.local.run_local``). Either way a cut-off run resumes fr
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
+from typing import Any, ClassVar
 
 from pydantic import Field, model_validator
 
 from booster.config import Config, parse_config
+from booster.train.config import TrainConfig
 from booster.workflow.registry import Resources, stage
 
 RUN_NAME = "run"
@@ -31,13 +32,34 @@ class TrainStageConfig(Config):
         self.build(["<input>"])  # raises with the TrainConfig field path
         return self
 
-    def build(self, store_paths: list[str], names: list[str] | None = None, **extra: Any):
-        from booster.train.config import TrainConfig
-
+    def build(self, store_paths: list[str], names: list[str] | None = None, **extra: Any) -> TrainConfig:
         names = names or [Path(p).parent.name for p in store_paths]
         stores = [{"path": p, "name": n, "ratio": self.ratios.get(n, 1.0), "dssi": self.dssi.get(n, True)}
                   for p, n in zip(store_paths, names)]
         return parse_config(TrainConfig, {**self.train, "stores": stores, **extra}, "train")
+
+
+class TrainStageEffective(Config):
+    """What a train stage runs with: the TrainConfig its inputs make (each store path stands for the input
+    stage that writes it, ``<stage id>``; ratios and DSSI flags per store) and whether it runs in-process."""
+
+    EXECUTION_FIELDS: ClassVar[tuple[str, ...]] = ("local",)
+    train: TrainConfig
+    local: bool = False
+
+
+def effective_train_config(cfg: TrainStageConfig, inputs: dict[str, list[str]]) -> TrainStageEffective:
+    """The stage's TrainConfig with every default filled, the model config resolved from its preset."""
+    from booster.models.registry import parse_model_config
+
+    data = inputs.get("data", [])
+    extra: dict[str, Any] = {"output_dir": "<stage output dir>", "name": RUN_NAME}
+    if inputs.get("validation"):
+        extra["validation_store"] = f"<{inputs['validation'][0]}>"
+    tcfg = cfg.build([f"<{sid}>" for sid in data], list(data), **extra)
+    model_cfg = parse_model_config(tcfg.model.name, tcfg.model.config).model_dump(mode="json")
+    tcfg = tcfg.model_copy(update={"model": tcfg.model.model_copy(update={"config": model_cfg})})
+    return TrainStageEffective(train=tcfg, local=cfg.local)
 
 
 def _experiment_of(ctx) -> str | None:
@@ -50,7 +72,7 @@ def _experiment_of(ctx) -> str | None:
 
 
 @stage("train", config=TrainStageConfig, inputs=("data",), optional_inputs=("validation",), version="1",
-       resumable=True, resources=Resources(cpu=0.5), code=("booster.train", "booster.models", "booster.losses"))
+       resumable=True, resources=Resources(cpu=0.5), effective=effective_train_config)
 def train(cfg: TrainStageConfig, inputs, ctx):
     """Train a stereo model on the mixture of the input stores -> checkpoint (+ MLflow training run)."""
     import shutil
