@@ -124,14 +124,12 @@ class _ShardWorker:
         return run_shard(self.predictor, loader, ids, protocol, cfg, pred_dir)
 
 
-def _gpus_per_worker(predictor: Predictor, cfg: EvalConfig) -> float:
-    if cfg.gpus_per_worker is not None:
-        return cfg.gpus_per_worker
-    if not predictor.uses_gpu:
-        return 0.0
-    import torch
-
-    return 1.0 if torch.cuda.is_available() else 0.0
+def gpus_per_worker(uses_gpu: bool, requested: float | None, cluster: dict[str, float]) -> float:
+    """GPUs each evaluation actor asks Ray for: the configured value, else one when the predictor can use a
+    GPU and the *cluster* has one (the driver may run on a CPU-only head node), else none."""
+    if requested is not None:
+        return requested
+    return 1.0 if uses_gpu and cluster.get("GPU", 0) >= 1 else 0.0
 
 
 def actor_count(requested: int, n_shards: int, cpus: float, gpus: float, resources: dict[str, float]) -> int:
@@ -175,7 +173,7 @@ def run_pairs(predictor: Predictor, loader: PairLoader, ids: list[str], protocol
             from ray.util import ActorPool
 
             ensure_ray()
-            gpus = _gpus_per_worker(predictor, cfg)
+            gpus = gpus_per_worker(predictor.uses_gpu, cfg.gpus_per_worker, ray.cluster_resources())
             worker_cls = ray.remote(num_cpus=cfg.cpus_per_worker, num_gpus=gpus)(_ShardWorker)
             refs = [ray.put(x) for x in (predictor, loader, protocol, cfg)]
             n_actors = actor_count(cfg.num_workers, len(shards), cfg.cpus_per_worker, gpus, ray.cluster_resources())

@@ -92,3 +92,13 @@ def test_actor_count_never_exceeds_what_the_cluster_can_place():
     assert actor_count(4, 3, 0.5, 0.0, {"CPU": 8.0}) == 3  # no more actors than shards
     with pytest.raises(UserError, match="cannot place"):
         actor_count(2, 10, 4.0, 0.0, {"CPU": 2.0})
+
+
+def test_evaluation_actors_ask_for_a_gpu_when_the_cluster_has_one():
+    """The decision follows the cluster, not the process that starts the actors (a CPU-only head node)."""
+    from booster.evaluate.runner import gpus_per_worker
+
+    assert gpus_per_worker(True, None, {"CPU": 8.0, "GPU": 4.0}) == 1.0
+    assert gpus_per_worker(True, None, {"CPU": 8.0}) == 0.0
+    assert gpus_per_worker(False, None, {"CPU": 8.0, "GPU": 4.0}) == 0.0  # SGBM never needs one
+    assert gpus_per_worker(True, 0.5, {"CPU": 8.0}) == 0.5  # an explicit setting wins

@@ -85,3 +85,32 @@ def test_sd_missing_model_is_a_user_error(tmp_path):
 
     with pytest.raises(ConfigError, match="telea"):
         build_inpainter("sd", model=str(tmp_path / "nope"))
+
+
+def test_sd_mask_is_padded_like_the_image():
+    """A hole on the right/bottom border continues into the padding: SD must not see replicated hole
+    pixels as known image content."""
+    from booster.generate.inpaint.sd import SDInpainter
+
+    seen = {}
+
+    class RecordingPipe:
+        def __call__(self, *, image, mask_image, height, width, **kw):
+            seen["mask"] = np.asarray(mask_image[0]) > 0
+            seen["shape"] = (height, width)
+
+            class Out:
+                images = np.zeros((len(image), height, width, 3), np.float32)
+            return Out()
+
+    img = np.full((13, 21, 3), 200, np.uint8)
+    hole = np.zeros((13, 21), bool)
+    hole[:, -3:] = True  # a disocclusion band at the right border
+    hole[-1, :5] = True  # and one at the bottom
+    out = SDInpainter(pipe=RecordingPipe(), device="cpu")([img], [hole])[0]
+    assert seen["shape"] == (16, 24)
+    expected = np.zeros((16, 24), bool)
+    expected[:, 18:] = True   # the right band, through the padded columns and rows
+    expected[12:, :5] = True  # the bottom band, through the padded rows
+    assert (seen["mask"] == expected).all()
+    assert (out[hole] == 0).all() and (out[~hole] == 200).all()

@@ -97,9 +97,9 @@ class SDInpainter:
             for s in range(0, len(idxs), self.batch_size):
                 chunk = idxs[s:s + self.batch_size]
                 pimgs = [pad_to_multiple(np.asarray(images[i], np.uint8))[0] for i in chunk]
-                pmasks = [np.pad(np.asarray(holes[i], bool), [(0, pimgs[k].shape[0] - holes[i].shape[0]),
-                                                                (0, pimgs[k].shape[1] - holes[i].shape[1])])
-                          for k, i in enumerate(chunk)]
+                # the mask is padded like the image: a hole touching the border stays a hole in the padding,
+                # so SD never sees replicated hole pixels as known
+                pmasks = [pad_to_multiple(np.asarray(holes[i], bool))[0] for i in chunk]
                 filled = self._run(pimgs, pmasks, [seeds[i] for i in chunk])
                 for k, i in enumerate(chunk):
                     h, w = holes[i].shape
