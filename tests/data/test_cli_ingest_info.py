@@ -84,8 +84,7 @@ def test_bad_samples_become_rejects(tmp_path):
 
 def test_ingest_real_source_with_broken_files(tmp_path, capsys):
     """KITTI 2015 layout with one corrupt left image and one right image of another size."""
-    cv2 = pytest.importorskip("cv2")
-    pytest.importorskip("booster.data.sources.kitti2015")
+    import cv2
     from booster.io import write_disparity_png
 
     base = tmp_path / "kitti" / "training"

@@ -140,7 +140,6 @@ def test_scene_contains_all_object_kinds_over_seeds():
 
 
 def test_textures_use_photos_when_available():
-    pytest.importorskip("skimage")
     s = render_scene(0, CFG)
     assert s.provenance["textures"] == "photos+noise"
     n = render_scene(0, ProceduralConfig(height=96, width=192, max_disp=24.0, use_photos=False))

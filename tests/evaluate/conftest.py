@@ -6,7 +6,7 @@ import pytest
 @pytest.fixture(scope="session")
 def tiny_checkpoint(tmp_path_factory):
     """A tiny random BooSTer model saved with save_checkpoint (built once per session)."""
-    torch = pytest.importorskip("torch")
+    import torch
     from booster.models import build_model, save_checkpoint
 
     torch.manual_seed(0)

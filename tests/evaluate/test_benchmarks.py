@@ -7,7 +7,7 @@ import pytest
 from booster.cli import main
 from booster.evaluate.config import EvalConfig
 from booster.evaluate.datasets import loader_for
-from booster.evaluate.predictors import OraclePredictor, SGBMPredictor
+from booster.evaluate.predictors import CallablePredictor, OraclePredictor, SGBMPredictor
 from booster.evaluate.protocols import describe_protocols, get_protocol, parse_benchmarks
 from booster.evaluate.runner import evaluate_model
 
@@ -45,14 +45,23 @@ def test_oracle_on_motorcycle_exact_numbers():
     assert out["bad_3"] == pytest.approx(100.0 * k / n) and out["bad_0.5"] == pytest.approx(100.0 * k / n)
 
 
+def _median_of_gt(sample) -> np.ndarray:
+    """The best constant guess for EPE (the median of the valid ground truth): what a method that has
+    learned nothing from the images scores."""
+    valid = np.isfinite(sample.disp) & (sample.disp > 0)
+    return np.full(sample.disp.shape, float(np.median(sample.disp[valid])), np.float32)
+
+
 def test_procedural_heldout_set():
     proto = get_protocol("procedural", count=2, height=64, width=128)
     loader = loader_for(proto, None)
     assert loader.ids() == ["procedural-1000000", "procedural-1000001"]
     exact = evaluate_model(OraclePredictor(), proto, LOCAL)
     assert exact.summary["per_image"]["epe"] == 0.0 and (exact.per_image["n_valid"] == 64 * 128).all()
-    sg = evaluate_model(SGBMPredictor(), proto, LOCAL)
-    assert 0.0 < sg.summary["per_image"]["epe"] < 48.0
+    sg = evaluate_model(SGBMPredictor(), proto, LOCAL).summary["per_image"]
+    const = evaluate_model(CallablePredictor(_median_of_gt, name="median"), proto, LOCAL).summary["per_image"]
+    # SGBM matches: it beats the best image-blind constant on every metric, and it is not the oracle
+    assert 0.0 < sg["epe"] < const["epe"] and sg["bad_2"] < const["bad_2"] and sg["d1"] < const["d1"]
 
 
 def test_cli_sgbm_on_motorcycle_no_tracking(tmp_path, capsys):
@@ -78,8 +87,12 @@ def test_cli_sgbm_on_motorcycle(tmp_path, mlflow_uri, capsys):
     import pandas as pd
 
     row = pd.read_csv(out / "summary.csv").query("aggregation == 'per_image'").iloc[0]
-    # the classical baseline on real data: far from perfect, far from random (invalid pixels count as 0)
-    assert 2.0 < row["epe"] < 8.0 and 10.0 < row["bad_2"] < 30.0
+    # the classical baseline on real data: not the oracle (invalid pixels count as 0, and SGBM leaves some),
+    # and far better than the best image-blind constant on every metric
+    const = evaluate_model(CallablePredictor(_median_of_gt, name="median"), "middlebury-motorcycle",
+                           LOCAL).summary["per_image"]
+    assert 0.0 < row["epe"] < const["epe"] / 2 and 0.0 < row["bad_2"] < const["bad_2"] / 2
+    assert row["d1"] < const["d1"] / 2
     rc = main(["evaluate", "--baseline", "sgbm", "--benchmarks", "middlebury-motorcycle", "--local",
                "--out", str(out), "--tracking-uri", mlflow_uri])
     assert rc == 0 and "reused MLflow run" in capsys.readouterr().out

@@ -35,7 +35,7 @@ def test_single_image_hand_values():
 
 
 def test_torch_matches_numpy():
-    torch = pytest.importorskip("torch")
+    import torch
     m = mask(GT_A)
     tp, tg, tm = torch.from_numpy(PRED_A), torch.from_numpy(GT_A), torch.from_numpy(m)
     assert M.epe(tp, tg, tm) == pytest.approx(M.epe(PRED_A, GT_A, m))

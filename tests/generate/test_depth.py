@@ -36,8 +36,6 @@ def tiny_da_dir(tmp_path_factory):
 
 @pytest.mark.timeout(120)
 def test_depth_anything_tiny_model_shapes_range_and_batching(tiny_da_dir):
-    import torch
-
     from booster.generate.depth import build_depth_backend
 
     be = build_depth_backend("depth_anything", model=str(tiny_da_dir), short_side=56, batch_size=2)
@@ -51,16 +49,49 @@ def test_depth_anything_tiny_model_shapes_range_and_batching(tiny_da_dir):
     # batching does not change results
     single = be([ims[1]])[0]
     np.testing.assert_allclose(single, out[1], atol=1e-5)
-    # the same numbers as running the loaded network by hand on the documented pre-processing
-    import torch.nn.functional as F
 
-    x = torch.from_numpy(ims[3]).permute(2, 0, 1)[None].float() / 255
-    x = F.interpolate(x, size=model_input_size(33, 47, 56), mode="bicubic", align_corners=False).clamp(0, 1)
-    x = (x - torch.tensor([0.485, 0.456, 0.406]).view(1, 3, 1, 1)) / torch.tensor([0.229, 0.224, 0.225]).view(1, 3, 1, 1)
-    with torch.no_grad():
-        raw = be.net(pixel_values=x).predicted_depth[:, None]
-    raw = F.interpolate(raw, size=(33, 47), mode="bilinear", align_corners=False)[0, 0].numpy()
-    np.testing.assert_allclose(out[3], minmax_normalize(raw), atol=1e-5)
+
+class _RecordingNet:
+    """Stands in for the network: records what it is fed, returns a known depth map."""
+
+    def __init__(self, depth_fn):
+        self.depth_fn, self.inputs = depth_fn, []
+
+    def __call__(self, pixel_values):
+        import torch
+
+        self.inputs.append(pixel_values.clone())
+        b, _, h, w = pixel_values.shape
+
+        class Out:
+            predicted_depth = self.depth_fn(b, h, w).to(torch.float32)
+        return Out()
+
+
+@pytest.mark.timeout(120)
+def test_depth_anything_preprocessing_matches_the_documented_constants(tiny_da_dir):
+    """A constant colour reaches the network as (c/255 - ImageNet mean) / ImageNet std per channel, at the
+    documented size, with the image the right way up; a known depth ramp comes back as [0, 1] increasing the
+    same way, at the input size."""
+    import torch
+
+    from booster.generate.depth import build_depth_backend
+
+    be = build_depth_backend("depth_anything", model=str(tiny_da_dir), short_side=56, batch_size=2)
+    be.net = _RecordingNet(lambda b, h, w: torch.arange(w, dtype=torch.float32).expand(b, h, w) * 3.0 + 7.0)
+    img = np.empty((33, 47, 3), np.uint8)
+    img[...] = (255, 0, 128)
+    img[:, :10] = 0  # a dark band on the left
+    out = be([img])[0]
+    x = be.net.inputs[0][0].numpy()
+    assert x.shape == (3, 56, 84)  # model_input_size(33, 47, 56): short side 56, 47*56/33 = 79.8 -> 84 (mult. of 14)
+    expected = [(1.0 - 0.485) / 0.229, (0.0 - 0.456) / 0.224, (128 / 255 - 0.406) / 0.225]
+    for c in range(3):
+        np.testing.assert_allclose(x[c, :, -20:], expected[c], atol=1e-5)  # far from the band's edge
+    assert x[0, :, :5].max() < (0.05 - 0.485) / 0.229  # the dark band stays on the left
+    assert out.shape == (33, 47) and out.min() == 0.0 and abs(out.max() - 1.0) < 1e-5
+    row = out[16]
+    assert (np.diff(row) >= -1e-6).all() and row[0] == 0.0  # the ramp increases left to right
 
 
 def test_depth_anything_missing_model_is_a_user_error(tmp_path):

@@ -99,7 +99,7 @@ def test_motorcycle_warp_reproduces_real_right_view(warp):
     exposure/specularities, GT noise and resampling. Threshold 25 dB (2 dB margin) and >= 12 dB
     better than no warp: a sign error, an off-by-one column or a broken z-buffer drops it far below.
     """
-    skd = pytest.importorskip("skimage.data")
+    import skimage.data as skd
     left, right, disp = skd.stereo_motorcycle()
     valid = np.isfinite(disp) & (disp > 0)
     res = warp(left, np.where(valid, disp, 0).astype(np.float32), valid=valid)

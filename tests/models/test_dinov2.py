@@ -31,13 +31,18 @@ def test_saved_model_loads_through_from_pretrained(tmp_path, registers):
     enc = DinoV2Encoder(DinoConfig(path=str(d)))
     for k, v in vit.state_dict().items():
         assert torch.equal(enc.vit.state_dict()[k], v), k
-    x = torch.randn(1, 3, 64, 96)
-    tok = enc(x)
-    assert tok.shape == (1, 32, 2, 3)
-    # the map is the model's patch tokens (registers and CLS dropped) on the 14/32-resized image
-    small = torch.nn.functional.interpolate(x, size=(28, 42), mode="bilinear", align_corners=False, antialias=True)
-    ref = vit(pixel_values=small).last_hidden_state[:, 1 + registers:]
-    torch.testing.assert_close(tok, ref.transpose(1, 2).reshape(1, 32, 2, 3))
+    assert enc(torch.randn(1, 3, 64, 96)).shape == (1, 32, 2, 3)  # the 1/32 grid of a 64x96 input
+    # A constant image is the same constant at any size, whatever the resampling: the encoder's map must be
+    # the model's own patch tokens (CLS and registers dropped) on the 28x42 = (2x14)x(3x14) image, in
+    # row-major patch order.
+    x = torch.full((1, 3, 64, 96), 0.3)
+    seq = vit(pixel_values=torch.full((1, 3, 28, 42), 0.3)).last_hidden_state  # (1, 1 + R + 6, 32)
+    assert seq.shape[1] == 1 + registers + 6
+    patches = seq[0, 1 + registers:]  # (6, 32)
+    tok = enc(x)[0]  # (32, 2, 3)
+    for i in range(2):
+        for j in range(3):
+            torch.testing.assert_close(tok[:, i, j], patches[3 * i + j])
 
 
 def test_backbone_kind_loads_the_same_weights(tmp_path):

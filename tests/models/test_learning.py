@@ -1,7 +1,7 @@
-"""End-to-end check of the geometric conventions: a tiny StereoBase learns to match a textured
-random-dot scene (a random background disparity plus a nearer rectangle) well beyond what any constant
-prediction can reach. A sign or scale error anywhere (volumes, lookup, upsampling) would stall it at
-the constant's error."""
+"""End-to-end check of the geometric conventions: a tiny StereoBase, and a tiny BooSTer (the hybrid
+VGG19 + DINOv2 encoder on the same refinement), learn to match a textured random-dot scene (a random
+background disparity plus a nearer rectangle) well beyond what any constant prediction can reach. A sign
+or scale error anywhere (encoders, volumes, lookup, upsampling) would stall it at the constant's error."""
 
 import pytest
 import torch
@@ -37,21 +37,22 @@ def batch(gen, n):
 
 @pytest.mark.slow
 @pytest.mark.timeout(900)
-def test_tiny_stereobase_learns_to_match():
+@pytest.mark.parametrize("name", ["stereobase", "booster"])
+def test_tiny_model_learns_to_match(name):
     threads = torch.get_num_threads()
     torch.set_num_threads(1)  # deterministic and polite on the shared cores
     try:
-        _train_and_check()
+        _train_and_check(name)
     finally:
         torch.set_num_threads(threads)
 
 
-def _train_and_check():
+def _train_and_check(name: str):
     # ~300 steps: the error crosses the best constant after ~150 steps and reaches ~0.66x of it by 300
-    # (measured: 1.75 -> 1.17 px), so the bound below leaves a margin.
+    # (StereoBase, measured: 1.75 -> 1.17 px), so the bound below leaves a margin.
     torch.manual_seed(0)
     gen = torch.Generator().manual_seed(0)
-    model = build_model("stereobase", {"size": "tiny"}).train()
+    model = build_model(name, {"size": "tiny"}).train()
     opt = torch.optim.AdamW(model.parameters(), lr=5e-4)
     valid = (torch.arange(128) >= 20).view(1, 1, 1, -1).float()  # left border: no partner in the right view
     for _ in range(320):

@@ -53,13 +53,13 @@ def test_config_errors_name_file_and_field(tmp_path):
     ({"a": float("nan")}, "ratios.a"), ([], "ratios"), (["x"], "ratios.0"),
 ])
 def test_mixing_ratios_rejected_naming_the_field(ratios, field):
-    mixing = pytest.importorskip("booster.data.mixing")
+    import booster.data.mixing as mixing
     with pytest.raises(ConfigError, match=f"field '{field}'"):
         mixing.MixedSampler([4] * max(1, len(ratios)), ratios)
 
 
 def test_train_config_zero_ratio_sum_names_stores():
-    tc = pytest.importorskip("booster.train.config")
+    import booster.train.config as tc
     from booster.config import parse_config
 
     with pytest.raises(ConfigError, match="train.yaml.*field 'stores'.*sum to 0"):
@@ -99,7 +99,6 @@ def test_cli_ingest_bad_input(tmp_path, capsys):
 
 
 def test_cli_generate_bad_config(tmp_path, capsys):
-    pytest.importorskip("booster.generate.config")
     cfg = tmp_path / "gen.yaml"
     cfg.write_text("inpaintt: telea\n")
     line = _cli_error(capsys, ["generate", "--procedural", "2", "--out", str(tmp_path / "o"), "--config", str(cfg)])
@@ -116,7 +115,6 @@ def test_cli_generate_bad_config(tmp_path, capsys):
 
 
 def test_cli_train_bad_config(tmp_path, capsys):
-    pytest.importorskip("booster.train.config")
     cfg = tmp_path / "train.yaml"
     cfg.write_text(yaml.safe_dump({"stores": [{"path": "a", "ratio": 0}, {"path": "b", "ratio": 0}]}))
     line = _cli_error(capsys, ["train", "--local", "--config", str(cfg)])
@@ -154,7 +152,6 @@ def test_real_process_exit_status_2_without_traceback(tmp_path):
 def test_cli_train_missing_store_names_it(tmp_path, capsys, mlflow_uri):
     """A store path that does not exist: exit 2, the path named, no traceback. (Before the error, the
     training sets up MLflow, whose INFO lines also reach stderr: reported to the train owner.)"""
-    pytest.importorskip("booster.train.local")
     cfg = tmp_path / "train.yaml"
     cfg.write_text(yaml.safe_dump({"stores": [{"path": str(tmp_path / "no_store")}], "output_dir": str(tmp_path / "runs"),
                                    "model": {"name": "stereobase", "config": {"size": "tiny"}}, "steps": 1}))

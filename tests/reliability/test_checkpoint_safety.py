@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-torch = pytest.importorskip("torch")
+import torch
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -45,8 +45,8 @@ def _sanity_evil_works(tmp_path):
 
 @pytest.fixture(scope="module")
 def training_checkpoint(tmp_path_factory):
-    models = pytest.importorskip("booster.models")
-    ckpt = pytest.importorskip("booster.train.checkpoint")
+    import booster.models as models
+    import booster.train.checkpoint as ckpt
     d = tmp_path_factory.mktemp("ck") / "checkpoint"
     model = models.build_model("stereobase", {"size": "tiny"})
     opt = torch.optim.AdamW(model.parameters(), lr=1e-3)
@@ -115,7 +115,7 @@ def test_model_weights_pickle_is_refused(training_checkpoint, tmp_path):
 
 
 def test_evaluate_checkpoint_predictor_refuses_pickles(training_checkpoint, tmp_path):
-    pred = pytest.importorskip("booster.evaluate.predictors")
+    import booster.evaluate.predictors as pred
     d = _copy(training_checkpoint, tmp_path / "evil_eval")
     marker = tmp_path / "marker_eval"
     _plant(d / "state.pt", marker, wrap=lambda e: {"extra": {"mlflow_run_id": e}})
@@ -130,7 +130,7 @@ def test_evaluate_checkpoint_predictor_refuses_pickles(training_checkpoint, tmp_
 @pytest.mark.timeout(120)
 def test_training_worker_restore_refuses_a_planted_state(training_checkpoint, tmp_path):
     """The restore path a restarted Ray Train worker takes (train_worker with restore_dir)."""
-    loop = pytest.importorskip("booster.train.loop")
+    import booster.train.loop as loop
     from tests.train.helpers import make_store, tiny_config
 
     store = make_store(tmp_path / "store", n=2, h=64, w=128)
@@ -145,7 +145,7 @@ def test_training_worker_restore_refuses_a_planted_state(training_checkpoint, tm
 
 
 def test_vgg19_pth_pickle_is_refused(tmp_path):
-    vgg = pytest.importorskip("booster.models.vgg19")
+    import booster.models.vgg19 as vgg
     from booster.errors import DataError
 
     marker = tmp_path / "marker_vgg"
@@ -157,7 +157,7 @@ def test_vgg19_pth_pickle_is_refused(tmp_path):
 
 
 def test_depth_npy_with_pickled_objects_is_rejected(tmp_path):
-    gi = pytest.importorskip("booster.generate.inputs")
+    import booster.generate.inputs as gi
     from booster.generate.config import GenerateConfig
     from tests.reliability.hostile_files import smooth_rgb, write_png
 

@@ -128,7 +128,7 @@ def test_corrupt_manifest_is_refused_not_overwritten(tmp_path, capsys):
 @pytest.mark.ray
 @pytest.mark.timeout(240)
 def test_generate_regenerates_a_corrupt_shard(ray_session, tmp_path):
-    fanout = pytest.importorskip("booster.generate.fanout")
+    import booster.generate.fanout as fanout
     from booster.data.store import StereoStore
     from booster.generate.config import GenerateConfig
     from booster.generate.inputs import procedural_items

@@ -222,7 +222,7 @@ def test_ingest_max_pixels_and_min_side_are_config_fields(tmp_path):
 # --------------------------------------------------------------------------- the generator's inputs
 def test_generate_input_stage_rejects_each_hostile_file(tmp_path):
     """booster.generate.inputs (what `booster generate --images DIR` reads): no Ray needed."""
-    gi = pytest.importorskip("booster.generate.inputs")
+    import booster.generate.inputs as gi
     from booster.generate.config import GenerateConfig
 
     exp = make_single_view_folder(tmp_path / "in", with_depth=True)
@@ -246,7 +246,6 @@ def test_generate_input_stage_rejects_each_hostile_file(tmp_path):
 @pytest.mark.timeout(240)
 def test_booster_generate_images_on_hostile_folder(ray_session, tmp_path, capsys):
     """`booster generate --images DIR`: rejects recorded in the manifest, valid images generated."""
-    pytest.importorskip("booster.generate.fanout")
     from booster.cli import main
     from booster.data.store import StereoStore, read_manifest
 

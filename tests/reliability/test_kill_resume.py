@@ -133,7 +133,6 @@ def _manifest_matches_files(out: Path, want_ids: list[str]):
 def test_generate_sigkill_mid_shard_then_rerun(tmp_path):
     """`booster generate --procedural` killed (whole process group, SIGKILL) after 2 shards, rerun: the
     shards listed before the kill are kept unchanged, and the manifest equals the files."""
-    pytest.importorskip("booster.generate.fanout")
     from booster.data.store import StereoStore, read_manifest
 
     n = 10

@@ -73,7 +73,7 @@ def test_scale_stretch_crop_keeps_disparity_consistent(sparse, seed, log2_range,
 
 
 def test_procedural_scene_consistent_after_augmentation():
-    proc = pytest.importorskip("booster.data.procedural")
+    import booster.data.procedural as proc
     if not hasattr(proc, "render_scene"):
         pytest.skip("booster.data.procedural.render_scene not available yet")
     sample = proc.render_scene(3, proc.ProceduralConfig(height=96, width=160, max_disp=16.0))
