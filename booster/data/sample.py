@@ -75,9 +75,3 @@ class StereoSample:
             fail(f"mono must be float32, got {self.mono.dtype}")
         return self
 
-
-def clean_disparity(disp: np.ndarray) -> np.ndarray:
-    """float32 copy with inf/NaN/negative values set to 0 (the invalid marker)."""
-    d = np.asarray(disp, dtype=np.float32).copy()
-    d[~np.isfinite(d) | (d < 0)] = 0.0
-    return d

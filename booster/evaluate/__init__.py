@@ -5,6 +5,7 @@
     datasets.py    pair loaders (benchmark readers, the motorcycle pair, procedural scenes, in-memory)
     predictors.py  checkpoint / in-memory model, OpenCV SGBM baseline, oracle / callable (tests)
     padding.py     pad to a predictor's multiple and crop back
+    result.py      EvalResult and its files (per-image tables, summary, protocol)
     runner.py      evaluate_model / evaluate_benchmarks (plain loop or Ray actors)
     report.py      summary tables in the paper's layout (Markdown, CSV, console)
     figures.py     best / median / worst grids, error histogram
@@ -19,7 +20,7 @@ from __future__ import annotations
 _EXPORTS = {
     "evaluate_model": "booster.evaluate.runner",
     "evaluate_benchmarks": "booster.evaluate.runner",
-    "EvalResult": "booster.evaluate.runner",
+    "EvalResult": "booster.evaluate.result",
     "EvalConfig": "booster.evaluate.config",
     "SGBMConfig": "booster.evaluate.config",
     "get_protocol": "booster.evaluate.protocols",

@@ -12,7 +12,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from booster.data.sample import StereoSample, clean_disparity
+from booster.data.sample import StereoSample
+from booster.io.disparity import clean_disparity
 from booster.errors import DataError
 
 from booster.evaluate.protocols import Protocol

@@ -96,7 +96,8 @@ def save_error_histogram(path: str | Path, counts: np.ndarray, max_err: float, t
 def write_figures(result: Any, loader, predictor, pred_dir: str | Path | None) -> list[Path]:
     """``<out>/grid.png`` (left / prediction / gt / error for best, median, worst EPE) and
     ``<out>/error_hist.png``. Predictions come from ``pred_dir`` when saved, else are recomputed."""
-    from booster.evaluate.runner import predict_cropped, safe_name
+    from booster.evaluate.predictors import predict_cropped
+    from booster.evaluate.result import safe_name
 
     out = Path(result.out_dir)
     paths: list[Path] = []

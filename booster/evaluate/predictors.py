@@ -8,6 +8,8 @@ ready there by :meth:`Predictor.setup` (heavy loading happens there, once per ac
 * :class:`ModulePredictor`: an in-memory ``torch.nn.Module`` with the model forward contract.
 * :class:`SGBMPredictor`: OpenCV StereoSGBM, the classical baseline (parameters in ``SGBMConfig``).
 * :class:`OraclePredictor` / :class:`CallablePredictor`: known answers for tests of the whole runner.
+
+:func:`predict_cropped` is the one way to run any predictor on a pair of any size (pad, predict, crop back).
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ import copy
 import hashlib
 import json
 import math
+from dataclasses import replace
 from pathlib import Path
 from typing import Any, Callable
 
@@ -25,6 +28,7 @@ from booster.data.manifest import sha256_file  # one checksum helper for stores 
 from booster.data.sample import StereoSample
 from booster.errors import UserError
 from booster.evaluate.config import SGBMConfig
+from booster.evaluate.padding import crop_back, pad_image, pads_for
 
 
 class Predictor:
@@ -281,3 +285,26 @@ class CallablePredictor(Predictor):
 
     def identity(self):
         return {"kind": "callable", "name": self.name, "fn": getattr(self.fn, "__qualname__", repr(self.fn))}
+
+
+def _pad_sample(sample: StereoSample, multiple: int) -> tuple[StereoSample, tuple[int, int, int, int]]:
+    pads = pads_for(*sample.shape, multiple)
+    if not any(pads):
+        return sample, pads
+    pad = lambda a: None if a is None else pad_image(a, pads)  # noqa: E731
+    return replace(sample, left=pad(sample.left), right=pad(sample.right), disp=pad(sample.disp),
+                   valid=pad(sample.valid), nonocc=pad(sample.nonocc), mono=pad(sample.mono)), pads
+
+
+def predict_cropped(predictor: Predictor, sample: StereoSample) -> np.ndarray:
+    """(H, W) float32 prediction for ``sample``: inputs padded (edge) to ``predictor.multiple`` and the
+    output cropped back; non-finite predictions become 0 (so they count as errors)."""
+    padded, pads = _pad_sample(sample, int(getattr(predictor, "multiple", 1) or 1))
+    pred = np.asarray(predictor.predict_sample(padded), dtype=np.float32)
+    if pred.ndim == 3 and pred.shape[0] == 1:
+        pred = pred[0]
+    if pred.shape != padded.shape:
+        raise UserError(f"predictor {predictor.name} returned shape {pred.shape} for input {padded.shape}; "
+                        f"it must return an (H, W) disparity of the left view")
+    pred = crop_back(pred, pads)
+    return np.nan_to_num(pred, nan=0.0, posinf=0.0, neginf=0.0).astype(np.float32)

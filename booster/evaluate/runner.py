@@ -1,6 +1,6 @@
 """The evaluation runner: predictor x benchmark -> per-image table + summary (+ files, figures, MLflow run).
 
-Pure pieces (:func:`predict_cropped`, :func:`evaluate_pair`, :func:`run_shard`) work without Ray; the Ray
+Pure pieces (:func:`evaluate_pair`, :func:`run_shard`) work without Ray; the Ray
 part is only :func:`run_pairs`: one actor per worker (a GPU each when CUDA is present, fractional CPUs
 otherwise) loads the predictor once, and shards of ``shard_size`` pairs are handed to the actors as they
 free up (``ray.util.ActorPool``), with a tqdm bar over pairs. ``EvalConfig.local`` runs the same shards
@@ -11,9 +11,7 @@ from __future__ import annotations
 
 import hashlib
 import json
-import math
 import time
-from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -25,58 +23,9 @@ from booster.errors import UserError
 from booster.evaluate.config import EvalConfig
 from booster.evaluate.datasets import PairLoader, loader_for
 from booster.evaluate.metrics import AGGREGATIONS, error_histogram, image_stats
-from booster.evaluate.padding import crop_back, pad_image, pads_for
-from booster.evaluate.predictors import Predictor
+from booster.evaluate.predictors import Predictor, predict_cropped
 from booster.evaluate.protocols import Protocol, get_protocol
-
-
-@dataclass
-class EvalResult:
-    benchmark: str
-    protocol: Protocol
-    predictor: str  # display name (a row of the summary table)
-    identity: dict[str, Any]
-    per_image: Any  # pandas.DataFrame, one row per pair (see evaluate_pair)
-    summary: dict[str, dict[str, float]]  # aggregation ('per_image' | 'pooled') -> metric -> value
-    hist_counts: np.ndarray  # (bins + 1,) pooled |error| histogram, last bin = overflow
-    hist_max_err: float
-    eval_key: str
-    out_dir: Path | None = None
-    figures: list[Path] = field(default_factory=list)
-    run_id: str | None = None
-    reused: bool = False
-    train_run_id: str | None = None
-
-    def metric(self, name: str, aggregation: str = "per_image") -> float:
-        return self.summary[aggregation][name]
-
-
-def safe_name(pair_id: str) -> str:
-    """A pair id as a file name ('kitti2015/000000_10' -> 'kitti2015__000000_10')."""
-    return "".join(c if c.isalnum() or c in "-_." else "_" for c in pair_id.replace("/", "__"))
-
-
-def _pad_sample(sample: StereoSample, multiple: int) -> tuple[StereoSample, tuple[int, int, int, int]]:
-    pads = pads_for(*sample.shape, multiple)
-    if not any(pads):
-        return sample, pads
-    pad = lambda a: None if a is None else pad_image(a, pads)  # noqa: E731
-    return replace(sample, left=pad(sample.left), right=pad(sample.right), disp=pad(sample.disp),
-                   valid=pad(sample.valid), nonocc=pad(sample.nonocc), mono=pad(sample.mono)), pads
-
-
-def predict_cropped(predictor: Predictor, sample: StereoSample) -> np.ndarray:
-    """(H, W) float32 prediction for ``sample``: inputs padded (edge) to ``predictor.multiple`` and the
-    output cropped back; non-finite predictions become 0 (so they count as errors)."""
-    padded, pads = _pad_sample(sample, int(getattr(predictor, "multiple", 1) or 1))
-    pred = np.asarray(predictor.predict_sample(padded), dtype=np.float32)
-    if pred.ndim == 3 and pred.shape[0] == 1:
-        pred = pred[0]
-    if pred.shape != padded.shape:
-        raise UserError(f"predictor {predictor.name} returned shape {pred.shape} for input {padded.shape}; "
-                        f"it must return an (H, W) disparity of the left view")
-    pred = crop_back(pred, pads)
-    return np.nan_to_num(pred, nan=0.0, posinf=0.0, neginf=0.0).astype(np.float32)
+from booster.evaluate.result import EvalResult, safe_name, write_result_files
 
 
 def evaluate_pair(predictor: Predictor, sample: StereoSample, protocol: Protocol, cfg: EvalConfig
@@ -204,27 +153,6 @@ def summarize(rows: list[dict[str, Any]]) -> dict[str, dict[str, float]]:
     return {agg: fn(rows) for agg, fn in AGGREGATIONS.items()}
 
 
-def write_result_files(result: EvalResult, out_dir: Path) -> list[Path]:
-    """per_image.csv / per_image.parquet / summary.json / protocol.json under ``out_dir``."""
-    out_dir.mkdir(parents=True, exist_ok=True)
-    paths = [out_dir / "per_image.csv", out_dir / "per_image.parquet", out_dir / "summary.json",
-             out_dir / "protocol.json"]
-    result.per_image.to_csv(paths[0], index=False)
-    result.per_image.to_parquet(paths[1], index=False)
-
-    def clean(d):  # JSON has no NaN
-        return {a: {k: (None if isinstance(v, float) and math.isnan(v) else v) for k, v in m.items()}
-                for a, m in d.items()}
-
-    paths[2].write_text(json.dumps({"benchmark": result.benchmark, "predictor": result.predictor,
-                                    "identity": result.identity, "eval_key": result.eval_key,
-                                    "summary": clean(result.summary),
-                                    "hist_counts": result.hist_counts.tolist(),
-                                    "hist_max_err": result.hist_max_err}, indent=2, default=str))
-    paths[3].write_text(result.protocol.model_dump_json(indent=2))
-    return paths
-
-
 def evaluate_model(predictor: Predictor, benchmark: str | Protocol, cfg: EvalConfig | None = None,
                    root: str | Path | None = None, out_dir: str | Path | None = None,
                    loader: PairLoader | None = None, tracking_uri: str | None = None) -> EvalResult:
@@ -296,5 +224,4 @@ def evaluate_benchmarks(predictor: Predictor, benchmarks: list[str | Protocol], 
             for b in benchmarks]
 
 
-__all__ = ["EvalResult", "evaluate_model", "evaluate_benchmarks", "evaluate_pair", "run_shard", "run_pairs",
-           "predict_cropped", "eval_key"]
+__all__ = ["evaluate_model", "evaluate_benchmarks", "evaluate_pair", "run_shard", "run_pairs", "eval_key"]

@@ -51,7 +51,7 @@ def load_evaluation(run, protocol, tracking_uri: str | None = None, figures_to: 
     import pandas as pd
     from mlflow.tracking import MlflowClient
 
-    from booster.evaluate.runner import EvalResult
+    from booster.evaluate.result import EvalResult
 
     configure_mlflow(tracking_uri)
     with tempfile.TemporaryDirectory() as tmp:
@@ -108,7 +108,7 @@ def log_evaluation(result, tracking_uri: str | None = None, experiment: str = "b
     from mlflow.tracking import MlflowClient
 
     from booster.evaluate.protocols import describe_protocols
-    from booster.evaluate.runner import write_result_files
+    from booster.evaluate.result import write_result_files
 
     configure_mlflow(tracking_uri)
     client = MlflowClient()

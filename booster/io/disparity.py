@@ -6,13 +6,19 @@ from pathlib import Path
 
 import numpy as np
 
-from booster.data.sample import clean_disparity
 from booster.errors import DataError
 from booster.io.exr import read_exr
 from booster.io.pfm import read_pfm
 from booster.io.png16 import read_disparity_png
 
 DISPARITY_EXTENSIONS = (".pfm", ".png", ".exr")
+
+
+def clean_disparity(disp: np.ndarray) -> np.ndarray:
+    """float32 copy with inf/NaN/negative values set to 0 (the invalid marker)."""
+    d = np.asarray(disp, dtype=np.float32).copy()
+    d[~np.isfinite(d) | (d < 0)] = 0.0
+    return d
 
 
 def read_disparity(path: str | Path, scale: float = 256.0) -> np.ndarray:

@@ -10,7 +10,8 @@ from typing import Any
 
 import numpy as np
 
-from booster.data.sample import StereoSample, clean_disparity
+from booster.data.sample import StereoSample
+from booster.io.disparity import clean_disparity
 from booster.data.sources.base import PairRecord, Source, check_same_size
 from booster.errors import DataError
 
