@@ -93,16 +93,6 @@ def actor_count(requested: int, n_shards: int, cpus: float, gpus: float, resourc
     return max(1, min(requested, n_shards, fit))
 
 
-def ensure_ray() -> None:
-    import os
-
-    import ray
-
-    if not ray.is_initialized():
-        ray.init(num_cpus=max(2, os.cpu_count() or 2), include_dashboard=False, log_to_driver=False,
-                 configure_logging=False)
-
-
 def run_pairs(predictor: Predictor, loader: PairLoader, ids: list[str], protocol: Protocol, cfg: EvalConfig,
               pred_dir: str | None = None, desc: str = "evaluate") -> list[tuple[dict[str, Any], np.ndarray]]:
     """All ``ids`` through :func:`run_shard`, in shards; results in the order of ``ids``."""
@@ -120,6 +110,8 @@ def run_pairs(predictor: Predictor, loader: PairLoader, ids: list[str], protocol
         else:
             import ray
             from ray.util import ActorPool
+
+            from booster.runtime.ray_session import ensure_ray
 
             ensure_ray()
             gpus = gpus_per_worker(predictor.uses_gpu, cfg.gpus_per_worker, ray.cluster_resources())

@@ -76,6 +76,8 @@ def pseudo_label_store(store: str | Path, cfg: PseudoLabelConfig, progress: bool
     """
     import ray
     import ray.data
+
+    from booster.runtime.ray_session import data_context, ensure_ray
     from tqdm import tqdm
 
     from booster.data.store import StereoStore, StoreWriter, read_manifest, read_ray_dataset
@@ -118,12 +120,8 @@ def pseudo_label_store(store: str | Path, cfg: PseudoLabelConfig, progress: bool
                 out = stage({k: [v] for k, v in row.items()})
                 emit(pickle.loads(out["payload"][0]))
         elif len(done & set(src.ids)) < total:
-            if not ray.is_initialized():
-                ray.init(configure_logging=False, log_to_driver=False)
-            ctx = ray.data.DataContext.get_current()
-            saved = ctx.execution_options.preserve_order
-            ctx.execution_options.preserve_order = True  # shards keep the input store's order
-            try:
+            ensure_ray()
+            with data_context(preserve_order=True):  # shards keep the input store's order
                 gpus = cfg.gpus_per_worker
                 if gpus is None:
                     gpus = 1.0 if ray.cluster_resources().get("GPU", 0) > 0 else 0.0
@@ -137,8 +135,6 @@ def pseudo_label_store(store: str | Path, cfg: PseudoLabelConfig, progress: bool
                 for batch in ds.iter_batches(batch_size=None, batch_format="numpy"):
                     for pay in batch["payload"]:
                         emit(pickle.loads(pay))
-            finally:
-                ctx.execution_options.preserve_order = saved
         bar.close()
         manifest = writer.close()
     if manifest.rows != old.rows:

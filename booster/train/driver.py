@@ -134,9 +134,10 @@ def run_training(
     On resume the run's saved config is used (``overrides`` applied on top, e.g. ``steps=...``); ``cfg``
     may then be None.
     """
-    import ray
     from ray.train import CheckpointConfig, FailureConfig, RunConfig, ScalingConfig
     from ray.train.torch import TorchConfig, TorchTrainer
+
+    from booster.runtime.ray_session import ensure_ray
 
     from booster.train import tracking as ttrack
 
@@ -155,8 +156,7 @@ def run_training(
     if resume is None:
         run_id, uri = create_run(cfg, run_dir, config_path, resume_hint=f"--resume {run_dir}")
 
-    if not ray.is_initialized():
-        ray.init(log_to_driver=True)
+    ensure_ray(log_to_driver=True)
 
     resources = {"CPU": cfg.cpus_per_worker}
     if cfg.use_gpu:

@@ -164,19 +164,9 @@ def _ensure_ray(address: str | None):
     Returns (ray, fixed): ``fixed`` = the cluster cannot grow (a missing resource will never appear)."""
     import ray
 
-    fixed = False
-    if not ray.is_initialized():
-        os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
-        addr = address or os.environ.get("RAY_ADDRESS")
-        if addr:
-            ray.init(address=addr, log_to_driver=False)
-        else:
-            # oversubscribe logical CPUs: stage tasks + nested Ray Data / Train workers never deadlock
-            ray.init(num_cpus=max(4, os.cpu_count() or 1), include_dashboard=False, log_to_driver=False)
-            fixed = True
-    else:
-        fixed = not (address or os.environ.get("RAY_ADDRESS"))  # an in-process local cluster (tests, notebooks)
-    return ray, fixed
+    from booster.runtime.ray_session import ensure_ray
+
+    return ray, ensure_ray(address).fixed
 
 
 def _check_resources(s: ResolvedStage, available: dict[str, float]) -> str | None:

@@ -1,0 +1,64 @@
+"""Starting or joining Ray: the one place BooSTer calls ``ray.init``, and Ray Data context settings.
+
+Rules used here:
+
+1. Ray already initialised in this process (a test session, a notebook, a Ray job's driver): use it as is.
+2. Else an address (the argument, then ``$RAY_ADDRESS``): join that cluster. It may autoscale, so a
+   resource missing now can still appear.
+3. Else start a local cluster with logical CPUs oversubscribed (at least 4): stage tasks, Ray Data actor
+   pools and Ray Train workers nest, and on a 2-core machine whole-CPU requests would deadlock. Its size is
+   fixed: a missing resource never appears.
+
+Usage stats are off unless the user turned them on. Driver logs stay quiet unless asked for.
+"""
+
+from __future__ import annotations
+
+import os
+from contextlib import contextmanager
+from dataclasses import dataclass
+from typing import Any, Iterator
+
+#: logical CPUs a local cluster gets at least (see rule 3)
+MIN_LOCAL_CPUS = 4
+
+
+@dataclass(frozen=True)
+class RaySession:
+    started: bool  # this call started or joined Ray (False: it was already initialised)
+    fixed: bool  # the cluster cannot grow (a local cluster started in this process)
+
+
+def ensure_ray(address: str | None = None, *, log_to_driver: bool = False, local_cpus: int | None = None) -> RaySession:
+    """Start or join Ray following the rules above; returns what happened."""
+    import ray
+
+    addr = address or os.environ.get("RAY_ADDRESS")
+    if ray.is_initialized():  # rule 1
+        return RaySession(started=False, fixed=not addr)
+    os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
+    if addr:  # rule 2
+        ray.init(address=addr, log_to_driver=log_to_driver, configure_logging=False)
+        return RaySession(started=True, fixed=False)
+    cpus = local_cpus or max(MIN_LOCAL_CPUS, os.cpu_count() or 1)  # rule 3
+    ray.init(num_cpus=cpus, include_dashboard=False, log_to_driver=log_to_driver, configure_logging=False)
+    return RaySession(started=True, fixed=True)
+
+
+@contextmanager
+def data_context(**execution_options: Any) -> Iterator[Any]:
+    """Set Ray Data ``DataContext.execution_options`` fields for the block, restoring them after.
+
+    ``with data_context(preserve_order=True): ...``
+    """
+    import ray
+
+    ctx = ray.data.DataContext.get_current()
+    saved = {k: getattr(ctx.execution_options, k) for k in execution_options}
+    try:
+        for k, v in execution_options.items():
+            setattr(ctx.execution_options, k, v)
+        yield ctx
+    finally:
+        for k, v in saved.items():
+            setattr(ctx.execution_options, k, v)
