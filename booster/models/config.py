@@ -9,12 +9,12 @@ produced it (the checkpoint's ``model.json`` stores the dumped values).
 
 from __future__ import annotations
 
-import copy
 from typing import Any, ClassVar, Literal
 
 from pydantic import Field, field_validator, model_validator
 
 from booster.config import Config
+from booster.runtime.dicts import deep_merge
 
 Size = Literal["tiny", "small", "full"]
 
@@ -104,16 +104,6 @@ class MobileNetV2Config(Config):
     width_mult: float = Field(1.0, gt=0)
 
 
-def _deep_merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
-    out = copy.deepcopy(base)
-    for k, v in over.items():
-        if isinstance(v, dict) and isinstance(out.get(k), dict):
-            out[k] = _deep_merge(out[k], v)
-        else:
-            out[k] = v
-    return out
-
-
 _TINY_REFINEMENT = dict(
     max_disp=64, num_groups=4, concat_channels=2, hidden_dim=16, context_widths=[8, 12, 16],
     stem_channels=[8, 8], motion_dim=16, disp_head_dim=16, mask_channels=8, spx_channels=8,
@@ -154,7 +144,7 @@ class _Preset(Config):
         preset = cls.PRESETS.get(size)
         if preset is None:
             return data  # an unknown size fails the Literal check with a clear message
-        return _deep_merge(preset, data)
+        return deep_merge(preset, data)
 
 
 class BoosterConfig(_Preset):

@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
+from booster.runtime.dicts import flatten
 from booster.workflow.outputs import output_state, read_done, read_index, stage_dir
 from booster.workflow.spec import Workflow
 
@@ -26,7 +27,7 @@ def diff_parts(old: dict[str, Any], new: dict[str, Any]) -> str:
     reasons: list[str] = []
     if old.get("code_version") != new.get("code_version"):
         reasons.append(f"code version {old.get('code_version')} -> {new.get('code_version')}")
-    oc, nc = _flat(old.get("config", {})), _flat(new.get("config", {}))
+    oc, nc = flatten(old.get("config", {})), flatten(new.get("config", {}))
     changed = [k for k in sorted(set(oc) | set(nc)) if oc.get(k) != nc.get(k)]
     for k in changed[:5]:
         reasons.append(f"config {k}: {oc.get(k, '<unset>')!r} -> {nc.get(k, '<unset>')!r}")
@@ -37,15 +38,6 @@ def diff_parts(old: dict[str, Any], new: dict[str, Any]) -> str:
         if oi.get(name) != ni.get(name):
             reasons.append(f"input '{name}' changed")
     return "; ".join(reasons) or "key changed"
-
-
-def _flat(d: Any, prefix: str = "") -> dict[str, Any]:
-    if not isinstance(d, dict):
-        return {prefix: d}
-    out: dict[str, Any] = {}
-    for k, v in d.items():
-        out.update(_flat(v, f"{prefix}.{k}" if prefix else str(k)) if isinstance(v, dict) and v else {f"{prefix}.{k}" if prefix else str(k): v})
-    return out
 
 
 def make_plan(wf: Workflow) -> list[PlanEntry]:

@@ -37,6 +37,7 @@ from pydantic import Field, field_validator
 
 from booster.config import Config, apply_overrides, parse_config, read_yaml
 from booster.errors import ConfigError
+from booster.runtime.dicts import deep_merge
 from booster.runtime.digest import digest_json
 from booster.workflow.registry import Resources, StageDef, get_stage, import_stage_modules
 
@@ -126,15 +127,9 @@ class Workflow:
         return [s.id for s in self.stages.values() if stage_id in s.deps]
 
 
-def deep_merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
-    """``over`` merged into ``base`` key by key; an empty mapping in ``over`` replaces (clears) the value."""
-    out = dict(base)
-    for k, v in over.items():
-        if isinstance(v, dict) and v and isinstance(out.get(k), dict):
-            out[k] = deep_merge(out[k], v)
-        else:
-            out[k] = v
-    return out
+def merge_layer(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
+    """A workflow layer (profile, stage config) over another: an empty mapping clears what it lands on."""
+    return deep_merge(base, over, empty_clears=True)
 
 
 _VAR = re.compile(r"\$\{([A-Za-z_][A-Za-z0-9_]*)\}")
@@ -182,7 +177,7 @@ def resolve_document(doc: dict[str, Any], sets: list[str], source: str) -> dict[
         prof = profiles[scale] or {}
         if not isinstance(prof, dict):
             raise ConfigError(f"{source}: profiles.{scale} must be a mapping")
-        doc = deep_merge(doc, prof)
+        doc = merge_layer(doc, prof)
     doc["vars"] = {**(doc.get("vars") or {}), **cli_vars}
     if dotted:
         doc = apply_overrides(doc, dotted)
@@ -210,7 +205,7 @@ def load_workflow(path: str | Path, sets: list[str] | None = None) -> Workflow:
             defn = get_stage(st.kind)
         except ConfigError as err:
             raise ConfigError(f"{where}: {err}") from None
-        cfg_data = deep_merge(spec.defaults.get(st.kind, {}), st.config)
+        cfg_data = merge_layer(spec.defaults.get(st.kind, {}), st.config)
         cfg = parse_config(defn.config, cfg_data, f"{where}.config")
         for name, ref in st.inputs.items():
             if name not in defn.all_inputs:

@@ -1,0 +1,51 @@
+"""booster.runtime: the one digest, the dict helpers and the one place that starts Ray."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from booster.runtime.dicts import deep_merge, flatten
+from booster.runtime.digest import canonical_json, digest_json
+
+
+def test_digest_is_sha256_of_canonical_json():
+    # sha256("{}") is a published constant
+    assert digest_json({}, None) == "44136fa355b3678a1146ad16f7e8649e94fb4fc21fe77e8310c060f61caaff8a"
+    assert digest_json({"b": [1, 2], "a": 1}, 16, salt="X") == digest_json({"a": 1, "b": [1, 2]}, 16, salt="X")
+    assert canonical_json({"b": 1, "a": {"d": 2, "c": 3}}) == '{"a":{"c":3,"d":2},"b":1}'
+    assert digest_json({"a": 1}, 12) != digest_json({"a": 1}, 12, salt="Y")
+    with pytest.raises(ValueError):
+        canonical_json({"x": math.nan})
+
+
+def test_deep_merge_both_meanings_of_an_empty_mapping_and_no_mutation():
+    base = {"a": {"x": 1, "y": 2}, "r": {"custom": {"gpu": 1}}, "k": [1]}
+    over = {"a": {"y": 3}, "r": {"custom": {}}, "n": 5}
+    merged = deep_merge(base, over)
+    assert merged == {"a": {"x": 1, "y": 3}, "r": {"custom": {"gpu": 1}}, "k": [1], "n": 5}
+    cleared = deep_merge(base, over, empty_clears=True)
+    assert cleared["r"] == {"custom": {}} and cleared["a"] == {"x": 1, "y": 3}
+    merged["a"]["x"] = 99
+    merged["k"].append(2)
+    assert base == {"a": {"x": 1, "y": 2}, "r": {"custom": {"gpu": 1}}, "k": [1]}
+
+
+def test_flatten_dotted_leaves():
+    assert flatten({"a": {"b": 1, "c": {}}, "d": [1, 2]}) == {"a.b": 1, "a.c": {}, "d": [1, 2]}
+    assert flatten({"x": {"y": None}}, "protocol.") == {"protocol.x.y": None}
+
+
+@pytest.mark.timeout(120)
+def test_ensure_ray_uses_an_initialised_ray(ray_session):
+    from booster.runtime.ray_session import data_context, ensure_ray
+
+    s = ensure_ray()
+    assert not s.started and s.fixed
+    import ray
+
+    before = ray.data.DataContext.get_current().execution_options.preserve_order
+    with data_context(preserve_order=not before) as ctx:
+        assert ctx.execution_options.preserve_order is (not before)
+    assert ray.data.DataContext.get_current().execution_options.preserve_order is before
