@@ -20,6 +20,7 @@ from typing import Any, TypeVar
 import yaml
 from pydantic import BaseModel, ConfigDict, ValidationError
 
+from booster import strict_yaml
 from booster.errors import ConfigError
 
 C = TypeVar("C", bound="Config")
@@ -74,7 +75,7 @@ def read_yaml(path: str | Path) -> dict[str, Any]:
     if not p.is_file():
         raise ConfigError(f"config file not found: {p} (pass the path of a YAML file)")
     try:
-        data = yaml.safe_load(p.read_text())
+        data = strict_yaml.load(p.read_text())
     except yaml.YAMLError as err:
         raise ConfigError(f"{p}: not valid YAML: {err}") from None
     if data is None:

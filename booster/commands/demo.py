@@ -1,6 +1,6 @@
 """`booster demo`: the embedded zero-shot workflow, end to end, with nothing downloaded.
 
-Runs ``workflows/demo.yaml`` on local Ray with a SQLite MLflow store: procedural synthetic scenes,
+Runs the packaged ``booster/workflows/demo.yaml`` on local Ray with a SQLite MLflow store: procedural synthetic scenes,
 procedural single-view images through DiffMFS (given depth, edge-aware mask, TELEA fill), a sparse
 pseudo-labelled "real" source, training of the ``booster`` model (small preset, fixed step budget),
 zero-shot evaluation on held-out procedural scenes and scikit-image's real Middlebury motorcycle pair
@@ -19,13 +19,15 @@ DESCRIPTION = __doc__
 
 
 def default_workflow() -> Path:
-    """``workflows/demo.yaml`` of the source tree this package was installed from."""
-    return Path(__file__).resolve().parents[2] / "workflows" / "demo.yaml"
+    """The packaged ``booster/workflows/demo.yaml`` (works from a wheel, an image, any directory)."""
+    from booster.workflow.packaged import packaged_workflows
+
+    return packaged_workflows()["demo"]
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--workflow", default=None, metavar="FILE",
-                   help="workflow file to run (default: workflows/demo.yaml of this checkout)")
+                   help="workflow file to run (default: the packaged demo workflow)")
     p.add_argument("--quick", action="store_true",
                    help="the 'tiny' profile: a seconds-to-minutes smoke version of the same workflow")
     p.add_argument("--set", dest="sets", action="append", default=[], metavar="KEY=VALUE",

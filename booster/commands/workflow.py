@@ -7,13 +7,14 @@ import argparse
 NAME = "workflow"
 HELP = "run a workflow (DAG of cached, resumable stages) on Ray, or show its status / plan"
 DESCRIPTION = (
-    "Workflows are YAML files under workflows/. Outputs are content-addressed under the workflow's "
+    "A workflow is a YAML file, or the name of one shipped in the package (booster/workflows/: "
+    "demo, smoke, ablations, zero_shot, data_generation). Outputs are content-addressed under the workflow's "
     "output_dir: a rerun skips complete stages, resumes cut-off ones and recomputes what a change touches."
 )
 
 
 def _common(p: argparse.ArgumentParser) -> None:
-    p.add_argument("file", help="workflow YAML file, e.g. workflows/ablations.yaml")
+    p.add_argument("file", help="workflow YAML file or packaged workflow name, e.g. ablations")
     p.add_argument(
         "--set", dest="sets", action="append", default=[], metavar="KEY=VALUE",
         help="override: a var (scale=tiny picks the 'tiny' profile) or a dotted path (stages.train.config.steps=3)",

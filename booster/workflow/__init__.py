@@ -1,4 +1,4 @@
-"""The DAG layer: workflows (YAML under ``workflows/``) of typed, content-addressed, resumable stages run
+"""The DAG layer: workflows (YAML under ``booster/workflows/``) of typed, content-addressed, resumable stages run
 as Ray tasks, with every stage an MLflow child run of the workflow run. See docs/dag.md.
 
     registry.py   @stage(...) registration, StageDef (code version = declared version + source hash)

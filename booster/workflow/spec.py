@@ -38,6 +38,7 @@ from pydantic import Field, field_validator
 
 from booster.config import Config, apply_overrides, parse_config, read_yaml
 from booster.errors import ConfigError
+from booster.workflow.packaged import resolve_workflow_file
 from booster.workflow.registry import Resources, StageDef, get_stage, import_stage_modules
 
 
@@ -187,8 +188,9 @@ def resolve_document(doc: dict[str, Any], sets: list[str], source: str) -> dict[
 
 
 def load_workflow(path: str | Path, sets: list[str] | None = None) -> Workflow:
-    """Read, override, validate and order a workflow file; compute every stage's output key."""
-    path = Path(path)
+    """Read, override, validate and order a workflow file (a path, or a packaged workflow's name: see
+    :mod:`booster.workflow.packaged`); compute every stage's output key."""
+    path = resolve_workflow_file(path)
     sets = list(sets or [])
     raw = read_yaml(path)
     doc = resolve_document(raw, sets, str(path))

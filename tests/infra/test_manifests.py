@@ -15,7 +15,7 @@ from booster.cli import build_parser
 ROOT = Path(__file__).resolve().parents[2]
 INFRA = ROOT / "infra"
 IMAGE = "ghcr.io/booster-stereo/booster:0.1.0"
-WORKFLOWS = sorted((ROOT / "workflows").glob("*.yaml"))
+WORKFLOWS = sorted((ROOT / "booster" / "workflows").glob("*.yaml"))
 
 
 def _load(rel: str):
@@ -157,7 +157,7 @@ def test_entrypoints_are_booster_subcommands():
     assert submits
     for cmd in submits:
         _check_booster_command(_booster_command(cmd))
-    wf_text = (ROOT / "workflows" / "zero_shot.yaml").read_text()
+    wf_text = (ROOT / "booster" / "workflows" / "zero_shot.yaml").read_text()
     assert "ray job submit --working-dir . --runtime-env infra/ray/runtime_env.yaml" in wf_text
 
 
