@@ -11,7 +11,8 @@ at 640x480 here, plus elementwise work: 10-11 ms per image. The kernel runs each
 row-sized scratch that stays in L1 (z-buffer; acceptance and weights; one pass per channel), about
 3.5 ms per 640x480 RGB image on this machine.
 
-numba is optional: :func:`available` says whether it imports, and ``warp.py`` falls back to numpy.
+numba is optional (the ``fast`` extra, ``pip install "booster[fast]"``; the image installs it): :func:`available`
+says whether it imports, and ``warp.py`` falls back to numpy.
 The first call compiles (about 2 s per dtype; cached on disk afterwards, 0.2-0.3 s to load).
 """
 

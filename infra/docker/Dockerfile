@@ -1,6 +1,8 @@
-# Worker image for Ray clusters (head and workers): Ray 2.61 on CUDA, the BooSTer package and every
-# dependency baked in, so jobs need no `runtime_env: pip:` (that would copy the base env per job).
+# Worker image for Ray clusters (head and workers) and the MLflow server of infra/mlflow: Ray 2.61 on CUDA,
+# the BooSTer package with its workflows and every dependency baked in, so jobs need no `runtime_env: pip:`
+# (that would copy the base env per job).
 #   docker build -f infra/docker/Dockerfile -t ghcr.io/booster-stereo/booster:0.1.0 .
+# The build context is the repository root; .dockerignore keeps .venv/, runs/ and .git/ out of it.
 FROM rayproject/ray:2.61.0-py311-gpu
 
 USER root
@@ -8,18 +10,21 @@ RUN apt-get update && apt-get install -y --no-install-recommends libgl1 libglib2
 USER ray
 WORKDIR /home/ray/booster
 
-# dependencies first (a cached layer that only changes with pyproject.toml): CUDA torch from the PyTorch
-# index, then the package's own dependency list installed from pyproject.toml against an empty package,
-# plus what the cluster needs beyond it (PostgreSQL / S3 clients for the MLflow server).
+# dependencies first (a cached layer that only changes with pyproject.toml / the constraints): torch is the
+# version the tests ran (constraints/tested.txt) in its CUDA build (PyPI's Linux x86_64 torch wheel is the
+# CUDA one), then the package's own dependency list and extras installed from pyproject.toml against an
+# empty package: fast (numba), sd (diffusers), server (mlflow[auth], psycopg2, boto3 for infra/mlflow).
 COPY --chown=ray:users pyproject.toml README.md ./
-RUN pip install --no-cache-dir --index-url https://download.pytorch.org/whl/cu124 "torch>=2.3" && \
+COPY --chown=ray:users constraints ./constraints
+RUN pip install --no-cache-dir -c constraints/tested.txt "torch==2.13.0" && \
     mkdir -p booster && touch booster/__init__.py && \
-    pip install --no-cache-dir . "ray[data,train,default]==2.61.0" "psycopg2-binary>=2.9" "boto3>=1.34" && \
+    pip install --no-cache-dir -c constraints/tested.txt ".[server,sd,fast]" "ray[data,train,default]==2.61.0" && \
     pip uninstall -y booster && rm -rf booster build *.egg-info
 
+# the package, its workflows (booster/workflows/*.yaml, package data) included
 COPY --chown=ray:users booster ./booster
-COPY --chown=ray:users workflows ./workflows
-RUN pip install --no-cache-dir --no-deps . && booster --version
+RUN pip install --no-cache-dir --no-deps . && booster --version && cd /tmp && \
+    python -c "from booster.workflow.packaged import packaged_workflows as p; assert 'demo' in p(), p()"
 
 ENV MLFLOW_DISABLE_TELEMETRY=true \
     RAY_USAGE_STATS_ENABLED=0 \

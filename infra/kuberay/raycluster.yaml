@@ -11,6 +11,8 @@ metadata:
 spec:
   rayVersion: "2.61.0"
   enableInTreeAutoscaling: true
+  authOptions:
+    mode: token    # Ray 2.61's default; KubeRay makes the token Secret and sets RAY_AUTH_TOKEN on every pod
   headGroupSpec:
     rayStartParams:
       dashboard-host: "127.0.0.1"    # reach it with kubectl port-forward; not exposed by a Service
@@ -47,6 +49,8 @@ spec:
         resources: '"{\"gpu_generate\": 1}"'
       template:
         spec:
+          tolerations:     # GPU nodes are usually tainted nvidia.com/gpu:NoSchedule
+            - {key: nvidia.com/gpu, operator: Exists, effect: NoSchedule}
           containers:
             - name: ray-worker
               image: ghcr.io/booster-stereo/booster:0.1.0
@@ -72,6 +76,8 @@ spec:
         resources: '"{\"gpu_train\": 1}"'
       template:
         spec:
+          tolerations:     # GPU nodes are usually tainted nvidia.com/gpu:NoSchedule
+            - {key: nvidia.com/gpu, operator: Exists, effect: NoSchedule}
           containers:
             - name: ray-worker
               image: ghcr.io/booster-stereo/booster:0.1.0

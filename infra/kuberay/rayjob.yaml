@@ -1,7 +1,7 @@
 # KubeRay RayJob: runs the Table 3 workflow on its own RayCluster (the groups and volumes of raycluster.yaml)
-# and tears it down afterwards. The image already holds the code and workflows/ (runtimeEnv working_dir
-# points at it); the tracking URI and credentials come from the Secret `booster-mlflow`; outputs go to the
-# shared volume so every node sees them. The dashboard listens on the pod network here (the submitter pod
+# and tears it down afterwards. The image holds the package and its workflows (`zero_shot` is the packaged
+# booster/workflows/zero_shot.yaml), so no working_dir is shipped. The tracking URI and credentials come from
+# the Secret `booster-mlflow`; outputs go to the shared volume so every node sees them. The dashboard listens on the pod network here (the submitter pod
 # must reach it) behind Ray's token auth; no Service exposes it outside the cluster.
 #   kubectl apply -f infra/kuberay/rayjob.yaml
 apiVersion: ray.io/v1
@@ -10,12 +10,11 @@ metadata:
   name: booster-zero-shot
   labels: {app: booster}
 spec:
-  entrypoint: booster workflow run workflows/zero_shot.yaml --set data_root=/data --set output_dir=/mnt/shared/booster
+  entrypoint: booster workflow run zero_shot --set data_root=/data --set output_dir=/mnt/shared/booster
   submissionMode: K8sJobMode
   shutdownAfterJobFinishes: true
   ttlSecondsAfterFinished: 3600
   runtimeEnvYAML: |
-    working_dir: /home/ray/booster
     env_vars:
       MLFLOW_DISABLE_TELEMETRY: "true"
       RAY_USAGE_STATS_ENABLED: "0"
@@ -23,6 +22,8 @@ spec:
   rayClusterSpec:
     rayVersion: 2.61.0
     enableInTreeAutoscaling: true
+    authOptions:
+      mode: token  # Ray 2.61's default; KubeRay makes the token Secret and sets RAY_AUTH_TOKEN on every pod
     headGroupSpec:
       rayStartParams:
         dashboard-host: 0.0.0.0
@@ -72,6 +73,10 @@ spec:
         resources: '"{\"gpu_generate\": 1}"'
       template:
         spec:
+          tolerations:
+          - key: nvidia.com/gpu
+            operator: Exists
+            effect: NoSchedule
           containers:
           - name: ray-worker
             image: ghcr.io/booster-stereo/booster:0.1.0
@@ -109,6 +114,10 @@ spec:
         resources: '"{\"gpu_train\": 1}"'
       template:
         spec:
+          tolerations:
+          - key: nvidia.com/gpu
+            operator: Exists
+            effect: NoSchedule
           containers:
           - name: ray-worker
             image: ghcr.io/booster-stereo/booster:0.1.0

@@ -7,7 +7,7 @@ name: booster-mlflow
 
 services:
   postgres:
-    image: postgres:16
+    image: postgres:16.4
     environment:
       POSTGRES_DB: mlflow
       POSTGRES_USER: ${POSTGRES_USER:?set POSTGRES_USER in mlflow.env}
@@ -20,7 +20,7 @@ services:
     restart: unless-stopped
 
   minio:
-    image: minio/minio:latest
+    image: minio/minio:RELEASE.2025-04-22T22-12-26Z
     command: server /data --console-address :9001
     environment:
       MINIO_ROOT_USER: ${AWS_ACCESS_KEY_ID:?set AWS_ACCESS_KEY_ID in mlflow.env}
@@ -30,7 +30,7 @@ services:
     restart: unless-stopped
 
   make-bucket:
-    image: minio/mc:latest
+    image: minio/mc:RELEASE.2025-04-16T18-13-26Z
     depends_on: [minio]
     environment:
       AWS_ACCESS_KEY_ID: ${AWS_ACCESS_KEY_ID}
@@ -39,7 +39,7 @@ services:
     entrypoint: ["/bin/sh", "-c", "until mc alias set s3 http://minio:9000 \"$$AWS_ACCESS_KEY_ID\" \"$$AWS_SECRET_ACCESS_KEY\"; do sleep 1; done; mc mb --ignore-existing s3/$$BUCKET"]
 
   mlflow:
-    image: ghcr.io/booster-stereo/booster:0.1.0     # the worker image has mlflow + psycopg2 + boto3
+    image: ghcr.io/booster-stereo/booster:0.1.0     # the worker image: booster[server] = mlflow[auth] + psycopg2 + boto3
     depends_on:
       postgres: {condition: service_healthy}
       make-bucket: {condition: service_completed_successfully}

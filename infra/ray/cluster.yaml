@@ -57,22 +57,22 @@ available_node_types:
 head_node_type: head
 
 file_mounts: {}
-initialization_commands: []
-# mount the shared filesystem for datasets and workflow outputs on every node (EFS example; see README):
-#   sudo mkdir -p /data /mnt/shared && sudo mount -t efs <fs-id>:/ /mnt/shared
+# The shared filesystem (datasets at /data, workflow outputs at /mnt/shared) is mounted on the host, before
+# the container starts (initialization_commands run outside docker); docker.run_options bind it into the
+# container. EFS example; replace <fs-id>. Every node must mount the same filesystem (see infra/README.md).
+initialization_commands:
+  - sudo mkdir -p /data /mnt/shared
+  - mountpoint -q /mnt/shared || sudo mount -t efs <fs-id>:/ /mnt/shared
 setup_commands: []
-head_# mount the shared filesystem for datasets and workflow outputs on every node (EFS example; see README):
-#   sudo mkdir -p /data /mnt/shared && sudo mount -t efs <fs-id>:/ /mnt/shared
-setup_commands: []
-worker_# mount the shared filesystem for datasets and workflow outputs on every node (EFS example; see README):
-#   sudo mkdir -p /data /mnt/shared && sudo mount -t efs <fs-id>:/ /mnt/shared
-setup_commands: []
+head_setup_commands: []
+worker_setup_commands: []
 
-# the dashboard / job server listens on the head's loopback only; reach it with `ray dashboard cluster.yaml`
+# the dashboard / job server listens on the head's loopback only, port 8265; `ray dashboard infra/ray/cluster.yaml`
+# forwards it to http://127.0.0.1:8265 on your machine (the RAY_ADDRESS infra/README.md submits to)
 head_start_ray_commands:
   - ray stop
   - >-
-    ray start --head --port=6379 --dashboard-host=127.0.0.1 --object-manager-port=8076
+    ray start --head --port=6379 --dashboard-host=127.0.0.1 --dashboard-port=8265 --object-manager-port=8076
     --autoscaling-config=~/ray_bootstrap_config.yaml --num-cpus=4
 worker_start_ray_commands:
   - ray stop

@@ -90,12 +90,15 @@ def test_dockerfile_installs_the_package_and_its_runtime_dependencies():
     and the package is installed from the copied source."""
     dockerfile = (INFRA / "docker" / "Dockerfile").read_text()
     assert "COPY --chown=ray:users pyproject.toml README.md ./" in dockerfile
-    assert re.search(r"pip install --no-cache-dir \. ", dockerfile)  # pyproject's dependencies
-    assert "download.pytorch.org/whl/cu" in dockerfile
+    assert re.search(r'pip install --no-cache-dir -c constraints/tested.txt "\.\[[a-z,]+\]" ', dockerfile)  # pyproject's
+    import torch
+
+    tested_torch = torch.__version__.split("+")[0]  # the CUDA build of the torch the tests run
+    assert f'"torch=={tested_torch}"' in dockerfile and "whl/cpu" not in dockerfile
     assert "COPY --chown=ray:users booster ./booster" in dockerfile and "pip install --no-cache-dir --no-deps ." in dockerfile
     assert dockerfile.index("pyproject.toml README.md") < dockerfile.index("COPY --chown=ray:users booster ")
-    for extra in ("psycopg2-binary", "boto3"):  # MLflow server backends (infra/mlflow)
-        assert extra in dockerfile
+    ignored = (ROOT / ".dockerignore").read_text().split()
+    assert {".venv", "runs", ".git"} <= set(ignored)
 
 
 def test_worker_groups_exist_in_every_cluster_definition():
@@ -142,7 +145,7 @@ def _check_booster_command(argv: list[str]) -> None:
 
     args = build_parser().parse_args(argv)
     assert args.command == "workflow" and args.action == "run"
-    wf = load_workflow(ROOT / args.file, args.sets)
+    wf = load_workflow(args.file, args.sets)  # a path or a packaged workflow's name
     assert wf.stages
 
 
@@ -168,8 +171,7 @@ def test_runtime_env_ships_code_not_dependencies():
     assert {".venv", "runs", ".git"} <= set(env["excludes"])
     assert all(isinstance(v, str) for v in env["env_vars"].values())
     job_env = yaml.safe_load(_load("kuberay/rayjob.yaml")["spec"]["runtimeEnvYAML"])
-    assert not {"pip", "conda", "uv"} & set(job_env) and job_env["working_dir"] == "/home/ray/booster"
-    assert "COPY --chown=ray:users workflows ./workflows" in (INFRA / "docker" / "Dockerfile").read_text()
+    assert not {"pip", "conda", "uv", "working_dir"} & set(job_env)  # the image has the package and its workflows
 
 
 SECRETISH = re.compile(r"(PASSWORD|SECRET|TOKEN|ACCESS_KEY)", re.I)
