@@ -45,6 +45,9 @@ BUILTIN_KINDS = {
 BUILTIN_STAGE_MODULES = tuple(dict.fromkeys(BUILTIN_KINDS.values()))
 
 
+RESUMABLE_STAGE_RETRIES = 3  # node losses a resumable stage survives (each retry resumes in place)
+
+
 @dataclass(frozen=True)
 class Resources:
     """What the Ray task that runs a stage asks for (fractional CPUs are fine)."""
@@ -72,6 +75,13 @@ class StageDef:
     resources: Resources
     code: tuple[str, ...]  # extra modules/packages whose source is part of the code version
     description: str
+
+    @property
+    def ray_max_retries(self) -> int:
+        """How often Ray reruns the stage's task after its worker or node died (not after an exception in
+        the stage): a resumable stage continues what the lost attempt left, so it is retried; any other
+        stage would start again from scratch over a half-written output, so it is not."""
+        return RESUMABLE_STAGE_RETRIES if self.resumable else 0
 
     @property
     def all_inputs(self) -> tuple[str, ...]:

@@ -179,6 +179,23 @@ def _ensure_ray(address: str | None):
     return ray, fixed
 
 
+def _refuse_node_local_paths(wf: Workflow, tracking_uri: str | None, track: bool, address: str | None) -> None:
+    """On a joined cluster of several nodes, refuse (before anything is written) a tracking store or an
+    output dir that only one node can see (:mod:`booster.workflow.cluster_checks`)."""
+    from booster.errors import ConfigError
+    from booster.workflow.cluster_checks import multi_node_problems
+
+    joins = address or os.environ.get("RAY_ADDRESS")
+    if not joins:
+        return
+    ray, _ = _ensure_ray(address)
+    nodes = sum(1 for n in ray.nodes() if n.get("Alive"))
+    uri = tracking_uri or os.environ.get("MLFLOW_TRACKING_URI")
+    problems = multi_node_problems(nodes, uri, wf.spec.output_dir, track)
+    if problems:
+        raise ConfigError(f"{wf.path}: the Ray cluster has {nodes} nodes: " + "; ".join(problems))
+
+
 def _check_resources(s: ResolvedStage, available: dict[str, float]) -> str | None:
     need = {"CPU": s.resources.cpu, "GPU": s.resources.gpu, **s.resources.custom}
     for name, amount in need.items():
@@ -200,6 +217,8 @@ def run_workflow(
     echo: Callable[[str], None] | None = None,
 ) -> RunSummary:
     echo = echo or (lambda m: print(m, flush=True))
+    if not local:
+        _refuse_node_local_paths(wf, tracking_uri, track, ray_address)
     tracker = _Tracker(wf, tracking_uri, track)
     index = read_index(wf.output_root, wf.name)
     index["_last_workflow_run"] = tracker.parent or f"local-{int(time.time())}"
@@ -324,7 +343,7 @@ def run_workflow(
                         if ray is None:
                             ray, fixed_cluster = _ensure_ray(ray_address)
                             available = ray.cluster_resources()
-                            remote_exec = ray.remote(max_retries=0)(execute_stage)
+                            remote_exec = ray.remote(execute_stage)
                         problem = _check_resources(s, available)
                         if problem and fixed_cluster:  # nothing will ever provide it: fail now, not hang
                             on_result(s, None, {"ok": False, "error": problem, "log": None}, time.time())
@@ -337,7 +356,8 @@ def run_workflow(
                     if started is None:
                         continue
                     payload, run_id = started
-                    ref = remote_exec.options(**s.resources.ray_options()).remote(payload)
+                    ref = remote_exec.options(**s.resources.ray_options(), max_retries=s.defn.ray_max_retries,
+                                              retry_exceptions=False).remote(payload)
                     in_flight[ref] = (s, run_id, time.time())
                     keys_in_flight.add(s.key)
                 if not in_flight:

@@ -126,14 +126,15 @@ def test_pip_install_then_demo_quick_from_another_directory(wheel, tmp_path):
     vpy = venv / "bin" / "python"
     site = subprocess.run([str(vpy), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
                           capture_output=True, text=True, check=True).stdout.strip()
-    # a plain path line: the shared env's own .pth files (its editable booster) are not processed
-    Path(site, "zz_shared_deps.pth").write_text(sysconfig.get_paths()["purelib"] + "\n")
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "MLFLOW_TRACKING_URI") and not k.startswith("RAY_")}
     inst = subprocess.run([sys.executable, "-m", "pip", "--python", str(vpy), "install", "--no-deps", str(wheel)],
-                          capture_output=True, text=True, timeout=300)
+                          capture_output=True, text=True, timeout=300, env=env)
     assert inst.returncode == 0, inst.stdout[-2000:] + inst.stderr[-2000:]
+    # then (not before: pip would see this env's editable booster) a plain path line to the dependencies;
+    # the shared env's own .pth files (its editable booster) are not processed, and the venv comes first
+    Path(site, "zz_shared_deps.pth").write_text(sysconfig.get_paths()["purelib"] + "\n")
     work = tmp_path / "elsewhere"
     work.mkdir()
-    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "MLFLOW_TRACKING_URI") and not k.startswith("RAY_")}
     env.update(MLFLOW_DISABLE_TELEMETRY="true", RAY_USAGE_STATS_ENABLED="0", HOME=str(tmp_path / "home"))
     where = subprocess.run([str(vpy), "-c", "import booster; print(booster.__file__)"], cwd=work, env=env,
                            capture_output=True, text=True, timeout=60)
