@@ -8,10 +8,13 @@ Tag names (used by train/, evaluate/, workflow/ and `booster compare`):
     booster.train_run_id   on evaluation runs: the training run of the evaluated checkpoint
     booster.benchmark      on evaluation runs
     booster.model          model registry name
+    booster.code_version   on stage runs: the stage's code version (part of its output key)
+    mlflow.source.git.commit  the git commit of the code that ran (MLflow's own tag; see source_tags)
 """
 
 from __future__ import annotations
 
+import functools
 import os
 from pathlib import Path
 
@@ -24,6 +27,10 @@ TAG_INPUT_RUNS = "booster.input_runs"
 TAG_TRAIN_RUN = "booster.train_run_id"
 TAG_BENCHMARK = "booster.benchmark"
 TAG_MODEL = "booster.model"
+TAG_CODE_VERSION = "booster.code_version"
+TAG_GIT_COMMIT = "mlflow.source.git.commit"
+TAG_GIT_DIRTY = "booster.git_dirty"
+GIT_COMMIT_ENV = "BOOSTER_GIT_COMMIT"  # set by `booster submit`: a job's working dir has no .git
 
 
 def resolve_tracking_uri(uri: str | None = None) -> str:
@@ -35,6 +42,38 @@ def resolve_tracking_uri(uri: str | None = None) -> str:
         return env
     DEFAULT_TRACKING_DIR.mkdir(parents=True, exist_ok=True)
     return f"sqlite:///{(DEFAULT_TRACKING_DIR / 'mlflow.db').resolve()}"
+
+
+def git_commit() -> tuple[str | None, bool]:
+    """(commit, dirty) of the code that runs: ``$BOOSTER_GIT_COMMIT`` (``<sha>`` or ``<sha>-dirty``) when
+    set, else ``git`` in the checkout this package was imported from; (None, False) outside a checkout."""
+    env = os.environ.get(GIT_COMMIT_ENV)
+    if env:
+        return env.removesuffix("-dirty"), env.endswith("-dirty")
+    return _checkout_commit(str(Path(__file__).resolve().parent))
+
+
+@functools.lru_cache(maxsize=4)
+def _checkout_commit(where: str) -> tuple[str | None, bool]:
+    import subprocess
+
+    try:
+        head = subprocess.run(["git", "-C", where, "rev-parse", "HEAD"], capture_output=True, text=True, timeout=10)
+        if head.returncode != 0:
+            return None, False
+        status = subprocess.run(["git", "-C", where, "status", "--porcelain", "--untracked-files=no"],
+                                capture_output=True, text=True, timeout=30)
+    except (OSError, subprocess.TimeoutExpired):
+        return None, False
+    return head.stdout.strip(), bool(status.stdout.strip())
+
+
+def source_tags() -> dict[str, str]:
+    """The git tags of a run: ``mlflow.source.git.commit`` (+ ``booster.git_dirty``) when known."""
+    commit, dirty = git_commit()
+    if not commit:
+        return {}
+    return {TAG_GIT_COMMIT: commit, TAG_GIT_DIRTY: "true" if dirty else "false"}
 
 
 def configure_mlflow(uri: str | None = None) -> str:
@@ -97,7 +136,8 @@ def default_artifact_location(client) -> str | None:
 def start_workflow_run(client, experiment: str, workflow: str, *, file: str, params: dict[str, str]) -> str:
     exp_id = experiment_id(client, experiment)
     run = client.create_run(
-        exp_id, run_name=f"workflow:{workflow}", tags={TAG_WORKFLOW: workflow, TAG_WORKFLOW_FILE: file}
+        exp_id, run_name=f"workflow:{workflow}",
+        tags={TAG_WORKFLOW: workflow, TAG_WORKFLOW_FILE: file, **source_tags()},
     )
     if params:
         log_params(client, run.info.run_id, params)
@@ -134,6 +174,7 @@ def create_stage_run(
         TAG_OUTPUT_DIR: output_dir,
         TAG_CACHE_HIT: "true" if cache_hit else "false",
         TAG_INPUT_RUNS: ",".join(r for r in input_runs if r),
+        **source_tags(),
     }
     if cached_from:
         tags[TAG_CACHED_FROM] = cached_from

@@ -13,6 +13,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--tracking-uri", default=None, help="sqlite:///path/mlflow.db or http://host:5000 (default $MLFLOW_TRACKING_URI or runs/mlflow.db)")
     p.add_argument("--out", default=None, help="directory for tables.md, tables.csv and charts/<benchmark>.png")
     p.add_argument("--workflow-run", default=None, help="a workflow (parent) run id; default the newest")
+    p.add_argument("--allow-partial", action="store_true",
+                   help="tabulate a workflow run that is still RUNNING or ended FAILED (refused otherwise)")
     p.add_argument("--metrics", default=None, help="comma-separated metrics (default epe,bad_2,d1; 'all' = every logged metric)")
 
 
@@ -20,7 +22,7 @@ def run(args: argparse.Namespace) -> int:
     from booster.workflow.compare import compare
 
     res = compare(args.experiment, tracking_uri=args.tracking_uri, out_dir=args.out, workflow_run_id=args.workflow_run,
-                  metrics=args.metrics.split(",") if args.metrics else None)
+                  metrics=args.metrics.split(",") if args.metrics else None, allow_partial=args.allow_partial)
     print(res["markdown"])
     if args.out:
         print(f"wrote {args.out}/tables.md, {args.out}/tables.csv")

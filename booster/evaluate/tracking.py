@@ -24,7 +24,7 @@ from typing import Any
 import numpy as np
 
 from booster.tracking import (TAG_BENCHMARK, TAG_CONFIG_HASH, TAG_INPUT_RUNS, TAG_MODEL, TAG_STAGE, TAG_TRAIN_RUN,
-                              configure_mlflow)
+                              configure_mlflow, experiment_id, source_tags)
 
 TAG_EVAL_KEY = "booster.eval_key"
 TAG_WEIGHTS = "booster.weights_sha256"
@@ -114,10 +114,9 @@ def log_evaluation(result, tracking_uri: str | None = None, experiment: str = "b
     client = MlflowClient()
     train_id = result.train_run_id
     exp_id = _train_run_experiment(client, train_id)
-    if exp_id is None:
-        exp = mlflow.get_experiment_by_name(experiment)
-        exp_id = exp.experiment_id if exp is not None else mlflow.create_experiment(experiment)
-    tags = {TAG_STAGE: STAGE, TAG_BENCHMARK: result.benchmark, TAG_CONFIG_HASH: result.protocol.config_hash(),
+    if exp_id is None:  # artifacts beside a SQLite store, not ./mlruns under the CWD
+        exp_id = experiment_id(client, experiment)
+    tags = {**source_tags(), TAG_STAGE: STAGE, TAG_BENCHMARK: result.benchmark, TAG_CONFIG_HASH: result.protocol.config_hash(),
             TAG_EVAL_KEY: result.eval_key, TAG_MODEL: result.predictor,
             TAG_PREDICTOR_KIND: str(result.identity.get("kind", ""))}
     if result.identity.get("weights_sha256"):
@@ -150,3 +149,25 @@ def log_evaluation(result, tracking_uri: str | None = None, experiment: str = "b
                     (Path(tmp) / "figures" / Path(fig).name).write_bytes(Path(fig).read_bytes())
             mlflow.log_artifacts(tmp)
         return run.info.run_id
+
+
+TAG_WORKFLOW_STAGE_RUN = "booster.workflow_stage_run"
+
+
+def stage_experiment(tracking_uri: str | None, stage_run_id: str) -> str:
+    """The experiment name of a workflow stage run (where its evaluation runs without a training run go)."""
+    from mlflow.tracking import MlflowClient
+
+    client = MlflowClient(configure_mlflow(tracking_uri))
+    return client.get_experiment(client.get_run(stage_run_id).info.experiment_id).name
+
+
+def link_to_stage_run(tracking_uri: str | None, eval_run_id: str, stage_run_id: str) -> None:
+    """Tag an evaluation run with the workflow stage run that made it; an evaluation with no parent (an
+    SGBM baseline: no training run) becomes the stage run's child, so it sits inside its workflow run."""
+    from mlflow.tracking import MlflowClient
+
+    client = MlflowClient(configure_mlflow(tracking_uri))
+    client.set_tag(eval_run_id, TAG_WORKFLOW_STAGE_RUN, stage_run_id)
+    if TAG_PARENT not in client.get_run(eval_run_id).data.tags:
+        client.set_tag(eval_run_id, TAG_PARENT, stage_run_id)

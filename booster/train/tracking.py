@@ -9,7 +9,8 @@ keeps logging into the same run), and logs:
 * artifacts: ``config/train.yaml`` (the resolved config) and the original config file if given;
 * dataset inputs: one metadata-only MLflow dataset per store (digest = manifest hash; context
   ``train`` / ``validation``);
-* at the end: ``model/model.safetensors`` + ``model/model.json`` of the final checkpoint.
+* at the end: ``model/model.safetensors`` + ``model/model.json`` of the final checkpoint, and the same
+  files as a LoggedModel (see :func:`log_final_model`).
 
 Rank 0 logs metrics through :class:`MetricSink` (an ``MlflowClient`` bound to the run id).
 """
@@ -30,6 +31,7 @@ def start_training_run(cfg: TrainConfig, config_path: str | None = None) -> tupl
     uri = tracking.resolve_tracking_uri(cfg.mlflow.tracking_uri)
     exp_id = tracking.experiment_id(client, cfg.mlflow.experiment)
     tags = {
+        **tracking.source_tags(),
         tracking.TAG_STAGE: "train",
         tracking.TAG_CONFIG_HASH: cfg.config_hash(),
         tracking.TAG_MODEL: cfg.model.name,
@@ -52,16 +54,43 @@ def start_training_run(cfg: TrainConfig, config_path: str | None = None) -> tupl
     return run_id, uri
 
 
-def log_final_model(run_id: str, uri: str, checkpoint_dir: str | Path, metrics: dict[str, Any]) -> None:
-    """Final weights + model.json as artifacts under ``model/``, final metrics with the ``final/`` prefix."""
+MODEL_FILES = ("model.safetensors", "model.json")
+TAG_LOGGED_MODEL = "booster.logged_model_id"
+
+
+def log_final_model(run_id: str, uri: str, checkpoint_dir: str | Path, metrics: dict[str, Any]) -> str:
+    """Final weights + model.json as artifacts under ``model/``, final metrics with the ``final/`` prefix,
+    and the same two files as an MLflow LoggedModel (READY, source run = this run, listed as the run's
+    output), so the model shows up in MLflow's model views. Returns the LoggedModel id.
+
+    A LoggedModel and not ``mlflow.pytorch.log_model``: that needs ``torch.export`` of the whole
+    forward pass, which the iterative GRU refinement does not export; the safetensors checkpoint is what
+    ``booster predict`` / ``booster evaluate`` load."""
+    import shutil
+
+    from mlflow.entities import LoggedModelOutput
+
     client = tracking.get_client(uri)
     d = Path(checkpoint_dir)
-    for name in ("model.safetensors", "model.json"):
+    for name in MODEL_FILES:
         client.log_artifact(run_id, str(d / name), artifact_path="model")
+    step = int(metrics.get("step", 0))
     numeric = {f"final/{k}": float(v) for k, v in metrics.items() if isinstance(v, (int, float))}
     if numeric:
-        tracking.log_metrics(client, run_id, numeric, step=int(metrics.get("step", 0)))
+        tracking.log_metrics(client, run_id, numeric, step=step)
     client.set_tag(run_id, "booster.checkpoint", str(d))
+    run = client.get_run(run_id)
+    model = client.create_logged_model(
+        run.info.experiment_id, name=run.data.tags.get(tracking.TAG_MODEL) or "booster", source_run_id=run_id,
+        tags={**tracking.source_tags(), "booster.format": "safetensors"}, model_type="booster-stereo")
+    with tempfile.TemporaryDirectory() as tmp:
+        for name in MODEL_FILES:
+            shutil.copy2(d / name, Path(tmp) / name)
+        client.log_model_artifacts(model.model_id, tmp)
+    client.finalize_logged_model(model.model_id, "READY")
+    client.log_outputs(run_id, models=[LoggedModelOutput(model.model_id, step)])
+    client.set_tag(run_id, TAG_LOGGED_MODEL, model.model_id)
+    return model.model_id
 
 
 def finish(run_id: str, uri: str, status: str = "FINISHED") -> None:

@@ -188,11 +188,23 @@ def bar_charts(df, out_dir: Path) -> list[Path]:
     return paths
 
 
+def refuse_unfinished(parent, allow_partial: bool) -> None:
+    """A workflow run that is still RUNNING, or ended FAILED/KILLED, gives a partial table: refuse it,
+    naming the run, unless ``allow_partial``."""
+    status = parent.info.status
+    if status != "FINISHED" and not allow_partial:
+        raise UserError(f"workflow run {parent.info.run_id} ({parent.info.run_name}) is {status}: its table "
+                        "would be partial; wait for it / rerun the workflow, or pass --allow-partial")
+
+
 def compare(experiment: str, *, tracking_uri: str | None = None, out_dir: str | Path | None = None,
-            workflow_run_id: str | None = None, metrics: list[str] | None = None) -> dict[str, Any]:
-    """Build the tables (Markdown + CSV) and charts; returns {"markdown", "csv", "charts", "workflow_run"}."""
+            workflow_run_id: str | None = None, metrics: list[str] | None = None,
+            allow_partial: bool = False) -> dict[str, Any]:
+    """Build the tables (Markdown + CSV) and charts; returns {"markdown", "csv", "charts", "workflow_run"}.
+    Refuses a workflow run that is not FINISHED unless ``allow_partial`` (:func:`refuse_unfinished`)."""
     client = T.get_client(tracking_uri)
     records, parent = collect_records(client, experiment, workflow_run_id)
+    refuse_unfinished(parent, allow_partial)
     metrics = list(DEFAULT_METRICS) if metrics is None else metrics
     if metrics != ["all"]:
         records = [r for r in records if r.metric in metrics]

@@ -115,7 +115,8 @@ class _Tracker:
             self.client, self.parent, workflow=self.wf.name, stage_id=s.id, kind=s.kind,
             config_hash=s.config.config_hash(), output_key=s.key, output_dir=out_dir, cache_hit=cache_hit,
             input_runs=input_runs, cached_from=cached_from, resumed_from=resumed_from,
-            extra_tags={**s.tags, "stage_index": str(list(self.wf.spec.stages).index(s.id))},
+            extra_tags={**s.tags, "stage_index": str(list(self.wf.spec.stages).index(s.id)),
+                        "code_version": s.key_parts["code_version"]},
             config=s.config.model_dump(mode="json"),
         )
 

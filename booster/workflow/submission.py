@@ -14,6 +14,7 @@ from typing import Mapping
 
 from booster import strict_yaml
 from booster.errors import UserError
+from booster.tracking import GIT_COMMIT_ENV, git_commit
 
 TRACKING_ENV = "MLFLOW_TRACKING_URI"
 
@@ -21,7 +22,8 @@ TRACKING_ENV = "MLFLOW_TRACKING_URI"
 def job_runtime_env(runtime_env_file: str | Path | None, env: Mapping[str, str], tracking_uri: str | None,
                     forward: list[str], working_dir: str | None) -> dict:
     """The runtime env file's content with ``env_vars`` extended by the tracking URI (``tracking_uri``,
-    else ``env[MLFLOW_TRACKING_URI]``) and every name in ``forward`` (taken from ``env``).
+    else ``env[MLFLOW_TRACKING_URI]``), the git commit of this checkout (``BOOSTER_GIT_COMMIT``, which
+    tags the job's runs) and every name in ``forward`` (taken from ``env``).
 
     Raises UserError when no tracking URI is known or a forwarded variable is unset."""
     base: dict = {}
@@ -36,6 +38,9 @@ def job_runtime_env(runtime_env_file: str | Path | None, env: Mapping[str, str],
                         "or pass --tracking-uri (the job cannot see this shell's environment)")
     env_vars = {str(k): str(v) for k, v in (base.get("env_vars") or {}).items()}
     env_vars[TRACKING_ENV] = uri
+    commit, dirty = git_commit()  # the job's working dir has no .git: its runs are tagged from this
+    if commit:
+        env_vars[GIT_COMMIT_ENV] = f"{commit}-dirty" if dirty else commit
     for name in forward:
         if name not in env:
             raise UserError(f"--env {name}: the variable is not set in this shell")

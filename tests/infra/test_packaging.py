@@ -7,7 +7,6 @@ import ast
 import os
 import subprocess
 import sys
-import sysconfig
 import tomllib
 import zipfile
 from importlib.metadata import PackageNotFoundError, packages_distributions, version
@@ -132,7 +131,8 @@ def test_pip_install_then_demo_quick_from_another_directory(wheel, tmp_path):
     assert inst.returncode == 0, inst.stdout[-2000:] + inst.stderr[-2000:]
     # then (not before: pip would see this env's editable booster) a plain path line to the dependencies;
     # the shared env's own .pth files (its editable booster) are not processed, and the venv comes first
-    Path(site, "zz_shared_deps.pth").write_text(sysconfig.get_paths()["purelib"] + "\n")
+    deps = [p for p in sys.path if p.endswith("site-packages")]  # this env's, and its base's when it inherits
+    Path(site, "zz_shared_deps.pth").write_text("".join(p + "\n" for p in deps))
     work = tmp_path / "elsewhere"
     work.mkdir()
     env.update(MLFLOW_DISABLE_TELEMETRY="true", RAY_USAGE_STATS_ENABLED="0", HOME=str(tmp_path / "home"))
