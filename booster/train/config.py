@@ -75,11 +75,14 @@ class TrainConfig(Config):
     workers: int = Field(1, ge=1, description="Ray Train workers (data-parallel)")
     use_gpu: bool = Field(False, description="one GPU per worker, NCCL backend")
     cpus_per_worker: float = Field(1.0, gt=0, description="Ray CPUs per worker (fractional on small machines)")
-    max_failures: int = Field(1, ge=0, description="restarts from the last checkpoint after a worker dies")
+    max_failures: int = Field(10, ge=-1, description="worker-group restarts from the last checkpoint after a worker "
+                              "or node dies (-1: unlimited); 10 lets a multi-day run outlive preemptions")
     mlflow: MlflowSpec = Field(default_factory=MlflowSpec)
     seed: int = Field(0, description="model init, sampler order and augmentation")
     progress: bool = Field(True, description="tqdm progress bar on rank 0")
-    output_dir: str = Field("runs/train", description="Ray storage path (run dir = output_dir/name)")
+    output_dir: str = Field("runs/train", description="Ray storage path (run dir = output_dir/name): a local "
+                            "path, or s3:// / gs:// (pyarrow.fs); on a multi-node cluster it must be shared by "
+                            "every node (a bucket or a filesystem all nodes mount)")
     name: str | None = Field(None, description="run name (default: train-<config hash>)")
 
     fail_at_step: int | None = Field(None, ge=1, description="fault injection: a worker dies at this step (once)")

@@ -23,6 +23,7 @@ from pathlib import Path
 from typing import Any
 
 from booster.errors import ConfigError, UserError
+from booster.train import storage
 from booster.train.config import TrainConfig
 
 log = logging.getLogger(__name__)
@@ -79,12 +80,12 @@ def train_loop(config: dict[str, Any]) -> None:
         train_worker(cfg, ctx)
 
 
-def _read_run_file(run_dir: Path) -> dict[str, Any]:
-    p = run_dir / RUN_FILE
-    if not p.is_file():
+def _read_run_file(run_dir: str | Path) -> dict[str, Any]:
+    p = storage.join(str(run_dir), RUN_FILE)
+    if not storage.exists(p):
         raise UserError(f"{run_dir}: not a training run directory (no {RUN_FILE}); pass the run dir "
                         "<output_dir>/<name> of an earlier `booster train`")
-    return json.loads(p.read_text())
+    return json.loads(storage.read_text(p))
 
 
 def reopen_run(run_dir: str | Path, overrides: list[str] | None = None) -> tuple[TrainConfig, str | None, str | None]:
@@ -92,12 +93,13 @@ def reopen_run(run_dir: str | Path, overrides: list[str] | None = None) -> tuple
     tracking URI; the MLflow run is marked RUNNING again, so a resumed run logs into the same run."""
     from booster.config import apply_overrides, parse_config
 
-    run_dir = Path(run_dir).resolve()
+    run_dir = storage.storage_root(run_dir)
     info = _read_run_file(run_dir)
     data = apply_overrides(info["config"], overrides or [])
     # the run dir fixes where the run lives, whatever the saved paths said
-    data.update(name=run_dir.name, output_dir=str(run_dir.parent))
-    cfg = parse_config(TrainConfig, data, source=str(run_dir / RUN_FILE))
+    parent, name = storage.split(run_dir)
+    data.update(name=name, output_dir=parent)
+    cfg = parse_config(TrainConfig, data, source=storage.join(run_dir, RUN_FILE))
     run_id, uri = info.get("mlflow_run_id"), info.get("tracking_uri")
     if run_id:
         from booster import tracking
@@ -106,19 +108,19 @@ def reopen_run(run_dir: str | Path, overrides: list[str] | None = None) -> tuple
     return cfg, run_id, uri
 
 
-def create_run(cfg: TrainConfig, run_dir: Path, config_path: str | None, resume_hint: str) -> tuple[str | None, str | None]:
+def create_run(cfg: TrainConfig, run_dir: str | Path, config_path: str | None, resume_hint: str) -> tuple[str | None, str | None]:
     """Make a new run directory with its run file (config, MLflow run id, tracking URI) and start the
     MLflow run when tracking is on. An existing run is refused, naming how to continue it."""
     from booster.train import tracking as ttrack
 
-    if (run_dir / RUN_FILE).exists():
+    run_file = storage.join(str(run_dir), RUN_FILE)
+    if storage.exists(run_file):
         raise UserError(f"run directory {run_dir} already exists: continue it with {resume_hint}, "
                         "or set a different `name`")
     run_id = uri = None
     if cfg.mlflow.enabled:
         run_id, uri = ttrack.start_training_run(cfg, config_path)
-    run_dir.mkdir(parents=True, exist_ok=True)
-    (run_dir / RUN_FILE).write_text(json.dumps(
+    storage.write_text(run_file, json.dumps(
         {"config": cfg.model_dump(mode="json"), "mlflow_run_id": run_id, "tracking_uri": uri}, indent=2))
     return run_id, uri
 
@@ -149,9 +151,9 @@ def run_training(
     from booster.train.data import check_stores
 
     check_stores(cfg)
-    storage = Path(cfg.output_dir).resolve()
+    storage_path = storage.storage_root(cfg.output_dir)  # a shared path or s3:// / gs:// on a cluster
     name = cfg.run_name()
-    run_dir = storage / name
+    run_dir = storage.join(storage_path, name)
     if resume is None:
         run_id, uri = create_run(cfg, run_dir, config_path, resume_hint=f"--resume {run_dir}")
 
@@ -168,7 +170,7 @@ def run_training(
         scaling_config=ScalingConfig(num_workers=cfg.workers, use_gpu=cfg.use_gpu, resources_per_worker=resources),
         run_config=RunConfig(
             name=name,
-            storage_path=str(storage),
+            storage_path=storage_path,
             failure_config=FailureConfig(max_failures=cfg.max_failures),
             checkpoint_config=CheckpointConfig(num_to_keep=cfg.keep_checkpoints),
         ),

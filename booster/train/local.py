@@ -51,6 +51,9 @@ def run_local(cfg: TrainConfig | None, config_path: str | None = None, resume: s
     from booster.train.data import check_stores
 
     check_stores(cfg)
+    if "://" in cfg.output_dir:
+        raise UserError(f"output_dir={cfg.output_dir}: local training writes to a local directory; "
+                        "train with Ray (without --local) for s3:// or gs:// storage")
     run_dir = Path(cfg.output_dir).resolve() / cfg.run_name()
     if resume is None:
         from booster.train.driver import create_run
