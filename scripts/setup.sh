@@ -15,8 +15,9 @@ if ! "$VPY" -c "import torch" >/dev/null 2>&1; then
   echo "[setup] no torch found: installing torch==2.13.0"
   "$VPY" -m pip install -q torch==2.13.0 2>&1 | quiet
 fi
-EXTRA=""
-if [ "${1:-}" = "--test" ]; then EXTRA="[test]"; fi
+# extras: fast = numba (compiled warp kernel), sd = diffusers (SD inpainting); see pyproject.toml
+EXTRA="[fast,sd]"
+if [ "${1:-}" = "--test" ]; then EXTRA="[fast,sd,test]"; fi
 echo "[setup] installing booster${EXTRA} and its dependencies"
 "$VPY" -m pip install -q -e ".${EXTRA}" 2>&1 | quiet
 "$VPY" -c "import booster, torch; print('[setup] booster', booster.__version__, '| torch', torch.__version__)"

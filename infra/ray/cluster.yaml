@@ -56,7 +56,10 @@ available_node_types:
 
 head_node_type: head
 
-file_mounts: {}
+# Ray 2.61 refuses to start without an auth token: generate one on your machine once
+# (`ray get-auth-token --generate`, it writes ~/.ray/auth_token); `ray up` copies it to every node.
+file_mounts:
+  "~/.ray/auth_token": "~/.ray/auth_token"
 # The shared filesystem (datasets at /data, workflow outputs at /mnt/shared) is mounted on the host, before
 # the container starts (initialization_commands run outside docker); docker.run_options bind it into the
 # container. EFS example; replace <fs-id>. Every node must mount the same filesystem (see infra/README.md).

@@ -156,7 +156,7 @@ def test_entrypoints_are_booster_subcommands():
     assert scripts["booster"] == "booster.cli:main"
     _check_booster_command(_booster_command(_load("kuberay/rayjob.yaml")["spec"]["entrypoint"]))
     readme = (INFRA / "README.md").read_text().replace("\\\n", " ")
-    submits = re.findall(r"ray job submit .*? --\s+(booster .+)", readme)
+    submits = re.findall(r"(?:ray job|booster) submit .*?--\s+(booster .+)", readme)
     assert submits
     for cmd in submits:
         _check_booster_command(_booster_command(cmd))

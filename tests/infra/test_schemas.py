@@ -78,6 +78,12 @@ def test_launcher_validation_rejects_what_it_should():
         validate_config(prepare_config(cfg))
 
 
+def test_launcher_nodes_get_the_auth_token():
+    """Ray 2.61 aborts `ray start` without a token: the user's token is synced to every node."""
+    cfg = _infra("ray/cluster.yaml")
+    assert cfg["file_mounts"] == {"~/.ray/auth_token": "~/.ray/auth_token"}
+
+
 def test_shared_filesystem_is_mounted_outside_the_container():
     cfg = _infra("ray/cluster.yaml")
     init = " ".join(cfg["initialization_commands"])
