@@ -38,16 +38,16 @@ def _sqlite_files(*roots: Path) -> set[Path]:
     return found
 
 
-def _node_of_stage_tasks(gcs: str, env: dict) -> dict[str, str]:
+def _node_of_stage_tasks(gcs: str, dashboard: str, env: dict) -> dict[str, str]:
     """stage task name -> 'second' / 'head', from Ray's state API (the tasks of execute_stage)."""
     code = (
         "import json, ray\n"
         f"ray.init(address='{gcs}', log_to_driver=False)\n"
         "from ray.util.state import list_tasks\n"
         "second = {n['NodeID'] for n in ray.nodes() if n['Resources'].get('second_node')}\n"
-        "tasks = list_tasks(filters=[('func_or_class_name', '=', 'execute_stage')], limit=1000, detail=True)\n"
+        f"tasks = list_tasks(address='{dashboard}', filters=[('func_or_class_name', '=', 'execute_stage')], limit=1000, detail=True)\n"
         "print(json.dumps(sorted({('second' if t.node_id in second else 'head') for t in tasks})))\n")
-    run = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=120)
+    run = subprocess.run([sys.executable, "-c", code], env={**env, "RAY_ADDRESS": gcs}, capture_output=True, text=True, timeout=120)
     return {"nodes": run.stdout.strip().splitlines()[-1] if run.stdout.strip() else run.stderr[-1000:]}
 
 
@@ -86,7 +86,7 @@ def test_submitted_demo_keeps_its_tracking_on_two_nodes(tmp_path):
         logs = cl.ray("job", "logs", "--address", cl.dashboard, job_id, timeout=60).stdout
         print(logs[-6000:])
         assert "SUCCEEDED" in status, f"{status[-300:]}\n{logs[-5000:]}"
-        placed = _node_of_stage_tasks(cl.gcs, cl.env)
+        placed = _node_of_stage_tasks(cl.gcs, cl.dashboard, cl.env)
         print("stage tasks ran on:", placed)
         assert "second" in placed["nodes"] and "head" in placed["nodes"], placed
 
@@ -113,6 +113,14 @@ def test_submitted_demo_keeps_its_tracking_on_two_nodes(tmp_path):
         arts = {a.path for a in client.list_artifacts(kids["eval_booster"].info.run_id)}
         assert arts, "the evaluation run logged no artifacts"
         assert any((tmp_path / "mlflow" / "artifacts").rglob("*")), "no artifact reached the server's store"
+        sgbm_stage = kids["eval_sgbm"].info.run_id  # the SGBM baseline's evaluation runs sit inside the workflow run
+        sgbm_runs = client.search_runs([exp.experiment_id], f"tags.`booster.workflow_stage_run` = '{sgbm_stage}'")
+        assert sgbm_runs and all(r.data.tags[T.PARENT_RUN_TAG] == sgbm_stage for r in sgbm_runs)
+        trained = [r for r in runs if r.data.tags.get("booster.logged_model_id")]  # the training run
+        assert trained, "no run logged its model as a LoggedModel"
+        model = client.get_logged_model(trained[0].data.tags["booster.logged_model_id"])
+        assert model.source_run_id == trained[0].info.run_id
+        assert all(r.data.tags.get(T.TAG_GIT_COMMIT) for r in [parents[0], *kids.values()])
 
         # booster compare reads the table back over HTTP
         cmp_out = subprocess.run(_booster("compare", "booster-demo", "--tracking-uri", server.uri, "--out", str(tmp_path / "report")),
