@@ -13,5 +13,5 @@ env_vars:
   MLFLOW_DISABLE_TELEMETRY: "true"
   RAY_USAGE_STATS_ENABLED: "0"
   TOKENIZERS_PARALLELISM: "false"
-  # MLFLOW_TRACKING_URI is taken from the cluster nodes' environment (set from the booster-mlflow secret /
-  # the launcher's worker env), never written here.
+  # MLFLOW_TRACKING_URI is never written here: `booster submit` adds the submitting shell's value (and
+  # BOOSTER_GIT_COMMIT) to these env_vars and passes the result as --runtime-env-json.

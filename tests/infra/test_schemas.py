@@ -78,6 +78,20 @@ def test_launcher_validation_rejects_what_it_should():
         validate_config(prepare_config(cfg))
 
 
+def test_readme_submits_to_the_port_the_dashboard_listens_on():
+    import re
+
+    readme = (INFRA / "README.md").read_text()
+    (port,) = set(re.findall(r"RAY_ADDRESS=http://127\.0\.0\.1:(\d+)", readme))
+    head = " ".join(_infra("ray/cluster.yaml")["head_start_ray_commands"])
+    assert f"--dashboard-host=127.0.0.1 --dashboard-port={port}" in head  # `ray dashboard` forwards that port
+    for spec in (_infra("kuberay/raycluster.yaml")["spec"], _infra("kuberay/rayjob.yaml")["spec"]["rayClusterSpec"]):
+        params = spec["headGroupSpec"]["rayStartParams"]
+        (c,) = spec["headGroupSpec"]["template"]["spec"]["containers"]
+        listens = int(params.get("dashboard-port", 8265))  # Ray's default
+        assert {"containerPort": listens, "name": "dashboard"} in c["ports"] and str(listens) == port
+
+
 def test_launcher_nodes_get_the_auth_token():
     """Ray 2.61 aborts `ray start` without a token: the user's token is synced to every node."""
     cfg = _infra("ray/cluster.yaml")
