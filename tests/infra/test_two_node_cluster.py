@@ -110,13 +110,17 @@ def test_submitted_demo_keeps_its_tracking_on_two_nodes(tmp_path):
         assert {"synthetic", "diffmfs", "real", "train", "eval_booster", "eval_sgbm"} <= set(kids), sorted(kids)
         assert all(r.info.status == "FINISHED" for r in kids.values())
         assert kids["train"].info.artifact_uri.startswith("mlflow-artifacts:"), kids["train"].info.artifact_uri
-        arts = {a.path for a in client.list_artifacts(kids["eval_booster"].info.run_id)}
-        assert arts, "the evaluation run logged no artifacts"
+        all_exps = [e.experiment_id for e in client.search_experiments()]
+        evals = client.search_runs(all_exps, f"tags.`{T.TAG_STAGE}` = 'evaluate'", max_results=100)
+        assert evals and all(r.info.status == "FINISHED" for r in evals)
+        for r in evals:  # per-image tables and protocol, uploaded through the server
+            arts = {a.path for a in client.list_artifacts(r.info.run_id)}
+            assert {"per_image.parquet", "protocol.json"} <= arts, (r.info.run_name, arts)
         assert any((tmp_path / "mlflow" / "artifacts").rglob("*")), "no artifact reached the server's store"
         sgbm_stage = kids["eval_sgbm"].info.run_id  # the SGBM baseline's evaluation runs sit inside the workflow run
-        sgbm_runs = client.search_runs([exp.experiment_id], f"tags.`booster.workflow_stage_run` = '{sgbm_stage}'")
+        sgbm_runs = client.search_runs(all_exps, f"tags.`booster.workflow_stage_run` = '{sgbm_stage}'")
         assert sgbm_runs and all(r.data.tags[T.PARENT_RUN_TAG] == sgbm_stage for r in sgbm_runs)
-        trained = [r for r in runs if r.data.tags.get("booster.logged_model_id")]  # the training run
+        trained = [r for r in client.search_runs(all_exps, "tags.`booster.logged_model_id` != ''")]  # training runs
         assert trained, "no run logged its model as a LoggedModel"
         model = client.get_logged_model(trained[0].data.tags["booster.logged_model_id"])
         assert model.source_run_id == trained[0].info.run_id
