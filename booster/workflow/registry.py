@@ -48,6 +48,9 @@ BUILTIN_KINDS = {
 BUILTIN_STAGE_MODULES = tuple(dict.fromkeys(BUILTIN_KINDS.values()))
 
 
+RESUMABLE_STAGE_RETRIES = 3  # node losses a resumable stage survives (each retry resumes in place)
+
+
 @dataclass(frozen=True)
 class Resources:
     """What the Ray task that runs a stage asks for (fractional CPUs are fine)."""
@@ -80,6 +83,13 @@ class StageDef:
     def effective_config(self, cfg: Config, inputs: dict[str, list[str]]) -> Config:
         """The config the stage's work runs with, given its input stage ids per input name."""
         return cfg if self.effective is None else self.effective(cfg, inputs)
+
+    @property
+    def ray_max_retries(self) -> int:
+        """How often Ray reruns the stage's task after its worker or node died (not after an exception in
+        the stage): a resumable stage continues what the lost attempt left, so it is retried; any other
+        stage would start again from scratch over a half-written output, so it is not."""
+        return RESUMABLE_STAGE_RETRIES if self.resumable else 0
 
     @property
     def all_inputs(self) -> tuple[str, ...]:
