@@ -56,9 +56,13 @@ class GenerateConfig(Config):
     cpus_per_worker: float = Field(0.5, gt=0.0)
     gpus_per_worker: float | None = Field(None, ge=0.0, description="None: 1 if the cluster has GPUs, else 0")
     batch_size: int = Field(4, ge=1, description="rows per Ray Data batch")
+    accelerator_resource: str | None = Field(None, description="custom Ray resource of the nodes that run the "
+                                             "Depth Anything / SD actors (infra/ray/cluster.yaml: gpu_generate)")
+    cpu_resource: str | None = Field(None, description="custom Ray resource of the nodes that run the CPU stages "
+                                     "(read, warp, classical inpainting, writing; infra/ray/cluster.yaml: cpu_warp)")
 
     EXECUTION_FIELDS: ClassVar[tuple[str, ...]] = ("depth_workers", "inpaint_workers", "cpus_per_worker", "gpus_per_worker", "batch_size",
-                        "depth_batch_size", "sd_batch_size")
+                        "depth_batch_size", "sd_batch_size", "accelerator_resource", "cpu_resource")
 
     def content_hash(self, length: int = 16) -> str:
         """Hash of the fields that decide the samples (not worker counts or batch sizes): a store can be

@@ -3,32 +3,39 @@
 ::
 
     from_items(todo) -> map_batches(read_batch)                       CPU tasks (fractional CPUs)
-                     -> map_batches(DepthStage, ActorPoolStrategy)     actors, a GPU each where there is one
+                     -> map_batches(DepthStage, ActorPoolStrategy)     actors on the accelerator resource
                      -> map_batches(warp_batch)                        CPU tasks
-                     -> map_batches(InpaintStage, ActorPoolStrategy)   actors (GPU for SD); encode rows
-                     -> driver: StoreWriter.add_encoded / .reject      shards + manifest
+                     -> map_batches(InpaintStage, ActorPoolStrategy)   actors (accelerator for SD); encode rows
+                     -> map_batches(write_batch)                       CPU tasks: complete shards, named by
+                                                                       their ids (booster.data.shard_sink)
+                     -> driver: ManifestAssembler                      merges the writers' returns
 
-Resumable: the writer reopens the store (same job hash), ``done_ids`` are skipped, and because every
-sample depends only on (config, seed, id) and the order is preserved, finishing after a kill gives the
-same samples as an uninterrupted run. The same code runs on local Ray and on a cluster (``ray job
-submit``): the driver connects to ``RAY_ADDRESS`` when set.
+Arrays travel as tensor columns (booster.generate.stages), blocks are sized by Ray's byte target, and
+the order is not preserved: every sample depends only on (config, seed, id), and a shard's name and
+bytes only on its ids. Resumable: the assembler reopens the store (same store hash), ``done_ids`` are
+skipped; finishing after a kill stores every input once, each row bit-identical to an uninterrupted
+run. The same code runs on local Ray and on a cluster (``ray job submit``): the driver connects to
+``RAY_ADDRESS`` when set.
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
-import pickle
 import time
 from pathlib import Path
 
 from booster.generate.config import GenerateConfig
-from booster.generate.stages import DepthStage, InpaintStage, read_batch, warp_batch
+from booster.generate.stages import DepthStage, InpaintStage, read_batch, warp_batch, write_batch
 
 
 def job_hash(cfg: GenerateConfig, inputs_desc: dict) -> str:
-    """Store hash: the generator config plus what the inputs are (root / procedural count and shape)."""
-    payload = json.dumps({"gen": cfg.content_hash(), "inputs": inputs_desc}, sort_keys=True).encode()
+    """Store hash: the generator config plus what the inputs are (image root, or procedural shape).
+
+    Which subset of the inputs a job takes (``limit``, a procedural count) is not part of it: jobs on
+    disjoint subsets write into one store, and a larger ``--limit`` continues a store."""
+    inputs = {k: v for k, v in inputs_desc.items() if k not in ("limit", "procedural")}
+    payload = json.dumps({"gen": cfg.content_hash(), "inputs": inputs}, sort_keys=True).encode()
     return hashlib.sha256(payload).hexdigest()[:16]
 
 
@@ -76,33 +83,61 @@ def preflight_models(cfg: GenerateConfig) -> None:
                                   f"give a local directory, allow downloads, or use {alt}") from None
 
 
-def build_dataset(todo: list[dict], cfg: GenerateConfig, donor_items: list[dict], proc_shape=(256, 512),
-                  quiet: bool = True):
-    """The lazy Ray Data pipeline for ``todo`` items (rows: id, payload = pickled sample, error)."""
+_MARKER = 0.001  # amount of a custom resource a stage asks for: it only says which nodes may run the stage
+
+
+def placement(cfg: GenerateConfig, accelerator: bool) -> dict:
+    """Ray remote args that put a stage on the nodes the cluster config names: ``accelerator_resource``
+    for the Depth Anything / SD actors, ``cpu_resource`` for the CPU stages (none when unset)."""
+    name = cfg.accelerator_resource if accelerator else cfg.cpu_resource
+    return {"resources": {name: _MARKER}} if name else {}
+
+
+def check_placement(cfg: GenerateConfig, resources: dict) -> list[str]:
+    """Warnings for named resources that no node provides yet (an autoscaler may still add such nodes)."""
+    needs = []
+    if cfg.depth == "depth_anything" or cfg.inpaint == "sd":
+        needs.append(("accelerator_resource", cfg.accelerator_resource))
+    needs.append(("cpu_resource", cfg.cpu_resource))
+    return [f"{field}: no node of this Ray cluster provides '{name}' yet; those stages wait until one does "
+            f"(start workers with --resources='{{\"{name}\": 1}}' or unset {field})"
+            for field, name in needs if name and resources.get(name, 0) <= 0]
+
+
+def build_dataset(todo: list[dict], cfg: GenerateConfig, donor_ref, out: str | Path, store_hash: str,
+                  proc_shape=(256, 512), quiet: bool = True):
+    """The lazy Ray Data pipeline for ``todo`` items; its rows are what the writers wrote
+    (:func:`~booster.generate.stages.write_batch`). ``donor_ref``: ObjectRef of all input items (the
+    background fill's donors) or None."""
     import ray
 
     ctx = ray.data.DataContext.get_current()
-    ctx.execution_options.preserve_order = True
+    ctx.execution_options.preserve_order = False  # determinism comes from (seed, id), not from the order
     if quiet:
         ctx.enable_progress_bars = False  # the driver shows its own images/s bar
     cj = cfg.model_dump_json()
     gpus = _gpus_per_worker(cfg)
     bs = cfg.batch_size
     light = min(0.25, cfg.cpus_per_worker)
+    cpu_at, acc_at = placement(cfg, False), placement(cfg, True)
+    # the item list is tiny, so Ray's byte target would make one block of it: cut it into blocks of
+    # batch_size items so that the read tasks run in parallel. Later blocks are sized by Ray (bytes).
     ds = ray.data.from_items(todo, override_num_blocks=max(1, min(len(todo), (len(todo) + bs - 1) // bs)))
-    ds = ds.map_batches(read_batch_fn, batch_size=bs, num_cpus=light, fn_kwargs={"cfg_json": cj, "proc_shape": proc_shape})
+    ds = ds.map_batches(read_batch_fn, batch_size=bs, num_cpus=light, fn_kwargs={"cfg_json": cj, "proc_shape": proc_shape},
+                        **cpu_at)
     if cfg.depth == "depth_anything":
         ds = ds.map_batches(DepthStage, batch_size=bs, compute=ray.data.ActorPoolStrategy(size=cfg.depth_workers),
-                            num_cpus=cfg.cpus_per_worker, num_gpus=gpus, fn_constructor_kwargs={"cfg_json": cj})
+                            num_cpus=cfg.cpus_per_worker, num_gpus=gpus, fn_constructor_kwargs={"cfg_json": cj}, **acc_at)
     else:
-        ds = ds.map_batches(given_depth_fn, batch_size=bs, num_cpus=light, fn_kwargs={"cfg_json": cj})
-    ds = ds.map_batches(warp_batch_fn, batch_size=bs, num_cpus=cfg.cpus_per_worker, fn_kwargs={"cfg_json": cj})
-    inpaint_gpus = gpus if cfg.inpaint == "sd" else 0.0
+        ds = ds.map_batches(given_depth_fn, batch_size=bs, num_cpus=light, fn_kwargs={"cfg_json": cj}, **cpu_at)
+    ds = ds.map_batches(warp_batch_fn, batch_size=bs, num_cpus=cfg.cpus_per_worker, fn_kwargs={"cfg_json": cj}, **cpu_at)
+    sd = cfg.inpaint == "sd"
     ds = ds.map_batches(InpaintStage, batch_size=bs, compute=ray.data.ActorPoolStrategy(size=cfg.inpaint_workers),
-                        num_cpus=cfg.cpus_per_worker, num_gpus=inpaint_gpus,
-                        fn_constructor_kwargs={"cfg_json": cj, "proc_shape": proc_shape,
-                                               # only the background fill needs the list of all inputs
-                                               "donor_items": donor_items if cfg.inpaint == "background" else None})
+                        num_cpus=cfg.cpus_per_worker, num_gpus=gpus if sd else 0.0,
+                        fn_constructor_kwargs={"cfg_json": cj, "proc_shape": proc_shape, "donor_items": donor_ref},
+                        **(acc_at if sd else cpu_at))
+    ds = ds.map_batches(write_batch_fn, batch_size=cfg.shard_size, num_cpus=light,
+                        fn_kwargs={"out_dir": str(out), "store_hash": store_hash}, **cpu_at)
     return ds
 
 
@@ -119,18 +154,25 @@ def warp_batch_fn(batch, cfg_json):
     return warp_batch(batch, cfg_json)
 
 
+def write_batch_fn(batch, out_dir, store_hash):
+    return write_batch(batch, out_dir, store_hash)
+
+
 def run_generate(items: list[dict], out: str | Path, cfg: GenerateConfig, inputs_desc: dict,
                  proc_shape=(256, 512), progress: bool = True, fail_after: int | None = None,
                  stats: dict | None = None):
     """Generate every item into the store at ``out`` (resuming it if present). Returns the Manifest.
 
-    ``fail_after``: raise after that many new samples were handed to the writer (crash tests).
-    ``stats``: filled with n, wall_s, first_result_s (start-up) and steady_rate (images/s after the first).
+    Other jobs on disjoint items may write into the same store at the same time. ``fail_after``: raise
+    after that many new inputs were written or rejected (crash tests). ``stats``: filled with n, wall_s,
+    first_result_s (start-up), steady_rate (images/s after the first result) and write_s (seconds the
+    writers spent writing).
     """
     import ray
     from tqdm import tqdm
 
-    from booster.data.store import StoreWriter
+    from booster.data.manifest import ShardInfo
+    from booster.data.shard_sink import ManifestAssembler
 
     if not ray.is_initialized():
         ray.init(configure_logging=False, log_to_driver=False)
@@ -140,39 +182,54 @@ def run_generate(items: list[dict], out: str | Path, cfg: GenerateConfig, inputs
 
         raise DataError("input ids are not unique (two inputs with the same relative path?)")
     preflight_models(cfg)
-    with StoreWriter(out, job_hash(cfg, inputs_desc), shard_size=cfg.shard_size, resume=True) as writer:
-        done = writer.done_ids
-        todo = [it for it in items if it["id"] not in done]
-        if todo:
-            import ray.data
+    for msg in check_placement(cfg, ray.cluster_resources()):
+        print(f"warning: {msg}")
+    store_hash = job_hash(cfg, inputs_desc)
+    asm = ManifestAssembler(out, store_hash)
+    done = asm.done_ids
+    todo = [it for it in items if it["id"] not in done]
+    if todo:
+        import ray.data
 
-            ctx = ray.data.DataContext.get_current()
-            saved = (ctx.execution_options.preserve_order, ctx.enable_progress_bars)
+        ctx = ray.data.DataContext.get_current()
+        saved = (ctx.execution_options.preserve_order, ctx.enable_progress_bars)
+        try:
+            # the background fill's donors: every input, put in the object store once
+            donor_ref = ray.put(items) if cfg.inpaint == "background" else None
+            ds = build_dataset(todo, cfg, donor_ref, out, store_hash, proc_shape)
+            bar = tqdm(total=len(todo), unit="img", desc="generate", disable=not progress, smoothing=0.1)
+            t0, n, t_first, n_first, write_s = time.perf_counter(), 0, None, 0, 0.0
             try:
-                ds = build_dataset(todo, cfg, items, proc_shape)
-                bar = tqdm(total=len(todo), unit="img", desc="generate", disable=not progress, smoothing=0.1)
-                t0, n, t_first = time.perf_counter(), 0, None
-                for batch in ds.iter_batches(batch_size=None, batch_format="numpy", prefetch_batches=1):
-                    if t_first is None:
-                        t_first, n_first = time.perf_counter(), len(batch["id"])
-                    for sid, pay, err in zip(batch["id"], batch["payload"], batch["error"]):
-                        if err:
-                            writer.reject(str(sid), str(err))
+                for res in ds.iter_batches(batch_size=None, batch_format="numpy", prefetch_batches=1):
+                    k = 0
+                    for i in range(len(res["kind"])):
+                        if res["kind"][i] == "shard":
+                            info = ShardInfo(name=str(res["name"][i]), rows=int(res["rows"][i]),
+                                             sha256=str(res["sha256"][i]), size_bytes=int(res["size_bytes"][i]))
+                            asm.add_shard(info, json.loads(res["ids"][i]), json.loads(res["sources"][i]))
+                            k += info.rows
                         else:
-                            writer.add_encoded(pickle.loads(pay))  # encoded in the inpaint actor
-                        n += 1
-                        bar.update(1)
-                        if fail_after is not None and n >= fail_after:
-                            raise RuntimeError(f"fail_after={fail_after}: simulated crash")
-                bar.close()
+                            asm.reject(str(res["name"][i]), str(res["reason"][i]))
+                            k += 1
+                        write_s += float(res["write_s"][i])
+                    if t_first is None:
+                        t_first, n_first = time.perf_counter(), k
+                    n += k
+                    bar.update(k)
+                    asm.merge()
+                    if fail_after is not None and n >= fail_after:
+                        raise RuntimeError(f"fail_after={fail_after}: simulated crash")
             finally:
-                ctx.execution_options.preserve_order, ctx.enable_progress_bars = saved  # as found
-            t_end = time.perf_counter()
-            rate = n / max(t_end - t0, 1e-9)
-            steady = (n - n_first) / max(t_end - t_first, 1e-9) if t_first is not None and n > n_first else rate
-            if stats is not None:
-                stats.update(n=n, wall_s=t_end - t0, first_result_s=(t_first or t_end) - t0, steady_rate=steady)
-            if progress:
-                print(f"generated {n} inputs at {rate:.2f} images/s ({steady:.2f} images/s after start-up)")
-        manifest = writer.close()
-    return manifest
+                asm.merge(force=True)  # whatever was written is listed, also when the job fails
+            bar.close()
+        finally:
+            ctx.execution_options.preserve_order, ctx.enable_progress_bars = saved  # as found
+        t_end = time.perf_counter()
+        rate = n / max(t_end - t0, 1e-9)
+        steady = (n - n_first) / max(t_end - t_first, 1e-9) if t_first is not None and n > n_first else rate
+        if stats is not None:
+            stats.update(n=n, wall_s=t_end - t0, first_result_s=(t_first or t_end) - t0, steady_rate=steady,
+                         write_s=write_s)
+        if progress:
+            print(f"generated {n} inputs at {rate:.2f} images/s ({steady:.2f} images/s after start-up)")
+    return asm.close()

@@ -1,29 +1,35 @@
 """The generator's pipeline stages as plain batch functions / callable classes (Ray Data calls them).
 
-A batch is a dict of equal-length columns: ``id`` (str), ``payload`` (pickled dict of numpy arrays) and
-``error`` ('' or the reason the input was rejected). A rejected row passes through later stages untouched,
-so the driver can record its reason. Each stage is usable without Ray (tests call them directly).
+A batch is a dict of equal-length columns (numpy arrays; Ray Data keeps them as Arrow tensor columns,
+variable-shaped where the images differ in size). Every batch has ``id`` (str) and ``error`` ('' or the
+reason the input was rejected); a rejected row passes through later stages untouched (its arrays are
+empty placeholders) and becomes a reject of the store. Columns per stage:
+
+============== ===================================================================================
+after          columns besides id, error
+============== ===================================================================================
+read_batch     image (H, W, 3) uint8, depth (H, W) float32 (empty when a model computes it), prov (JSON)
+DepthStage     the same, depth filled
+warp_batch     image, prov, and ``w_<field>`` for every field of :class:`~booster.generate.single_view.Warped`
+InpaintStage   the store row (:data:`~booster.data.schema.SCHEMA` columns, encoded here, in the worker)
+write_batch    what was written: one row per shard (kind="shard") or reject (kind="reject")
+============== ===================================================================================
+
+Each stage is usable without Ray (tests call them directly).
 """
 
 from __future__ import annotations
 
-import pickle
+import dataclasses
+import json
+import time
 
 import numpy as np
 
-from booster.data.schema import encode_sample
+from booster.data.schema import COLUMNS, encode_sample
 from booster.generate.config import GenerateConfig
 from booster.generate.inputs import InputRejected, load_item
-from booster.generate.single_view import assemble, donor_index, inpaint_seed, scale_and_warp
-
-
-def _out(ids, payloads, errors) -> dict:
-    return {"id": np.array(list(ids), dtype=object), "payload": np.array(list(payloads), dtype=object),
-            "error": np.array(list(errors), dtype=object)}
-
-
-def _rows(batch: dict):
-    return list(zip(batch["id"], batch["payload"], batch["error"]))
+from booster.generate.single_view import Warped, assemble, donor_index, inpaint_seed, scale_and_warp
 
 
 def _reason(err: Exception) -> str:
@@ -31,28 +37,46 @@ def _reason(err: Exception) -> str:
     return f"{type(err).__name__}: {msg}"[:300]
 
 
+def array_column(arrays: list) -> np.ndarray:
+    """(B,) object array holding one ndarray per row (shapes may differ; Ray Data makes it a tensor column)."""
+    col = np.empty(len(arrays), dtype=object)
+    for i, a in enumerate(arrays):
+        col[i] = a
+    return col
+
+
+def _text(values) -> np.ndarray:
+    return np.array([str(v) for v in values], dtype=object)
+
+
+def _empty_like_kind(a: np.ndarray) -> np.ndarray:
+    return np.zeros((0,) * a.ndim if a.ndim < 3 else (0, 0) + a.shape[2:], a.dtype)
+
+
 def read_batch(batch: dict, cfg_json: str, proc_shape: tuple[int, int] = (256, 512)) -> dict:
-    """items (id, path, proc_seed) -> rows with {image, depth, prov} payloads or a rejection reason."""
+    """items (id, path, proc_seed) -> id, error, image, depth, prov."""
     cfg = GenerateConfig.model_validate_json(cfg_json)
-    ids, pays, errs = [], [], []
+    ids, errs, imgs, depths, provs = [], [], [], [], []
     for i in range(len(batch["id"])):
         item = {"id": str(batch["id"][i]), "path": str(batch["path"][i]), "proc_seed": int(batch["proc_seed"][i])}
         ids.append(item["id"])
+        img, depth, prov, err = np.zeros((0, 0, 3), np.uint8), None, {}, ""
         try:
             img, depth, prov = load_item(item, cfg, tuple(proc_shape))
-            pays.append(pickle.dumps({"image": img, "depth": depth, "prov": prov}, protocol=5))
-            errs.append("")
-        except InputRejected as err:
-            pays.append(b"")
-            errs.append(str(err))
-        except Exception as err:  # noqa: BLE001 - never let one input stop the job
-            pays.append(b"")
-            errs.append(f"cannot read: {_reason(err)}")
-    return _out(ids, pays, errs)
+        except InputRejected as e:
+            err = str(e)
+        except Exception as e:  # noqa: BLE001 - never let one input stop the job
+            err = f"cannot read: {_reason(e)}"
+        imgs.append(img)
+        depths.append(np.zeros((0, 0), np.float32) if depth is None else np.asarray(depth, np.float32))
+        provs.append(json.dumps(prov, sort_keys=True))
+        errs.append(err)
+    return {"id": _text(ids), "error": _text(errs), "image": array_column(imgs), "depth": array_column(depths),
+            "prov": _text(provs)}
 
 
 class DepthStage:
-    """Adds ``depth`` (relative, [0, 1]) to every payload: Depth Anything, or the given depth."""
+    """Fills ``depth`` (relative, [0, 1]): Depth Anything, or checks that the given depth is there."""
 
     def __init__(self, cfg_json: str):
         self.cfg = GenerateConfig.model_validate_json(cfg_json)
@@ -66,68 +90,92 @@ class DepthStage:
                                                dtype=self.cfg.dtype if self.cfg.dtype != "auto" else "auto")
 
     def __call__(self, batch: dict) -> dict:
-        rows = _rows(batch)
-        ids, pays, errs = [r[0] for r in rows], [r[1] for r in rows], [r[2] for r in rows]
-        live = [i for i, r in enumerate(rows) if not r[2]]
-        data = {i: pickle.loads(pays[i]) for i in live}
+        n = len(batch["id"])
+        errs = [str(e) for e in batch["error"]]
+        depths = [batch["depth"][i] for i in range(n)]
+        provs = [str(p) for p in batch["prov"]]
+        live = [i for i in range(n) if not errs[i]]
         if self.backend is not None and live:
             try:
-                monos = self.backend([data[i]["image"] for i in live])
+                monos = self.backend([batch["image"][i] for i in live])
             except Exception:  # noqa: BLE001 - retry one by one to isolate a bad input
                 monos = []
                 for i in live:
                     try:
-                        monos.append(self.backend([data[i]["image"]])[0])
+                        monos.append(self.backend([batch["image"][i]])[0])
                     except Exception as err:  # noqa: BLE001
                         monos.append(err)
             for i, m in zip(live, monos):
                 if isinstance(m, Exception):
-                    errs[i], pays[i] = f"depth failed: {_reason(m)}", b""
+                    errs[i] = f"depth failed: {_reason(m)}"
                     continue
-                data[i]["depth"] = m
-                data[i]["prov"]["depth_model"] = self.cfg.depth_model
+                depths[i] = np.asarray(m, np.float32)
+                provs[i] = json.dumps({**json.loads(provs[i]), "depth_model": self.cfg.depth_model}, sort_keys=True)
         for i in live:
-            if errs[i]:
-                continue
-            if data[i].get("depth") is None:
-                errs[i], pays[i] = "no depth for this input (depth: given needs depth files)", b""
-                continue
-            pays[i] = pickle.dumps(data[i], protocol=5)
-        return _out(ids, pays, errs)
+            if not errs[i] and np.asarray(depths[i]).size == 0:
+                errs[i] = "no depth for this input (depth: given needs depth files)"
+        return {**batch, "error": _text(errs), "depth": array_column(depths), "prov": _text(provs)}
+
+
+_WARP_FIELDS = tuple(f.name for f in dataclasses.fields(Warped))
+
+
+def _warp_template(cfg: GenerateConfig) -> Warped:
+    """A Warped of a 4x8 image: which fields are arrays (their dtype and ndim) and which scalars."""
+    img = np.zeros((4, 8, 3), np.uint8)
+    depth = np.tile(np.linspace(0, 1, 8, dtype=np.float32), (4, 1))
+    return scale_and_warp(img, depth, cfg, "template")
 
 
 def warp_batch(batch: dict, cfg_json: str) -> dict:
-    """Scale (alpha from seed + id), edge mask, forward warp + EA carry: adds the ``warped`` record."""
+    """Scale (alpha from seed + id), edge mask, forward warp + EA carry -> ``w_<field>`` columns of Warped."""
     cfg = GenerateConfig.model_validate_json(cfg_json)
-    ids, pays, errs = [], [], []
-    for sid, pay, err in _rows(batch):
-        ids.append(sid)
-        if err:
-            pays.append(b"")
-            errs.append(err)
-            continue
-        try:
-            d = pickle.loads(pay)
-            d["warped"] = scale_and_warp(d["image"], d["depth"], cfg, str(sid))
-            pays.append(pickle.dumps(d, protocol=5))
-            errs.append("")
-        except Exception as e:  # noqa: BLE001
-            pays.append(b"")
-            errs.append(f"warp failed: {_reason(e)}")
-    return _out(ids, pays, errs)
+    template = _warp_template(cfg)
+    n = len(batch["id"])
+    errs = [str(e) for e in batch["error"]]
+    cols: dict[str, list] = {f: [] for f in _WARP_FIELDS}
+    for i in range(n):
+        wp = None
+        if not errs[i]:
+            try:
+                wp = scale_and_warp(batch["image"][i], batch["depth"][i], cfg, str(batch["id"][i]))
+            except Exception as e:  # noqa: BLE001
+                errs[i] = f"warp failed: {_reason(e)}"
+        for f in _WARP_FIELDS:
+            t = getattr(template, f)
+            if wp is not None:
+                v = getattr(wp, f)
+            else:
+                v = _empty_like_kind(t) if isinstance(t, np.ndarray) else type(t)(0)
+            cols[f].append(v)
+    out = {"id": batch["id"], "error": _text(errs), "image": batch["image"], "prov": batch["prov"]}
+    for f in _WARP_FIELDS:
+        t = getattr(template, f)
+        out[f"w_{f}"] = array_column(cols[f]) if isinstance(t, np.ndarray) else np.array(cols[f])
+    return out
+
+
+def warped_of(batch: dict, i: int) -> Warped:
+    """Row ``i`` of a warp_batch output as a Warped."""
+    return Warped(**{f: (v.item() if isinstance(v, np.generic) else v)
+                     for f in _WARP_FIELDS for v in [batch[f"w_{f}"][i]]})
+
+
+def _row_placeholder(sid: str) -> dict:
+    return {"id": sid, "source": "", "height": 0, "width": 0, "left": b"", "right": b"", "disp": None,
+            "valid": None, "nonocc": None, "mono": None, "provenance": ""}
 
 
 class InpaintStage:
-    """Fills the remaining holes and assembles the StereoSample.
+    """Fills the remaining holes, assembles the StereoSample and encodes its store row (PNG encoding runs
+    here, in the worker; the writer only writes).
 
-    The payload is the pickled store row (:func:`~booster.data.schema.encode_sample`: the PNG encoding
-    runs here, in the worker, and the single writer only writes), or the pickled sample when
-    ``encode=False`` (local use). ``donor_items`` (background backend): all input items; the donor of a
-    sample is chosen by :func:`donor_index` from (seed, id), skipping itself and unreadable inputs.
+    ``donor_items`` (background backend): all input items, or an ObjectRef of that list (put in the object
+    store once by the driver, fetched once per actor). The donor of a sample is chosen by
+    :func:`donor_index` from (seed, id), skipping itself and unreadable inputs.
     """
 
-    def __init__(self, cfg_json: str, donor_items: list[dict] | None = None, proc_shape=(256, 512),
-                 encode: bool = True):
+    def __init__(self, cfg_json: str, donor_items=None, proc_shape=(256, 512)):
         from booster.generate.inpaint import build_inpainter
 
         self.cfg = GenerateConfig.model_validate_json(cfg_json)
@@ -135,9 +183,12 @@ class InpaintStage:
         self.inpainter = build_inpainter(c.inpaint, radius=c.inpaint_radius, model=c.sd_model, steps=c.sd_steps,
                                          guidance=c.sd_guidance, prompt=c.sd_prompt, batch_size=c.sd_batch_size,
                                          device=c.device, dtype=c.dtype)
+        if donor_items is not None and not isinstance(donor_items, list):  # an ObjectRef
+            import ray
+
+            donor_items = ray.get(donor_items)
         self.donor_items = donor_items or []
         self.proc_shape = tuple(proc_shape)
-        self.encode = encode
 
     def _donor(self, sid: str) -> tuple[np.ndarray, str]:
         n = len(self.donor_items)
@@ -154,50 +205,106 @@ class InpaintStage:
                 continue
         raise InputRejected("no readable donor image for the background fill")
 
-    def __call__(self, batch: dict) -> dict:
-        rows = _rows(batch)
-        ids, pays, errs = [r[0] for r in rows], [r[1] for r in rows], [r[2] for r in rows]
-        live = [i for i, r in enumerate(rows) if not r[2]]
-        data = {i: pickle.loads(pays[i]) for i in live}
+    def samples(self, batch: dict) -> tuple[list, list[str]]:
+        """-> (StereoSample or None per row, error per row)."""
+        n = len(batch["id"])
+        ids = [str(s) for s in batch["id"]]
+        errs = [str(e) for e in batch["error"]]
+        live = [i for i in range(n) if not errs[i]]
         donors, donor_ids = None, {}
         if self.cfg.inpaint == "background":
             donors = []
             for i in list(live):
                 try:
-                    img, did = self._donor(str(ids[i]))
+                    img, did = self._donor(ids[i])
                     donors.append(img)
                     donor_ids[i] = did
                 except InputRejected as err:
-                    errs[i], pays[i] = str(err), b""
+                    errs[i] = str(err)
                     live.remove(i)
+        out: list = [None] * n
         if live:
-            filled = self.inpainter([data[i]["warped"].right for i in live], [data[i]["warped"].holes for i in live],
-                                    [inpaint_seed(self.cfg, str(ids[i])) for i in live], donors)
+            wps = {i: warped_of(batch, i) for i in live}
+            filled = self.inpainter([wps[i].right for i in live], [wps[i].holes for i in live],
+                                    [inpaint_seed(self.cfg, ids[i]) for i in live], donors)
+            depth_name = self.cfg.depth_model if self.cfg.depth == "depth_anything" else "given"
             for i, right in zip(live, filled):
-                d = data[i]
-                prov = dict(d["prov"])
+                prov = json.loads(str(batch["prov"][i]))
                 if i in donor_ids:
                     prov["donor"] = donor_ids[i]
                 try:
-                    sample = assemble(str(ids[i]), d["image"], d["warped"], right, self.cfg,
-                                      self.cfg.depth_model if self.cfg.depth == "depth_anything" else "given", prov)
+                    out[i] = assemble(ids[i], batch["image"][i], wps[i], right, self.cfg, depth_name, prov)
                 except Exception as err:  # noqa: BLE001
-                    errs[i], pays[i] = f"assemble failed: {_reason(err)}", b""
-                    continue
+                    errs[i] = f"assemble failed: {_reason(err)}"
+        return out, errs
+
+    def __call__(self, batch: dict) -> dict:
+        samples, errs = self.samples(batch)
+        rows = []
+        for i, s in enumerate(samples):
+            row = None
+            if s is not None and not errs[i]:
                 try:
-                    pays[i] = pickle.dumps(encode_sample(sample) if self.encode else sample, protocol=5)
+                    row = encode_sample(s)
                 except Exception as err:  # noqa: BLE001
-                    errs[i], pays[i] = f"encode failed: {_reason(err)}", b""
-        return _out(ids, pays, errs)
+                    errs[i] = f"encode failed: {_reason(err)}"
+            rows.append(row or _row_placeholder(str(batch["id"][i])))
+        out = {c: np.array([r[c] for r in rows], dtype=object) for c in COLUMNS}
+        out["height"] = np.array([r["height"] for r in rows], np.int32)
+        out["width"] = np.array([r["width"] for r in rows], np.int32)
+        out["error"] = _text(errs)
+        return out
+
+
+_NULLABLE = ("disp", "valid", "nonocc", "mono")
+
+
+def _cell(col: str, v):
+    """A value of an encoded-row column as it came through Ray (numpy scalar, bytes, or NaN for a null in
+    an all-null column) -> the plain Python value of the store row."""
+    if isinstance(v, np.generic):
+        v = v.item()
+    if col in _NULLABLE and not isinstance(v, (bytes, bytearray, memoryview)):
+        return None
+    return v
+
+
+def write_batch(batch: dict, out_dir: str, store_hash: str) -> dict:
+    """Encoded rows -> one complete shard under a name unique without coordination, rejects for rows
+    with an error. Returns one row per shard (kind ``shard``: name, rows, sha256, size_bytes, ids and
+    sources as JSON lists) and per reject (kind ``reject``: name = the input id, reason), plus
+    ``write_s``, the seconds this call spent writing."""
+    from booster.data.shard_sink import write_named_shard
+
+    t0 = time.perf_counter()
+    n = len(batch["id"])
+    good = [i for i in range(n) if not str(batch["error"][i])]
+    res = {"kind": [], "name": [], "rows": [], "sha256": [], "size_bytes": [], "ids": [], "sources": [], "reason": []}
+
+    def emit(kind, name, rows=0, sha="", size=0, ids="[]", sources="[]", reason=""):
+        for k, v in zip(res, (kind, name, rows, sha, size, ids, sources, reason)):
+            res[k].append(v)
+
+    for i in range(n):
+        if i not in good:
+            emit("reject", str(batch["id"][i]), reason=str(batch["error"][i]))
+    if good:
+        rows = [{c: _cell(c, batch[c][i]) for c in COLUMNS} for i in good]
+        info = write_named_shard(out_dir, rows, store_hash)
+        emit("shard", info.name, info.rows, info.sha256, info.size_bytes, json.dumps([r["id"] for r in rows]),
+             json.dumps([r["source"] for r in rows]))
+    out = {k: np.array(v, dtype=object if k not in ("rows", "size_bytes") else np.int64) for k, v in res.items()}
+    out["write_s"] = np.full(len(out["kind"]), (time.perf_counter() - t0) / max(1, len(out["kind"])))
+    return out
 
 
 def process_items_locally(items: list[dict], cfg: GenerateConfig, proc_shape=(256, 512), donor_items=None):
-    """All stages in this process, one batch: the plain-loop reference (benchmarks, tests)."""
+    """All stages in this process, one batch: -> [(id, StereoSample or None, error)] (tests, references)."""
     cj = cfg.model_dump_json()
     batch = {"id": np.array([i["id"] for i in items], dtype=object), "path": np.array([i["path"] for i in items], dtype=object),
              "proc_seed": np.array([i["proc_seed"] for i in items])}
     b = read_batch(batch, cj, proc_shape)
     b = DepthStage(cj)(b)
     b = warp_batch(b, cj)
-    b = InpaintStage(cj, donor_items if donor_items is not None else items, proc_shape, encode=False)(b)
-    return [(sid, pickle.loads(p) if not e else None, e) for sid, p, e in _rows(b)]
+    samples, errs = InpaintStage(cj, donor_items if donor_items is not None else items, proc_shape).samples(b)
+    return [(str(sid), s if not e else None, e) for sid, s, e in zip(b["id"], samples, errs)]

@@ -30,6 +30,20 @@ def _same(a, b):
         assert np.array_equal(getattr(a, f), getattr(b, f)), f
 
 
+def _rows_by_id(path):
+    """id -> every stored column's value (PNG bytes, raw float bytes, provenance JSON): bit-level content."""
+    import pyarrow.parquet as pq
+
+    from booster.data.store import read_manifest
+
+    out = {}
+    for s in read_manifest(path).shards:
+        for row in pq.read_table(path / s.name).to_pylist():
+            assert row["id"] not in out, f"{row['id']} stored twice"
+            out[row["id"]] = row
+    return out
+
+
 @pytest.mark.ray
 @pytest.mark.timeout(240)
 def test_generate_procedural_resume_after_crash_equals_uninterrupted(ray_session, tmp_path):
@@ -37,9 +51,9 @@ def test_generate_procedural_resume_after_crash_equals_uninterrupted(ray_session
     cfg = _cfg()
     desc = {"procedural": 7, "shape": list(PROC)}
     full = run_generate(items, tmp_path / "full", cfg, desc, proc_shape=PROC, progress=False)
-    assert full.complete and full.rows == 7 and [s.rows for s in full.shards] == [3, 3, 1]
+    assert full.complete and full.rows == 7 and all(1 <= s.rows <= 3 for s in full.shards)
     with pytest.raises(RuntimeError, match="simulated crash"):
-        run_generate(items, tmp_path / "crash", cfg, desc, proc_shape=PROC, progress=False, fail_after=4)
+        run_generate(items, tmp_path / "crash", cfg, desc, proc_shape=PROC, progress=False, fail_after=2)
     from booster.data.store import read_manifest
 
     part = read_manifest(tmp_path / "crash")
@@ -50,12 +64,14 @@ def test_generate_procedural_resume_after_crash_equals_uninterrupted(ray_session
     resumed = run_generate(items, tmp_path / "crash", _cfg(batch_size=3, inpaint_workers=2), desc, proc_shape=PROC,
                            progress=False)
     assert resumed.complete and resumed.rows == 7
+    ra, rb = _rows_by_id(tmp_path / "full"), _rows_by_id(tmp_path / "crash")
+    assert sorted(ra) == sorted(rb) == sorted(i["id"] for i in items)
+    assert ra == rb  # every column of every row, bit for bit
     a, st_a = _by_id(tmp_path / "full")
     b, st_b = _by_id(tmp_path / "crash")
-    assert sorted(a) == sorted(b) == sorted(i["id"] for i in items) and len(st_b.ids) == 7
     for k in a:
         _same(a[k], b[k])
-    assert st_b.verify() == []
+    assert st_b.verify() == [] and resumed.source_counts == {"diffmfs": 7}
     # rerunning a complete store does nothing and changes nothing
     again = run_generate(items, tmp_path / "crash", cfg, desc, proc_shape=PROC, progress=False)
     assert again.shards == resumed.shards
@@ -64,6 +80,41 @@ def test_generate_procedural_resume_after_crash_equals_uninterrupted(ray_session
 
     with pytest.raises(DataError, match="config hash"):
         run_generate(items, tmp_path / "crash", _cfg(seed=6), desc, proc_shape=PROC, progress=False)
+
+
+@pytest.mark.ray
+@pytest.mark.timeout(300)
+def test_two_concurrent_jobs_on_disjoint_inputs_write_one_store(ray_session, tmp_path):
+    """Two jobs at once (threads of one driver, each with its own assembler and pipeline) on the two
+    halves of the inputs, into one store: it reads back whole and equals one job over all inputs."""
+    import threading
+
+    items = procedural_items(8, seed=5)
+    cfg = _cfg()
+    desc = {"procedural": 8, "shape": list(PROC)}
+    errors = []
+
+    def job(part):
+        try:
+            run_generate(part, tmp_path / "shared", cfg, desc, proc_shape=PROC, progress=False)
+        except Exception as err:  # noqa: BLE001 - reported below
+            errors.append(err)
+
+    threads = [threading.Thread(target=job, args=(items[::2],)), threading.Thread(target=job, args=(items[1::2],))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join(timeout=240)
+    assert not errors, errors
+    from booster.data.store import StereoStore, read_manifest
+
+    m = read_manifest(tmp_path / "shared")
+    assert m.complete and m.rows == 8 and m.source_counts == {"diffmfs": 8}
+    assert sorted(p.name for p in (tmp_path / "shared").glob("shard-*")) == sorted(s.name for s in m.shards)
+    assert StereoStore(tmp_path / "shared", check_sha256=True).verify() == []
+    one = run_generate(items, tmp_path / "one", cfg, desc, proc_shape=PROC, progress=False)
+    assert one.rows == 8
+    assert _rows_by_id(tmp_path / "shared") == _rows_by_id(tmp_path / "one")
 
 
 @pytest.mark.ray
