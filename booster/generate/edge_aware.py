@@ -70,15 +70,35 @@ class EAWarpResult:
 
 
 def warp_with_edges(image: np.ndarray, disp: np.ndarray, tau: float, width: int, ea: bool = True,
-                    eps: float = 0.5) -> EAWarpResult:
-    """Forward warp, then (if ``ea``) fill holes from background pixels carried with the foreground."""
-    plain: WarpResult = forward_warp(image, disp, eps=eps)
+                    eps: float = 0.5, backend: str = "auto") -> EAWarpResult:
+    """Forward warp, then (if ``ea``) fill holes from background pixels carried with the foreground.
+
+    ``backend`` as for :func:`~booster.generate.warp.forward_warp`. With the compiled kernel the whole
+    edge-aware warp is one row loop (:func:`booster.generate.warp_kernel.ea_warp_rows`: M_e, the carry
+    and the carried splat inside it); the numpy path composes :func:`edge_mask`,
+    :func:`carried_disparity` and a second :func:`forward_warp` of the carried pixels. Both give the
+    same masks, and the kernel the same colours as its own two-warp composition.
+    """
+    from booster.generate import warp_kernel
+
+    img = np.asarray(image)
+    d = np.asarray(disp, np.float32)
+    kernel_ok = img.ndim == 3 and img.shape[:2] == d.shape and (img.dtype.kind in "ui" or img.dtype in (np.float32, np.float64))
+    use_kernel = ea and width > 0 and kernel_ok and (backend == "kernel" or (backend == "auto" and warp_kernel.available()))
+    if use_kernel:
+        h, w = d.shape
+        right = np.empty(img.shape, img.dtype)
+        holes, holes_plain, nonocc, edge, carried = (np.empty((h, w), bool) for _ in range(5))
+        warp_kernel.ea_warp_rows(np.ascontiguousarray(img), np.ascontiguousarray(d), eps, tau, width, right, holes,
+                                 holes_plain, nonocc, edge, carried)
+        return EAWarpResult(right, holes, holes_plain, nonocc, edge, carried)
+    plain: WarpResult = forward_warp(image, disp, eps=eps, backend=backend)
     me = edge_mask(disp, tau)
     if not ea or width <= 0 or not me.any():
         return EAWarpResult(plain.right, plain.holes, plain.holes, plain.nonocc, me, np.zeros_like(me))
     carry = carried_disparity(disp, me, width, tau)
     carried = carry > 0
-    extra = forward_warp(image, carry, valid=carried, eps=eps)
+    extra = forward_warp(image, carry, valid=carried, eps=eps, backend=backend)
     fill = plain.holes & ~extra.holes
     right = plain.right.copy()
     right[fill] = extra.right[fill]

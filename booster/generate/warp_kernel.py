@@ -11,6 +11,13 @@ at 640x480 here, plus elementwise work: 10-11 ms per image. The kernel runs each
 row-sized scratch that stays in L1 (z-buffer; acceptance and weights; one pass per channel), about
 3.5 ms per 640x480 RGB image on this machine.
 
+The edge-aware warp (:func:`ea_warp_rows`, used by :func:`booster.generate.edge_aware.warp_with_edges`)
+runs in the same row loop: after a row's plain warp, M_e and the carried disparity of that row are computed
+in place (same float32 rules as ``edge_aware.py``), and only the carried sources (a few per edge) are
+splatted a second time, onto the touched slots only, filling pixels that are still holes. It gives
+bit for bit what the plain kernel gives for ``forward_warp(image, carry, valid=carry > 0)`` composed as in
+``warp_with_edges`` (tested), without the second full-image warp.
+
 numba is optional: :func:`available` says whether it imports, and ``warp.py`` falls back to numpy.
 The first call compiles (about 2 s per dtype; cached on disk afterwards, 0.2-0.3 s to load).
 """
@@ -20,7 +27,10 @@ from __future__ import annotations
 import numpy as np
 
 _kernel = None
+_ea_kernel = None
 _import_error: str | None = None
+_plain_row = None  # the compiled row helpers, set by _load (the kernels call them by these names)
+_carry_row = None
 
 
 def available() -> bool:
@@ -29,7 +39,7 @@ def available() -> bool:
 
 
 def _load():
-    global _kernel, _import_error
+    global _kernel, _ea_kernel, _import_error, _plain_row, _carry_row
     if _kernel is not None or _import_error is not None:
         return _kernel
     try:
@@ -37,11 +47,22 @@ def _load():
     except ImportError as exc:  # optional dependency: the numpy path is used instead
         _import_error = f"numba is not installed ({exc})"
         return None
+    opts = dict(nogil=True, error_model="numpy")
     try:  # cached on disk next to this file; a read-only install compiles once per process instead
-        _kernel = numba.njit(cache=True, nogil=True, error_model="numpy")(_warp_rows_py)
+        jit = numba.njit(cache=True, **opts)
+        _plain_row, _carry_row = jit(_plain_row_py), jit(_carry_row_py)
+        _kernel, _ea_kernel = jit(_warp_rows_py), jit(_warp_rows_ea_py)
     except RuntimeError:
-        _kernel = numba.njit(nogil=True, error_model="numpy")(_warp_rows_py)
+        jit = numba.njit(**opts)
+        _plain_row, _carry_row = jit(_plain_row_py), jit(_carry_row_py)
+        _kernel, _ea_kernel = jit(_warp_rows_py), jit(_warp_rows_ea_py)
     return _kernel
+
+
+def _need_kernel():
+    if _load() is None:
+        raise RuntimeError(f"the compiled warp kernel is unavailable: {_import_error}; "
+                           "install numba or call forward_warp(..., backend='numpy')")
 
 
 def warp_rows(img: np.ndarray, d: np.ndarray, ok: np.ndarray, eps: float, out: np.ndarray,
@@ -49,19 +70,97 @@ def warp_rows(img: np.ndarray, d: np.ndarray, ok: np.ndarray, eps: float, out: n
     """Run the kernel. img (H, W, C), d (H, W) float32, ok (H, W) bool usable sources; fills out (H, W, C)
     of img's dtype (holes 0), wsum (H, W) float32 accepted weight, holes (H, W) bool (weight <= 1e-6,
     decided in float64) and nonocc (H, W) bool."""
-    kernel = _load()
-    if kernel is None:
-        raise RuntimeError(f"the compiled warp kernel is unavailable: {_import_error}; "
-                           "install numba or call forward_warp(..., backend='numpy')")
+    _need_kernel()
     round_out = bool(np.issubdtype(img.dtype, np.integer))
-    kernel(img, d, ok, np.float32(eps), round_out, out, wsum, holes, nonocc)
+    _kernel(img, d, ok, np.float32(eps), round_out, out, wsum, holes, nonocc)
+
+
+def ea_warp_rows(img: np.ndarray, d: np.ndarray, eps: float, tau: float, width: int, out: np.ndarray,
+                 holes: np.ndarray, holes_plain: np.ndarray, nonocc: np.ndarray, edge: np.ndarray,
+                 carried: np.ndarray) -> None:
+    """The edge-aware warp in one pass. img (H, W, C), d (H, W) float32 (sources: finite d); fills out
+    (H, W, C) (plain warp, then plain holes filled by the carried background), holes (H, W) bool (left for
+    the inpainter), holes_plain (H, W) bool, nonocc (H, W) bool (plain warp), edge (H, W) bool M_e
+    (d(x) - d(x+1) > tau), carried (H, W) bool (carried disparity > 0; ``width`` columns right of an edge)."""
+    _need_kernel()
+    round_out = bool(np.issubdtype(img.dtype, np.integer))
+    _ea_kernel(img, d, np.float32(eps), np.float32(tau), int(width), round_out, out, holes, holes_plain, nonocc,
+               edge, carried)
+
+
+def _plain_row_py(img, d, ok, y, eps, round_out, out, wsum, holes, nonocc, thr, ps, fs, wa0, wa1, ws, acc,
+                  inv):  # pragma: no cover - compiled by numba
+    """One row of the plain warp; thr .. inv are the row scratch arrays (see _warp_rows_py)."""
+    w = d.shape[1]
+    c = img.shape[2]
+    min_w = np.float32(1e-6)
+    one = np.float32(1.0)
+    half = np.float32(0.5)
+    # pass 1: the largest disparity that reaches each right pixel (weights <= 1e-6 do not count)
+    for p in range(w + 4):
+        thr[p] = -np.inf
+    for x in range(w):
+        if not ok[y, x]:
+            ps[x] = 0
+            fs[x] = 0
+            continue
+        dv = d[y, x]
+        xt = np.float32(x) - dv
+        x0f = np.floor(xt)
+        f = xt - x0f
+        x0f = min(max(x0f, np.float32(-2.0)), np.float32(w))  # farther out changes nothing
+        p = int(x0f) + 2
+        ps[x] = p
+        fs[x] = f
+        if one - f > min_w and dv > thr[p]:
+            thr[p] = dv
+        if f > min_w and dv > thr[p + 1]:
+            thr[p + 1] = dv
+    thr[0] = np.inf  # the pads never accept
+    thr[1] = np.inf
+    thr[w + 2] = np.inf
+    thr[w + 3] = np.inf
+    for p in range(w + 4):
+        thr[p] = thr[p] - eps  # float32, as the oracle computes it
+        ws[p] = 0.0
+    # pass 2: accept the contributions within eps of the winner; a source is visible (nonocc) when its
+    # nearer contribution is accepted
+    for x in range(w):
+        p = ps[x]
+        dv = d[y, x]
+        f = fs[x]
+        w0 = one - f
+        a0 = ok[y, x] and w0 > min_w and dv >= thr[p]
+        a1 = ok[y, x] and f > min_w and dv >= thr[p + 1]
+        v0 = np.float64(w0) if a0 else 0.0
+        v1 = np.float64(f) if a1 else 0.0
+        wa0[x] = v0
+        wa1[x] = v1
+        ws[p] += v0
+        ws[p + 1] += v1
+        nonocc[y, x] = a1 if f >= half else a0
+    for x in range(w):
+        s = ws[x + 2]
+        wsum[y, x] = s
+        hole = s <= 1e-6  # a hole has no accepted contribution: its sums are exactly 0
+        holes[y, x] = hole
+        inv[x] = 0.0 if hole else 1.0 / s
+    # pass 3, per channel: weighted sums, normalised (and rounded for integer images)
+    for ch in range(c):
+        for p in range(w + 4):
+            acc[p] = 0.0
+        for x in range(w):
+            v = np.float64(img[y, x, ch])
+            p = ps[x]
+            acc[p] += wa0[x] * v
+            acc[p + 1] += wa1[x] * v
+        for x in range(w):
+            r = acc[x + 2] * inv[x]
+            out[y, x, ch] = np.rint(r) if round_out else r
 
 
 def _warp_rows_py(img, d, ok, eps, round_out, out, wsum, holes, nonocc):  # pragma: no cover - compiled by numba
     h, w, c = img.shape
-    min_w = np.float32(1e-6)
-    one = np.float32(1.0)
-    half = np.float32(0.5)
     # scratch for one row. Right pixels are indexed p = column + 2 over a padded row of w + 4 (columns
     # -2 .. w + 1), so that every contribution has a slot and the pads are simply never accepted
     thr = np.empty(w + 4, np.float32)  # z-buffer, then acceptance threshold (winner - eps)
@@ -73,64 +172,139 @@ def _warp_rows_py(img, d, ok, eps, round_out, out, wsum, holes, nonocc):  # prag
     acc = np.empty(w + 4, np.float64)  # weighted sum of one channel per slot
     inv = np.empty(w, np.float64)  # 1 / weight, 0 in holes
     for y in range(h):
-        # pass 1: the largest disparity that reaches each right pixel (weights <= 1e-6 do not count)
-        for p in range(w + 4):
-            thr[p] = -np.inf
-        for x in range(w):
-            if not ok[y, x]:
-                ps[x] = 0
-                fs[x] = 0
-                continue
-            dv = d[y, x]
-            xt = np.float32(x) - dv
-            x0f = np.floor(xt)
-            f = xt - x0f
-            x0f = min(max(x0f, np.float32(-2.0)), np.float32(w))  # farther out changes nothing
-            p = int(x0f) + 2
-            ps[x] = p
-            fs[x] = f
-            if one - f > min_w and dv > thr[p]:
-                thr[p] = dv
-            if f > min_w and dv > thr[p + 1]:
-                thr[p + 1] = dv
-        thr[0] = np.inf  # the pads never accept
-        thr[1] = np.inf
-        thr[w + 2] = np.inf
-        thr[w + 3] = np.inf
-        for p in range(w + 4):
-            thr[p] = thr[p] - eps  # float32, as the oracle computes it
+        _plain_row(img, d, ok, y, eps, round_out, out, wsum, holes, nonocc, thr, ps, fs, wa0, wa1, ws, acc, inv)
+
+
+def _carry_row_py(img, d, y, eps, tau, width, round_out, out, holes, edge, carried, cd, xs, ps, fs, thr, ws, acc,
+                  wa0, wa1):  # pragma: no cover - compiled by numba
+    """M_e and the carried background of row y, then the carried sources splatted onto the slots they
+    touch; pixels of ``holes`` (the plain holes, on entry) that they reach are filled and cleared.
+    Float32 rules of edge_aware.py: drop = d(x) - d(x+1) > tau; a pixel x + j (j = 1..width) right of
+    an edge with foreground f > 0 is carried with the largest such f when d(x + j) < f - tau."""
+    w = d.shape[1]
+    c = img.shape[2]
+    min_w = np.float32(1e-6)
+    one = np.float32(1.0)
+    for x in range(w):
+        cd[x] = 0
+        carried[y, x] = False
+    for x in range(w):
+        e = x + 1 < w and d[y, x] - d[y, x + 1] > tau
+        edge[y, x] = e
+        if not e:
+            continue
+        f = d[y, x]
+        if not f > 0:
+            continue
+        for j in range(1, width + 1):
+            t = x + j
+            if t >= w:
+                break
+            if d[y, t] < f - tau and f > cd[t]:
+                cd[t] = f
+    m = 0
+    for x in range(w):
+        if cd[x] > 0:
+            carried[y, x] = True
+            if np.isfinite(cd[x]):  # the carried warp's sources: finite carried disparity
+                xs[m] = x
+                m += 1
+    if m == 0:
+        return
+    # the carried warp over its m sources only, on the padded slots they touch
+    for k in range(m):
+        x = xs[k]
+        dv = cd[x]
+        xt = np.float32(x) - dv
+        x0f = np.floor(xt)
+        f = xt - x0f
+        x0f = min(max(x0f, np.float32(-2.0)), np.float32(w))
+        p = int(x0f) + 2
+        ps[k] = p
+        fs[k] = f
+        thr[p] = -np.inf
+        thr[p + 1] = -np.inf
+    for k in range(m):
+        p = ps[k]
+        dv = cd[xs[k]]
+        f = fs[k]
+        if one - f > min_w and dv > thr[p]:
+            thr[p] = dv
+        if f > min_w and dv > thr[p + 1]:
+            thr[p + 1] = dv
+    for k in range(m):  # pads never accept; then winner - eps (float32), once per slot
+        for p in (ps[k], ps[k] + 1):
+            if p < 2 or p >= w + 2:
+                thr[p] = np.inf
             ws[p] = 0.0
-        # pass 2: accept the contributions within eps of the winner; a source is visible (nonocc) when its
-        # nearer contribution is accepted
+    for k in range(m):
+        for p in (ps[k], ps[k] + 1):
+            if ws[p] == 0.0:  # first visit of this slot in this loop: turn its z-buffer into a threshold
+                ws[p] = -1.0
+                thr[p] = thr[p] - eps
+    for k in range(m):
+        for p in (ps[k], ps[k] + 1):
+            ws[p] = 0.0
+    for k in range(m):
+        p = ps[k]
+        dv = cd[xs[k]]
+        f = fs[k]
+        w0 = one - f
+        v0 = np.float64(w0) if (w0 > min_w and dv >= thr[p]) else 0.0
+        v1 = np.float64(f) if (f > min_w and dv >= thr[p + 1]) else 0.0
+        wa0[k] = v0
+        wa1[k] = v1
+        ws[p] += v0
+        ws[p + 1] += v1
+    for ch in range(c):
+        for k in range(m):
+            acc[ps[k]] = 0.0
+            acc[ps[k] + 1] = 0.0
+        for k in range(m):
+            v = np.float64(img[y, xs[k], ch])
+            p = ps[k]
+            acc[p] += wa0[k] * v
+            acc[p + 1] += wa1[k] * v
+        for k in range(m):
+            for p in (ps[k], ps[k] + 1):
+                t = p - 2
+                s = ws[p]
+                if 0 <= t < w and holes[y, t] and s > 1e-6:
+                    r = acc[p] * (1.0 / s)
+                    out[y, t, ch] = np.rint(r) if round_out else r
+    for k in range(m):
+        for p in (ps[k], ps[k] + 1):
+            t = p - 2
+            if 0 <= t < w and ws[p] > 1e-6:
+                holes[y, t] = False
+
+
+def _warp_rows_ea_py(img, d, eps, tau, width, round_out, out, holes, holes_plain, nonocc, edge,
+                     carried):  # pragma: no cover - compiled by numba
+    h, w, c = img.shape
+    thr = np.empty(w + 4, np.float32)
+    ps = np.empty(w, np.int64)
+    fs = np.empty(w, np.float32)
+    wa0 = np.empty(w, np.float64)
+    wa1 = np.empty(w, np.float64)
+    ws = np.empty(w + 4, np.float64)
+    acc = np.empty(w + 4, np.float64)
+    inv = np.empty(w, np.float64)
+    wsum = np.empty((1, w), np.float32)  # the plain weights are not an output here
+    cd = np.empty(w, np.float32)  # carried disparity of the row (0 = not carried)
+    xs = np.empty(w, np.int64)  # columns of the carried sources
+    ok = np.empty((1, w), np.bool_)
+    for y in range(h):
         for x in range(w):
-            p = ps[x]
-            dv = d[y, x]
-            f = fs[x]
-            w0 = one - f
-            a0 = ok[y, x] and w0 > min_w and dv >= thr[p]
-            a1 = ok[y, x] and f > min_w and dv >= thr[p + 1]
-            v0 = np.float64(w0) if a0 else 0.0
-            v1 = np.float64(f) if a1 else 0.0
-            wa0[x] = v0
-            wa1[x] = v1
-            ws[p] += v0
-            ws[p + 1] += v1
-            nonocc[y, x] = a1 if f >= half else a0
+            ok[0, x] = np.isfinite(d[y, x])
+        _plain_row(img[y:y + 1], d[y:y + 1], ok, 0, eps, round_out, out[y:y + 1], wsum, holes[y:y + 1],
+                   nonocc[y:y + 1], thr, ps, fs, wa0, wa1, ws, acc, inv)
         for x in range(w):
-            s = ws[x + 2]
-            wsum[y, x] = s
-            hole = s <= 1e-6  # a hole has no accepted contribution: its sums are exactly 0
-            holes[y, x] = hole
-            inv[x] = 0.0 if hole else 1.0 / s
-        # pass 3, per channel: weighted sums, normalised (and rounded for integer images)
-        for ch in range(c):
-            for p in range(w + 4):
-                acc[p] = 0.0
+            holes_plain[y, x] = holes[y, x]
+        if width > 0:
+            _carry_row(img, d, y, eps, tau, width, round_out, out, holes, edge, carried, cd, xs, ps, fs, thr, ws,
+                       acc, wa0, wa1)
+        else:
             for x in range(w):
-                v = np.float64(img[y, x, ch])
-                p = ps[x]
-                acc[p] += wa0[x] * v
-                acc[p + 1] += wa1[x] * v
-            for x in range(w):
-                r = acc[x + 2] * inv[x]
-                out[y, x, ch] = np.rint(r) if round_out else r
+                edge[y, x] = x + 1 < w and d[y, x] - d[y, x + 1] > tau
+                carried[y, x] = False
