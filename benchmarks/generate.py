@@ -1,24 +1,27 @@
-"""End-to-end DiffMFS generation speed on this machine: plain per-image loop vs the Ray pipeline.
+"""End-to-end DiffMFS generation speed: the plain per-image loop against the Ray pipeline, in one run.
 
-Inputs: N procedural single-view images (640x480 PNG) written to a temp folder with their relative depth
-as ``.depth.npy`` (``depth: given``, so no model weights are needed), ``inpaint: telea``, EA on.
-Measures
+Inputs: N procedural single-view images per size, written as PNG with their relative depth as
+``.depth.npy`` (``depth: given``: no model weights), ``inpaint: telea``, EA on. For each size it measures,
+on the same images:
 
-* per-stage cost in a plain loop (read, scale+mask+warp, telea, encode+write to the store),
-* the plain loop end to end (the same per-image functions the Ray stages call),
-* the Ray Data pipeline with 1 and 2 workers per actor pool (``ray.init(num_cpus=2)``), wall time
-  including actor start-up, and Ray's overhead as a ratio against the plain loop,
-* bytes per stored sample,
-* the plain loop once more at the end, to show how much the shared machine's load moved meanwhile.
+* the plain single-process loop of the pure per-image path: read (decode PNG + depth), scale + M_e +
+  warp + EA, telea fill, assemble, encode (2 PNG + float bytes), write (content-named shards, the same
+  writer the Ray workers use), with the cost of each stage in ms/image;
+* the Ray Data pipeline (``ray.init(num_cpus=2)``) with 1 and with 2 workers: start-up (to the first
+  written shard) reported apart from the steady rate (images/s after it), and the writers' time per image;
+* the plain loop again at the end (the shared machine's load drift).
 
-Usage: OMP_NUM_THREADS=1 .venv/bin/python benchmarks/generate.py [--n 32] [--models]
+Ratios are against the first plain loop of the same run. ``--encode`` also measures the store's encode
+choices: PNG level and filter for the images, and the float32 maps raw or compressed.
+
+Usage: OMP_NUM_THREADS=1 .venv/bin/python benchmarks/generate.py [--n 48] [--sizes 240x320,480x640]
+       [--repeats 1] [--encode] [--models]
 """
 
 from __future__ import annotations
 
 import argparse
 import os
-import pickle
 import shutil
 import tempfile
 import time
@@ -27,9 +30,10 @@ from pathlib import Path
 import numpy as np
 
 os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
+STORE_HASH = "benchbenchbench0"
 
 
-def make_inputs(root: Path, n: int, h: int = 480, w: int = 640) -> None:
+def make_inputs(root: Path, n: int, h: int, w: int) -> None:
     import cv2
 
     from booster.data.procedural import ProceduralConfig, single_view_image
@@ -38,7 +42,7 @@ def make_inputs(root: Path, n: int, h: int = 480, w: int = 640) -> None:
     root.mkdir(parents=True)
     seed = 1000
     for i in range(n):
-        while True:  # a seed that fails to render is skipped (a photo-crop bug at 480x640, since fixed, did)
+        while True:  # a seed that fails to render is skipped
             try:
                 img, mono = single_view_image(seed, pc)
                 break
@@ -53,29 +57,154 @@ def store_bytes(path: Path) -> int:
     return sum(p.stat().st_size for p in path.glob("shard-*.parquet"))
 
 
-def plain_loop(items, cfg, out: Path) -> tuple[float, dict]:
-    from booster.data.store import StoreWriter
-    from booster.generate.stages import DepthStage, InpaintStage, read_batch, warp_batch
+STAGES = ("read", "scale+EA warp", "fill (telea)", "assemble", "encode", "write")
 
-    cj = cfg.model_dump_json()
-    depth, inpaint = DepthStage(cj), InpaintStage(cj, items, encode=False)  # encode timed below
-    stage_t = {"read+decode": 0.0, "depth (given)": 0.0, "scale+mask+warp": 0.0, "inpaint (telea)": 0.0,
-               "encode+write": 0.0}
+
+def plain_loop(items, cfg, out: Path) -> tuple[float, dict]:
+    """The pure per-image path in one process; returns (wall s, {stage: s})."""
+    from booster.data.schema import encode_sample
+    from booster.data.shard_sink import write_named_shard
+    from booster.generate.inpaint import build_inpainter
+    from booster.generate.inputs import load_item
+    from booster.generate.single_view import assemble, inpaint_seed, scale_and_warp
+
+    out.mkdir(parents=True)
+    inp = build_inpainter(cfg.inpaint, radius=cfg.inpaint_radius)
+    st = dict.fromkeys(STAGES, 0.0)
+    rows: list[dict] = []
     t_all = time.perf_counter()
-    with StoreWriter(out, "bench", shard_size=cfg.shard_size) as wr:
-        for it in items:
-            b = {"id": np.array([it["id"]], dtype=object), "path": np.array([it["path"]], dtype=object),
-                 "proc_seed": np.array([-1])}
-            for name, fn in (("read+decode", lambda b: read_batch(b, cj)), ("depth (given)", depth),
-                             ("scale+mask+warp", lambda b: warp_batch(b, cj)), ("inpaint (telea)", inpaint)):
-                t = time.perf_counter()
-                b = fn(b)
-                stage_t[name] += time.perf_counter() - t
-            assert not b["error"][0], b["error"][0]
+    for it in items:
+        t0 = time.perf_counter()
+        img, depth, prov = load_item(it, cfg)
+        t1 = time.perf_counter()
+        wp = scale_and_warp(img, depth, cfg, it["id"])
+        t2 = time.perf_counter()
+        right = inp([wp.right], [wp.holes], [inpaint_seed(cfg, it["id"])])[0]
+        t3 = time.perf_counter()
+        sample = assemble(it["id"], img, wp, right, cfg, "given", prov)
+        t4 = time.perf_counter()
+        rows.append(encode_sample(sample))
+        t5 = time.perf_counter()
+        if len(rows) == cfg.shard_size:
+            write_named_shard(out, rows, STORE_HASH)
+            rows = []
+        t6 = time.perf_counter()
+        for k, a, b in zip(STAGES, (t0, t1, t2, t3, t4, t5), (t1, t2, t3, t4, t5, t6)):
+            st[k] += b - a
+    if rows:
+        t = time.perf_counter()
+        write_named_shard(out, rows, STORE_HASH)
+        st["write"] += time.perf_counter() - t
+    return time.perf_counter() - t_all, st
+
+
+def ray_run(items, cfg, out: Path, workers: int) -> dict:
+    from booster.generate.fanout import run_generate
+
+    c = cfg.model_copy(update={"inpaint_workers": workers, "depth_workers": workers})
+    stats: dict = {}
+    t = time.perf_counter()
+    man = run_generate(items, out, c, {"bench": str(out)}, progress=False, stats=stats)
+    stats["total_s"] = time.perf_counter() - t
+    assert man.rows == len(items), (man.rows, len(items))
+    return stats
+
+
+def bench_size(tmp: Path, n: int, h: int, w: int, repeats: int) -> dict:
+    from booster.generate.config import GenerateConfig
+    from booster.generate.inputs import file_items
+
+    root = tmp / f"in{h}x{w}"
+    make_inputs(root, n, h, w)
+    items = file_items(root)
+    cfg = GenerateConfig(depth="given", inpaint="telea", ea=True, shard_size=16, batch_size=4, cpus_per_worker=0.5)
+    plain_loop(items[:2], cfg, tmp / f"warm{h}")  # compile/load the warp kernel, cv2 and PNG paths once
+    print(f"\n== {n} images {w}x{h}, depth given, telea, EA on, shard_size {cfg.shard_size}, batch_size {cfg.batch_size}")
+    res = {"loops": [], "ray1": [], "ray2": []}
+    for r in range(repeats):
+        wall, st = plain_loop(items, cfg, tmp / f"plain{h}-{r}")
+        res["loops"].append(n / wall)
+        if r == 0:
+            total = sum(st.values())
+            print("per-stage cost, plain loop (ms/image, share of the loop):")
+            for k, v in st.items():
+                print(f"  {k:16s} {v / n * 1000:8.2f}  {v / total:6.1%}")
+            print(f"  {'total':16s} {total / n * 1000:8.2f}")
+            print(f"stored bytes/sample: {store_bytes(tmp / f'plain{h}-{r}') / n / 1e6:.3f} MB")
+            res["write_share_loop"] = st["write"] / total
+            res["loop_ms"] = total / n * 1000
+        loop_rate = n / wall
+        print(f"[repeat {r}] plain loop: {wall:6.2f} s  {loop_rate:6.2f} images/s")
+        for workers in (1, 2):
+            s = ray_run(items, cfg, tmp / f"ray{h}-{workers}-{r}", workers)
+            res[f"ray{workers}"].append(s["steady_rate"] / loop_rate)
+            print(f"[repeat {r}] ray, {workers} worker(s): start-up to first shard {s['first_result_s']:5.1f} s, "
+                  f"steady {s['steady_rate']:6.2f} images/s = x{s['steady_rate'] / loop_rate:.2f} of the plain loop; "
+                  f"end to end {n / s['total_s']:6.2f} images/s; writers {s['write_s'] / n * 1000:.2f} ms/image "
+                  f"({s['write_s'] / n * 1000 / res['loop_ms']:.1%} of the loop's per-image time)")
+    wall2, _ = plain_loop(items, cfg, tmp / f"plain{h}-again")
+    print(f"plain loop again (load drift): {n / wall2:6.2f} images/s")
+    return res
+
+
+def encode_choices(h: int = 480, w: int = 640, n: int = 6) -> None:
+    """PNG level/filter for the images; float32 maps raw or compressed (Parquet codecs on the raw bytes)."""
+    import cv2
+    import pyarrow as pa
+
+    from booster.data.procedural import ProceduralConfig, single_view_image
+    from booster.generate.config import GenerateConfig
+    from booster.generate.single_view import single_view_to_stereo
+
+    cfg = GenerateConfig(depth="given", inpaint="telea")
+    samples = []
+    for i in range(n):
+        img, mono = single_view_image(2000 + i, ProceduralConfig(height=h, width=w))
+        samples.append(single_view_to_stereo(img, mono, cfg, f"e{i}"))
+    imgs = [s.left for s in samples] + [s.right for s in samples]
+
+    def t_min(fn, reps=3):
+        best = 1e9
+        for _ in range(reps):
             t = time.perf_counter()
-            wr.add(pickle.loads(b["payload"][0]))
-            stage_t["encode+write"] += time.perf_counter() - t
-    return time.perf_counter() - t_all, stage_t
+            r = fn()
+            best = min(best, time.perf_counter() - t)
+        return best, r
+
+    print(f"\n== encode choices at {w}x{h} ({n} samples; ms per image, best of 3; bytes per image)")
+    filters = {"adaptive (libpng)": None}
+    if hasattr(cv2, "IMWRITE_PNG_FILTER"):
+        filters.update({"NONE": cv2.IMWRITE_PNG_FILTER_NONE, "SUB": cv2.IMWRITE_PNG_FILTER_SUB,
+                        "UP": cv2.IMWRITE_PNG_FILTER_UP, "PAETH": cv2.IMWRITE_PNG_FILTER_PAETH})
+    print(f"  {'PNG level/filter':24s} {'enc ms':>8s} {'dec ms':>8s} {'kB':>8s}")
+    for level in (1, 2, 3, 6):
+        for fname, flt in filters.items():
+            params = [cv2.IMWRITE_PNG_COMPRESSION, level] + ([] if flt is None else [cv2.IMWRITE_PNG_FILTER, flt])
+            bgr = [cv2.cvtColor(im, cv2.COLOR_RGB2BGR) for im in imgs]
+            te, bufs = t_min(lambda: [cv2.imencode(".png", b, params)[1] for b in bgr])
+            td, dec = t_min(lambda: [cv2.imdecode(b, cv2.IMREAD_COLOR) for b in bufs])
+            assert all(np.array_equal(a, b) for a, b in zip(dec, bgr))  # lossless
+            kb = sum(b.size for b in bufs) / len(bufs) / 1e3
+            print(f"  level {level} {fname:16s} {te / len(imgs) * 1e3:8.2f} {td / len(imgs) * 1e3:8.2f} {kb:8.1f}")
+    print(f"  {'float32 map codec':24s} {'enc ms':>8s} {'dec ms':>8s} {'kB':>8s}   (disp | mono)")
+    for col in ("disp", "mono"):
+        raws = [np.ascontiguousarray(getattr(s, col), "<f4").tobytes() for s in samples]
+        for codec, level in (("none", None), ("lz4", None), ("snappy", None), ("zstd", 1), ("zstd", 3)):
+            if codec == "none":
+                kb = sum(map(len, raws)) / n / 1e3
+                print(f"  {col} raw                  {0:8.2f} {0:8.2f} {kb:8.1f}")
+                continue
+            kw = {} if level is None else {"compression_level": level}
+            te, comp = t_min(lambda: [pa.compress(r, codec=codec, asbytes=True, **kw) for r in raws])
+            td, back = t_min(lambda: [pa.decompress(c, len(r), codec=codec, asbytes=True) for c, r in zip(comp, raws)])
+            assert back == raws
+            kb = sum(map(len, comp)) / n / 1e3
+            print(f"  {col} {codec}{'' if level is None else level:<17} {te / n * 1e3:8.2f} {td / n * 1e3:8.2f} {kb:8.1f}")
+        # byte planes (the 4 bytes of each float apart), then zstd 1: lossless, often smaller
+        te, comp = t_min(lambda: [pa.compress(np.frombuffer(r, np.uint8).reshape(-1, 4).T.copy().tobytes(), codec="zstd",
+                                              asbytes=True, compression_level=1) for r in raws])
+        kb = sum(map(len, comp)) / n / 1e3
+        print(f"  {col} byte-planes+zstd1      {te / n * 1e3:8.2f} {'':>8s} {kb:8.1f}")
 
 
 def model_costs() -> None:
@@ -112,7 +241,10 @@ def model_costs() -> None:
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--n", type=int, default=32)
+    ap.add_argument("--n", type=int, default=48)
+    ap.add_argument("--sizes", default="240x320,480x640", help="HxW list")
+    ap.add_argument("--repeats", type=int, default=1)
+    ap.add_argument("--encode", action="store_true", help="also measure the encode choices")
     ap.add_argument("--models", action="store_true",
                     help="also time Depth Anything V2-S and one SD-2 inpainting UNet step on CPU (slow, ~4 GB)")
     args = ap.parse_args()
@@ -120,40 +252,22 @@ def main() -> int:
         model_costs()
     import ray
 
-    from booster.generate.config import GenerateConfig
-    from booster.generate.fanout import run_generate
-    from booster.generate.inputs import file_items
-
     tmp = Path(tempfile.mkdtemp(prefix="bench-generate-"))
     try:
-        make_inputs(tmp / "in", args.n)
-        items = file_items(tmp / "in")
-        cfg = GenerateConfig(depth="given", inpaint="telea", ea=True, shard_size=16, batch_size=2)
-        wall, st = plain_loop(items, cfg, tmp / "plain")
-        n = len(items)
-        print(f"{n} images 640x480, depth given, telea, EA on")
-        print("per-stage cost, plain loop (ms/image):")
-        for k, v in st.items():
-            print(f"  {k:18s} {v / n * 1000:8.1f}")
-        loop_rate = n / wall
-        print(f"plain loop: {wall:6.2f} s  {loop_rate:6.2f} images/s")
-        bps = store_bytes(tmp / "plain") / n
-        print(f"stored bytes/sample: {bps / 1e6:.3f} MB")
         ray.init(num_cpus=2, include_dashboard=False, configure_logging=False, log_to_driver=False)
-        for workers in (1, 2):
-            c = cfg.model_copy(update={"inpaint_workers": workers, "depth_workers": workers})
-            t = time.perf_counter()
-            stats: dict = {}
-            man = run_generate(items, tmp / f"ray{workers}", c, {"bench": workers}, progress=False, stats=stats)
-            dt = time.perf_counter() - t
-            assert man.rows == n
-            print(f"ray, {workers} worker(s) per pool: {dt:6.2f} s  {n / dt:6.2f} images/s  "
-                  f"(x{(n / dt) / loop_rate:.2f} of the first plain loop); start-up to first result "
-                  f"{stats['first_result_s']:.1f} s, then {stats['steady_rate']:.2f} images/s "
-                  f"(x{stats['steady_rate'] / loop_rate:.2f})")
+        summary = {}
+        for size in args.sizes.split(","):
+            h, w = (int(v) for v in size.split("x"))
+            summary[size] = bench_size(tmp, args.n, h, w, args.repeats)
         ray.shutdown()
-        wall2, _ = plain_loop(items, cfg, tmp / "plain2")
-        print(f"plain loop again (load check): {wall2:6.2f} s  {n / wall2:6.2f} images/s")
+        print("\n== summary (steady-state Ray rate / plain loop rate of the same repeat; goals 0.85 and 1.6; "
+              "writing <= 10 %)")
+        for size, r in summary.items():
+            print(f"  {size}: 1 worker x{min(r['ray1']):.2f}-{max(r['ray1']):.2f}, 2 workers x{min(r['ray2']):.2f}-"
+                  f"{max(r['ray2']):.2f}, writing {r['write_share_loop']:.1%} of the loop's time")
+        if args.encode:
+            encode_choices()
+        print(f"load average at the end: {os.getloadavg()}")
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     return 0

@@ -106,12 +106,14 @@ class ManifestAssembler:
     """The driver's view of a store that workers write into (see the module docstring).
 
     ``store_hash`` must match an existing manifest's ``config_hash`` (DataError otherwise).
-    :attr:`done_ids` are the ids stored in listed or adopted shards, plus rejected ids. :meth:`add`
-    records what writers returned; :meth:`merge` writes the manifest (at most every ``min_interval_s``
-    seconds unless forced); :meth:`close` merges and marks the store complete.
+    :attr:`done_ids` are the ids stored in listed or adopted shards, plus rejected ids. :meth:`add_shard`
+    and :meth:`reject` record what writers returned; :meth:`merge` writes the manifest, unless forced at
+    most every ``min_interval_s`` seconds and every 20x the time the last merge took (a 600k-image
+    manifest of ~10k shards takes tens of ms to rewrite, so merging stays a few % of the driver's time);
+    :meth:`close` merges and marks the store complete.
     """
 
-    def __init__(self, out_dir: str | Path, store_hash: str, min_interval_s: float = 2.0):
+    def __init__(self, out_dir: str | Path, store_hash: str, min_interval_s: float = 0.25):
         self.out_dir = Path(out_dir)
         self.store_hash = store_hash
         self.min_interval_s = float(min_interval_s)
@@ -122,7 +124,8 @@ class ManifestAssembler:
         self._new_sources: Counter = Counter()
         self._new_rejects: dict[str, str] = {}
         self._pending = False
-        self._last_merge = 0.0
+        self._last_merge = -1e9
+        self._merge_cost = 0.0
         self.stored_ids: set[str] = set()
         self.rejected_ids: set[str] = set()
         with _locked(self.out_dir):
@@ -209,8 +212,10 @@ class ManifestAssembler:
 
     def merge(self, force: bool = False, complete: bool = False) -> Manifest:
         """Merge what was added since the last merge into ``manifest.json`` (locked, atomic replace)."""
-        if not force and not complete and (not self._pending or time.monotonic() - self._last_merge < self.min_interval_s):
+        wait = max(self.min_interval_s, 20 * self._merge_cost)
+        if not force and not complete and (not self._pending or time.monotonic() - self._last_merge < wait):
             return self.manifest
+        t0 = time.monotonic()
         with _locked(self.out_dir):
             cur = read_manifest(self.out_dir) if (self.out_dir / MANIFEST_NAME).exists() else self.manifest
             if cur.config_hash != self.store_hash:
@@ -234,6 +239,7 @@ class ManifestAssembler:
             write_manifest(self.out_dir, self.manifest)
         self._new_shards, self._new_sources, self._new_rejects = [], Counter(), {}
         self._pending, self._last_merge = False, time.monotonic()
+        self._merge_cost = self._last_merge - t0
         return self.manifest
 
     def close(self) -> Manifest:

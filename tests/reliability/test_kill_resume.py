@@ -131,12 +131,11 @@ def _manifest_matches_files(out: Path, want_ids: list[str]):
 @pytest.mark.slow
 @pytest.mark.timeout(400)
 def test_generate_sigkill_mid_shard_then_rerun(tmp_path):
-    """`booster generate --procedural` killed (whole process group, SIGKILL) after 2 shards, rerun: the
-    shards listed before the kill are kept unchanged, and the manifest equals the files."""
-    pytest.importorskip("booster.generate.fanout")
+    """`booster generate --procedural` killed (whole process group, SIGKILL) once 2 shards are listed,
+    rerun: the shards listed before the kill are kept unchanged, and the manifest equals the files."""
     from booster.data.store import StereoStore, read_manifest
 
-    n = 10
+    n = 24
     cfg = tmp_path / "gen.yaml"
     cfg.write_text("inpaint: telea\nshard_size: 2\nbatch_size: 1\ncpus_per_worker: 0.25\nseed: 4\n"
                    "dmin: 2\ndmax: 6\nunit: px\n")
@@ -144,7 +143,7 @@ def test_generate_sigkill_mid_shard_then_rerun(tmp_path):
     (tmp_path / "home").mkdir()
     env = dict(os.environ, PYTHONPATH=str(REPO), OMP_NUM_THREADS="1", HOME=str(tmp_path / "home"))
     env.pop("RAY_ADDRESS", None)
-    argv = [sys.executable, "-m", "booster.cli", "generate", "--procedural", str(n), "--procedural-size", "48x64",
+    argv = [sys.executable, "-m", "booster.cli", "generate", "--procedural", str(n), "--procedural-size", "64x96",
             "--config", str(cfg), "--out", str(out), "--no-progress"]
     proc = subprocess.Popen(argv, env=env, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     deadline = time.time() + 240
