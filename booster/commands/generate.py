@@ -21,6 +21,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="override a config field, e.g. --set inpaint=telea (repeatable)")
     p.add_argument("--procedural-size", metavar="HxW", default="256x512", help="size of procedural images (default 256x512)")
     p.add_argument("--limit", type=int, default=None, help="only the first N inputs (sorted)")
+    p.add_argument("--verify", action="store_true",
+                   help="on resume, re-hash every listed shard and redo the samples of damaged ones (reads the whole "
+                        "store; without it a shard is trusted by its manifest entry, and `booster info --verify` checks)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
 
 
@@ -52,7 +55,8 @@ def run(args: argparse.Namespace) -> int:
         if cfg.depth != "given":
             raise UserError("--procedural images come with their depth: use depth: given")
     items, desc = select_items(args.images, args.procedural, cfg.seed, args.limit, proc_shape)
-    manifest = run_generate(items, args.out, cfg, desc, proc_shape=proc_shape, progress=not args.no_progress)
+    manifest = run_generate(items, args.out, cfg, desc, proc_shape=proc_shape, progress=not args.no_progress,
+                            verify=args.verify)
     print(f"{args.out}: {manifest.rows} samples in {len(manifest.shards)} shards, {len(manifest.rejected)} inputs rejected")
     for r in manifest.rejected[:10]:
         print(f"  rejected {r.id}: {r.reason}")

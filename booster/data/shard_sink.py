@@ -111,12 +111,16 @@ class ManifestAssembler:
     most every ``min_interval_s`` seconds and every 20x the time the last merge took (a 600k-image
     manifest of ~10k shards takes tens of ms to rewrite, so merging stays a few % of the driver's time);
     :meth:`close` merges and marks the store complete.
+
+    ``verify=True`` re-hashes every listed shard on open and drops the ones whose bytes differ from
+    their entry (their samples are redone): the full check, at the cost of reading the whole store.
     """
 
-    def __init__(self, out_dir: str | Path, store_hash: str, min_interval_s: float = 0.25):
+    def __init__(self, out_dir: str | Path, store_hash: str, min_interval_s: float = 0.25, verify: bool = False):
         self.out_dir = Path(out_dir)
         self.store_hash = store_hash
         self.min_interval_s = float(min_interval_s)
+        self.verify = bool(verify)
         if self.out_dir.exists() and not self.out_dir.is_dir():
             raise DataError(f"--out {self.out_dir} exists and is not a directory")
         self.out_dir.mkdir(parents=True, exist_ok=True)
@@ -151,12 +155,13 @@ class ManifestAssembler:
         for info in listed.values():  # trusted by the entry: present with the recorded size
             path = self.out_dir / info.name
             try:
-                ok = path.stat().st_size == info.size_bytes
+                ok = path.stat().st_size == info.size_bytes and (not self.verify or sha256_file(path) == info.sha256)
                 ids = _read_ids_sources(path)[0] if ok else []
             except (OSError, pa.ArrowException):
                 ok = False
             if not ok:
-                warnings.warn(f"resume: {info.name} is missing or not of its recorded size; its samples will be redone",
+                what = "size or sha256" if self.verify else "size"
+                warnings.warn(f"resume: {info.name} is missing or not of its recorded {what}; its samples will be redone",
                               stacklevel=3)
                 continue
             kept.append(info)

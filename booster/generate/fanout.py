@@ -160,8 +160,11 @@ def write_batch_fn(batch, out_dir, store_hash):
 
 def run_generate(items: list[dict], out: str | Path, cfg: GenerateConfig, inputs_desc: dict,
                  proc_shape=(256, 512), progress: bool = True, fail_after: int | None = None,
-                 stats: dict | None = None):
+                 stats: dict | None = None, verify: bool = False):
     """Generate every item into the store at ``out`` (resuming it if present). Returns the Manifest.
+
+    Resume trusts a listed shard by its manifest entry (present, recorded size); ``verify=True`` also
+    re-hashes every listed shard and redoes the samples of a damaged one.
 
     Other jobs on disjoint items may write into the same store at the same time. ``fail_after``: raise
     after that many new inputs were written or rejected (crash tests). ``stats``: filled with n, wall_s,
@@ -185,7 +188,7 @@ def run_generate(items: list[dict], out: str | Path, cfg: GenerateConfig, inputs
     for msg in check_placement(cfg, ray.cluster_resources()):
         print(f"warning: {msg}")
     store_hash = job_hash(cfg, inputs_desc)
-    asm = ManifestAssembler(out, store_hash)
+    asm = ManifestAssembler(out, store_hash, verify=verify)
     done = asm.done_ids
     todo = [it for it in items if it["id"] not in done]
     if todo:

@@ -128,8 +128,8 @@ def test_corrupt_manifest_is_refused_not_overwritten(tmp_path, capsys):
 @pytest.mark.ray
 @pytest.mark.timeout(240)
 def test_generate_regenerates_a_corrupt_shard(ray_session, tmp_path):
-    fanout = pytest.importorskip("booster.generate.fanout")
     from booster.data.store import StereoStore
+    from booster.generate import fanout
     from booster.generate.config import GenerateConfig
     from booster.generate.inputs import procedural_items
 
@@ -140,11 +140,15 @@ def test_generate_regenerates_a_corrupt_shard(ray_session, tmp_path):
     first = fanout.run_generate(items, tmp_path / "g", cfg, desc, proc_shape=(48, 64), progress=False)
     assert first.rows == 5
     truth = {s.id: s for s in StereoStore(tmp_path / "g")}
-    shard = tmp_path / "g" / "shard-00001.parquet"
+    name = first.shards[1].name
+    shard = tmp_path / "g" / name
     _flip(shard, shard.stat().st_size // 2, 4)
-    assert StereoStore(tmp_path / "g").verify() == ["shard-00001.parquet"]
-    with pytest.warns(UserWarning, match="shard-00001.parquet"):
-        again = fanout.run_generate(items, tmp_path / "g", cfg, desc, proc_shape=(48, 64), progress=False)
+    assert StereoStore(tmp_path / "g").verify() == [name]
+    # a plain rerun trusts the entry (same size) and reads nothing; --verify re-hashes and regenerates
+    assert fanout.run_generate(items, tmp_path / "g", cfg, desc, proc_shape=(48, 64), progress=False).shards == first.shards
+    assert StereoStore(tmp_path / "g").verify() == [name]  # still damaged: the rerun did not read it
+    with pytest.warns(UserWarning, match=name):
+        again = fanout.run_generate(items, tmp_path / "g", cfg, desc, proc_shape=(48, 64), progress=False, verify=True)
     st = StereoStore(tmp_path / "g", check_sha256=True)
     assert again.complete and again.rows == 5 and st.verify() == []
     assert sorted(st.ids) == sorted(truth)
