@@ -98,14 +98,26 @@ def plain_loop(items, cfg, out: Path) -> tuple[float, dict]:
     return time.perf_counter() - t_all, st
 
 
+def steady_rate(progress: list[tuple[float, int]], n: int) -> float:
+    """images/s from the first result with at least a quarter of the inputs done to the last result:
+    start-up, and the burst when the first shards arrive, are left out."""
+    a = next((p for p in progress if p[1] >= n / 4), progress[0])
+    b = progress[-1]
+    return (b[1] - a[1]) / max(b[0] - a[0], 1e-9) if b[1] > a[1] else float("nan")
+
+
 def ray_run(items, cfg, out: Path, workers: int) -> dict:
+    """One Ray job after a small warm-up job (so that task workers are started and have imported
+    booster; the actors still start in the measured job, and that start-up is reported apart)."""
     from booster.generate.fanout import run_generate
 
     c = cfg.model_copy(update={"inpaint_workers": workers, "depth_workers": workers})
+    run_generate(items[:8], out.with_name(out.name + "-warm"), c, {"bench": "warm"}, progress=False)
     stats: dict = {}
     t = time.perf_counter()
     man = run_generate(items, out, c, {"bench": str(out)}, progress=False, stats=stats)
     stats["total_s"] = time.perf_counter() - t
+    stats["steady"] = steady_rate(stats["progress"], len(items))
     assert man.rows == len(items), (man.rows, len(items))
     return stats
 
@@ -137,9 +149,9 @@ def bench_size(tmp: Path, n: int, h: int, w: int, repeats: int) -> dict:
         print(f"[repeat {r}] plain loop: {wall:6.2f} s  {loop_rate:6.2f} images/s")
         for workers in (1, 2):
             s = ray_run(items, cfg, tmp / f"ray{h}-{workers}-{r}", workers)
-            res[f"ray{workers}"].append(s["steady_rate"] / loop_rate)
+            res[f"ray{workers}"].append(s["steady"] / loop_rate)
             print(f"[repeat {r}] ray, {workers} worker(s): start-up to first shard {s['first_result_s']:5.1f} s, "
-                  f"steady {s['steady_rate']:6.2f} images/s = x{s['steady_rate'] / loop_rate:.2f} of the plain loop; "
+                  f"steady {s['steady']:6.2f} images/s = x{s['steady'] / loop_rate:.2f} of the plain loop; "
                   f"end to end {n / s['total_s']:6.2f} images/s; writers {s['write_s'] / n * 1000:.2f} ms/image "
                   f"({s['write_s'] / n * 1000 / res['loop_ms']:.1%} of the loop's per-image time)")
     wall2, _ = plain_loop(items, cfg, tmp / f"plain{h}-again")
@@ -163,48 +175,55 @@ def encode_choices(h: int = 480, w: int = 640, n: int = 6) -> None:
         samples.append(single_view_to_stereo(img, mono, cfg, f"e{i}"))
     imgs = [s.left for s in samples] + [s.right for s in samples]
 
-    def t_min(fn, reps=3):
-        best = 1e9
-        for _ in range(reps):
-            t = time.perf_counter()
-            r = fn()
-            best = min(best, time.perf_counter() - t)
-        return best, r
+    def interleaved(cands: dict, rounds: int = 3) -> dict:
+        """{name: fn} -> {name: (best seconds, result)}; candidates timed round-robin (the shared
+        machine's load hits all alike)."""
+        best: dict = {}
+        for _ in range(rounds):
+            for name, fn in cands.items():
+                t = time.perf_counter()
+                r = fn()
+                dt = time.perf_counter() - t
+                if name not in best or dt < best[name][0]:
+                    best[name] = (dt, r)
+        return best
 
-    print(f"\n== encode choices at {w}x{h} ({n} samples; ms per image, best of 3; bytes per image)")
-    filters = {"adaptive (libpng)": None}
+    print(f"\n== encode choices at {w}x{h} ({n} samples; ms per image, best of 3 interleaved rounds)")
+    filters = {"adaptive": None}
     if hasattr(cv2, "IMWRITE_PNG_FILTER"):
         filters.update({"NONE": cv2.IMWRITE_PNG_FILTER_NONE, "SUB": cv2.IMWRITE_PNG_FILTER_SUB,
                         "UP": cv2.IMWRITE_PNG_FILTER_UP, "PAETH": cv2.IMWRITE_PNG_FILTER_PAETH})
-    print(f"  {'PNG level/filter':24s} {'enc ms':>8s} {'dec ms':>8s} {'kB':>8s}")
+    bgr = [cv2.cvtColor(im, cv2.COLOR_RGB2BGR) for im in imgs]
+    cands = {}
     for level in (1, 2, 3, 6):
         for fname, flt in filters.items():
             params = [cv2.IMWRITE_PNG_COMPRESSION, level] + ([] if flt is None else [cv2.IMWRITE_PNG_FILTER, flt])
-            bgr = [cv2.cvtColor(im, cv2.COLOR_RGB2BGR) for im in imgs]
-            te, bufs = t_min(lambda: [cv2.imencode(".png", b, params)[1] for b in bgr])
-            td, dec = t_min(lambda: [cv2.imdecode(b, cv2.IMREAD_COLOR) for b in bufs])
-            assert all(np.array_equal(a, b) for a, b in zip(dec, bgr))  # lossless
-            kb = sum(b.size for b in bufs) / len(bufs) / 1e3
-            print(f"  level {level} {fname:16s} {te / len(imgs) * 1e3:8.2f} {td / len(imgs) * 1e3:8.2f} {kb:8.1f}")
-    print(f"  {'float32 map codec':24s} {'enc ms':>8s} {'dec ms':>8s} {'kB':>8s}   (disp | mono)")
+            cands[f"level {level} {fname}"] = (lambda p=params: [cv2.imencode(".png", b, p)[1] for b in bgr])
+    enc = interleaved(cands)
+    dec = interleaved({k: (lambda bufs=v[1]: [cv2.imdecode(b, cv2.IMREAD_COLOR) for b in bufs]) for k, v in enc.items()})
+    print(f"  {'PNG (zlib level, filter)':26s} {'enc ms':>8s} {'dec ms':>8s} {'kB':>8s}")
+    for k, (te, bufs) in enc.items():
+        assert all(np.array_equal(a, b) for a, b in zip(dec[k][1], bgr))  # lossless
+        kb = sum(b.size for b in bufs) / len(bufs) / 1e3
+        print(f"  {k:26s} {te / len(imgs) * 1e3:8.2f} {dec[k][0] / len(imgs) * 1e3:8.2f} {kb:8.1f}")
+    print(f"  {'float32 map, codec':26s} {'enc ms':>8s} {'dec ms':>8s} {'kB':>8s}")
     for col in ("disp", "mono"):
         raws = [np.ascontiguousarray(getattr(s, col), "<f4").tobytes() for s in samples]
-        for codec, level in (("none", None), ("lz4", None), ("snappy", None), ("zstd", 1), ("zstd", 3)):
-            if codec == "none":
-                kb = sum(map(len, raws)) / n / 1e3
-                print(f"  {col} raw                  {0:8.2f} {0:8.2f} {kb:8.1f}")
-                continue
-            kw = {} if level is None else {"compression_level": level}
-            te, comp = t_min(lambda: [pa.compress(r, codec=codec, asbytes=True, **kw) for r in raws])
-            td, back = t_min(lambda: [pa.decompress(c, len(r), codec=codec, asbytes=True) for c, r in zip(comp, raws)])
-            assert back == raws
-            kb = sum(map(len, comp)) / n / 1e3
-            print(f"  {col} {codec}{'' if level is None else level:<17} {te / n * 1e3:8.2f} {td / n * 1e3:8.2f} {kb:8.1f}")
-        # byte planes (the 4 bytes of each float apart), then zstd 1: lossless, often smaller
-        te, comp = t_min(lambda: [pa.compress(np.frombuffer(r, np.uint8).reshape(-1, 4).T.copy().tobytes(), codec="zstd",
-                                              asbytes=True, compression_level=1) for r in raws])
-        kb = sum(map(len, comp)) / n / 1e3
-        print(f"  {col} byte-planes+zstd1      {te / n * 1e3:8.2f} {'':>8s} {kb:8.1f}")
+        planes = [np.frombuffer(r, np.uint8).reshape(-1, 4).T.copy().tobytes() for r in raws]  # byte planes
+        codecs = {"lz4": pa.Codec("lz4"), "snappy": pa.Codec("snappy"), "zstd1": pa.Codec("zstd", compression_level=1),
+                  "zstd3": pa.Codec("zstd", compression_level=3)}
+        cands = {name: (lambda c=c: [c.compress(r, asbytes=True) for r in raws]) for name, c in codecs.items()}
+        cands["byte-planes+zstd1"] = lambda: [codecs["zstd1"].compress(p, asbytes=True) for p in planes]
+        enc = interleaved(cands)
+        print(f"  {col + ' raw (current)':26s} {0:8.2f} {0:8.2f} {sum(map(len, raws)) / n / 1e3:8.1f}")
+        for name, (te, comp) in enc.items():
+            c = codecs.get(name, codecs["zstd1"])
+            src = planes if name.startswith("byte") else raws
+            t = time.perf_counter()
+            back = [c.decompress(x, len(r), asbytes=True) for x, r in zip(comp, src)]
+            td = time.perf_counter() - t
+            assert back == src  # lossless
+            print(f"  {col + ' ' + name:26s} {te / n * 1e3:8.2f} {td / n * 1e3:8.2f} {sum(map(len, comp)) / n / 1e3:8.1f}")
 
 
 def model_costs() -> None:

@@ -168,8 +168,8 @@ def run_generate(items: list[dict], out: str | Path, cfg: GenerateConfig, inputs
 
     Other jobs on disjoint items may write into the same store at the same time. ``fail_after``: raise
     after that many new inputs were written or rejected (crash tests). ``stats``: filled with n, wall_s,
-    first_result_s (start-up), steady_rate (images/s after the first result) and write_s (seconds the
-    writers spent writing).
+    first_result_s (start-up), steady_rate (images/s after the first result), write_s (seconds the
+    writers spent writing) and progress ([(seconds since start, inputs done)] per result).
     """
     import ray
     from tqdm import tqdm
@@ -202,6 +202,7 @@ def run_generate(items: list[dict], out: str | Path, cfg: GenerateConfig, inputs
             ds = build_dataset(todo, cfg, donor_ref, out, store_hash, proc_shape)
             bar = tqdm(total=len(todo), unit="img", desc="generate", disable=not progress, smoothing=0.1)
             t0, n, t_first, n_first, write_s = time.perf_counter(), 0, None, 0, 0.0
+            progress_log: list[tuple[float, int]] = []  # (seconds since start, inputs done)
             try:
                 for res in ds.iter_batches(batch_size=None, batch_format="numpy", prefetch_batches=1):
                     k = 0
@@ -218,6 +219,7 @@ def run_generate(items: list[dict], out: str | Path, cfg: GenerateConfig, inputs
                     if t_first is None:
                         t_first, n_first = time.perf_counter(), k
                     n += k
+                    progress_log.append((time.perf_counter() - t0, n))
                     bar.update(k)
                     asm.merge()
                     if fail_after is not None and n >= fail_after:
@@ -232,7 +234,7 @@ def run_generate(items: list[dict], out: str | Path, cfg: GenerateConfig, inputs
         steady = (n - n_first) / max(t_end - t_first, 1e-9) if t_first is not None and n > n_first else rate
         if stats is not None:
             stats.update(n=n, wall_s=t_end - t0, first_result_s=(t_first or t_end) - t0, steady_rate=steady,
-                         write_s=write_s)
+                         write_s=write_s, progress=progress_log)
         if progress:
             print(f"generated {n} inputs at {rate:.2f} images/s ({steady:.2f} images/s after start-up)")
     return asm.close()
