@@ -15,7 +15,7 @@ Ratios are against the first plain loop of the same run. ``--encode`` also measu
 choices: PNG level and filter for the images, and the float32 maps raw or compressed.
 
 Usage: OMP_NUM_THREADS=1 .venv/bin/python benchmarks/generate.py [--n 48] [--sizes 240x320,480x640]
-       [--repeats 1] [--encode] [--models]
+       [--repeats 1] [--cpus-per-worker 0.25] [--encode] [--models]
 """
 
 from __future__ import annotations
@@ -122,14 +122,17 @@ def ray_run(items, cfg, out: Path, workers: int) -> dict:
     return stats
 
 
-def bench_size(tmp: Path, n: int, h: int, w: int, repeats: int) -> dict:
+def bench_size(tmp: Path, n: int, h: int, w: int, repeats: int, cpus_per_worker: float) -> dict:
     from booster.generate.config import GenerateConfig
     from booster.generate.inputs import file_items
 
     root = tmp / f"in{h}x{w}"
     make_inputs(root, n, h, w)
     items = file_items(root)
-    cfg = GenerateConfig(depth="given", inpaint="telea", ea=True, shard_size=16, batch_size=4, cpus_per_worker=0.5)
+    # cpus_per_worker equal to the read tasks' 0.25: Ray fuses read -> warp -> fill -> encode into the
+    # inpaint actor, so the arrays cross no process boundary before the writer
+    cfg = GenerateConfig(depth="given", inpaint="telea", ea=True, shard_size=16, batch_size=4,
+                         cpus_per_worker=cpus_per_worker)
     plain_loop(items[:2], cfg, tmp / f"warm{h}")  # compile/load the warp kernel, cv2 and PNG paths once
     print(f"\n== {n} images {w}x{h}, depth given, telea, EA on, shard_size {cfg.shard_size}, batch_size {cfg.batch_size}")
     res = {"loops": [], "ray1": [], "ray2": []}
@@ -263,6 +266,7 @@ def main() -> int:
     ap.add_argument("--n", type=int, default=48)
     ap.add_argument("--sizes", default="240x320,480x640", help="HxW list")
     ap.add_argument("--repeats", type=int, default=1)
+    ap.add_argument("--cpus-per-worker", type=float, default=0.25)
     ap.add_argument("--encode", action="store_true", help="also measure the encode choices")
     ap.add_argument("--models", action="store_true",
                     help="also time Depth Anything V2-S and one SD-2 inpainting UNet step on CPU (slow, ~4 GB)")
@@ -277,7 +281,7 @@ def main() -> int:
         summary = {}
         for size in args.sizes.split(","):
             h, w = (int(v) for v in size.split("x"))
-            summary[size] = bench_size(tmp, args.n, h, w, args.repeats)
+            summary[size] = bench_size(tmp, args.n, h, w, args.repeats, args.cpus_per_worker)
         ray.shutdown()
         print("\n== summary (steady-state Ray rate / plain loop rate of the same repeat; goals 0.85 and 1.6; "
               "writing <= 10 %)")

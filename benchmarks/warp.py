@@ -122,7 +122,38 @@ def main() -> int:
     print("PASS" if ok_loop else "FAIL", f"(default backend '{default}' >= 20x against the per-pixel loop)")
     if default != "kernel":
         print("note: numba is not installed, so the default backend is the numpy path")
-    return 0 if ok_col and ok_loop else 1
+    ok_ea = edge_aware_warp(img, disp, backends, args.repeats)
+    return 0 if ok_col and ok_loop and ok_ea else 1
+
+
+# stereo-from-mono (Watson et al. 2020), measured side by side with booster in one process (issue 14):
+# its sharpen-and-warp and its plain warp at 640x480. Not reproducible here; used as fixed references.
+SFM_EA_MS, SFM_PLAIN_MS = 672.0, 444.0
+
+
+def edge_aware_warp(img, disp, backends, repeats) -> bool:
+    """warp_with_edges (plain warp + M_e + EA carry) against the plain warp, interleaved, per backend."""
+    from booster.generate.edge_aware import warp_with_edges
+
+    for b in backends:
+        warp_with_edges(img, disp, 1.0, 3, backend=b)  # warm-up (compile / cache load)
+    times = {(b, k): [] for b in backends for k in ("plain", "ea")}
+    for _ in range(repeats):
+        for b in backends:
+            times[(b, "plain")].append(timeit(lambda: forward_warp(img, disp, backend=b), 1)[0])
+            times[(b, "ea")].append(timeit(lambda: warp_with_edges(img, disp, 1.0, 3, backend=b), 1)[0])
+    print(f"edge-aware warp (tau 1 px, width 3), {repeats} interleaved runs; best times:")
+    ok = True
+    for b in backends:
+        p, e = min(times[(b, "plain")]), min(times[(b, "ea")])
+        med = np.median(times[(b, "ea")]) / np.median(times[(b, "plain")])
+        print(f"  {b:6s}: plain {p:7.2f} ms, EA {e:7.2f} ms -> EA/plain {e / p:.2f} (medians {med:.2f}); "
+              f"stereo-from-mono's {SFM_EA_MS:.0f} / {SFM_PLAIN_MS:.0f} ms -> {SFM_EA_MS / e:.0f}x (EA), "
+              f"{SFM_PLAIN_MS / p:.0f}x (plain)")
+        if b == "kernel":
+            ok = e / p <= 1.5
+            print("PASS" if ok else "FAIL", "(kernel EA warp <= 1.5x the plain warp, best times)")
+    return ok
 
 
 if __name__ == "__main__":

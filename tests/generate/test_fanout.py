@@ -167,3 +167,29 @@ def test_preflight_names_missing_models(tmp_path, monkeypatch):
     with pytest.raises(ConfigError, match="does not exist"):
         preflight_models(_cfg(depth="depth_anything", depth_model=str(tmp_path / "nope")))
     preflight_models(_cfg())  # given depth + telea need no model
+
+
+def test_placement_names_the_configured_resources():
+    from booster.generate.fanout import check_placement, placement
+
+    cfg = _cfg(depth="depth_anything", inpaint="sd", accelerator_resource="gpu_generate", cpu_resource="cpu_warp")
+    assert placement(cfg, accelerator=True) == {"resources": {"gpu_generate": 0.001}}
+    assert placement(cfg, accelerator=False) == {"resources": {"cpu_warp": 0.001}}
+    assert placement(_cfg(), accelerator=True) == {} and placement(_cfg(), accelerator=False) == {}
+    warn = check_placement(cfg, {"CPU": 8.0, "GPU": 1.0, "cpu_warp": 1.0})
+    assert len(warn) == 1 and "accelerator_resource" in warn[0] and "gpu_generate" in warn[0]
+    assert check_placement(cfg, {"gpu_generate": 1.0, "cpu_warp": 2.0}) == []
+    # telea on given depth runs no accelerator stage: an unset or absent accelerator resource is no concern
+    assert check_placement(_cfg(accelerator_resource="gpu_generate"), {}) == []
+    # execution settings, not content: a store can be resumed on a cluster with other resource names
+    assert cfg.content_hash() == _cfg(depth="depth_anything", inpaint="sd").content_hash()
+
+
+def test_store_hash_ignores_the_subset_but_not_the_inputs():
+    from booster.generate.fanout import job_hash
+
+    cfg = _cfg()
+    assert job_hash(cfg, {"procedural": 7, "shape": [64, 96]}) == job_hash(cfg, {"procedural": 9, "shape": [64, 96]})
+    assert job_hash(cfg, {"images": "/a", "limit": 3}) == job_hash(cfg, {"images": "/a"})
+    assert job_hash(cfg, {"images": "/a"}) != job_hash(cfg, {"images": "/b"})
+    assert job_hash(cfg, {"procedural": 7, "shape": [64, 96]}) != job_hash(cfg, {"procedural": 7, "shape": [64, 64]})
