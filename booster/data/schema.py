@@ -37,10 +37,12 @@ from booster.data.sample import StereoSample
 from booster.errors import DataError
 
 SCHEMA_VERSION = 1
-# Image PNGs: zlib level 3 with the SUB row filter. Measured on 256x512 procedural images (CPU time,
-# one thread): 2.2 ms to decode vs 3.1 ms for libpng's adaptive filter (which picks Paeth, the slowest
-# to undo) and 3.2 ms for OpenImageIO-written files, for 2-5 % more bytes; encoding ~10 ms.
-PNG_LEVEL = 3
+# Image PNGs: zlib level 1 with the SUB row filter: the fastest lossless choice measured
+# (benchmarks/generate.py --encode, 640x480 generated pairs, best of 3 interleaved rounds, shared machine):
+# encode 39 ms per image against 66 ms at level 3 SUB (the previous choice), 56-117 ms with libpng's
+# adaptive filter, 61 ms unfiltered; decode 16 ms (14 ms at level 3); 535 kB against 519 kB per image
+# (+3 %). SUB also decodes faster than adaptive (which picks Paeth, the slowest to undo).
+PNG_LEVEL = 1
 _PNG_PARAMS = [cv2.IMWRITE_PNG_COMPRESSION, PNG_LEVEL]
 if hasattr(cv2, "IMWRITE_PNG_FILTER"):  # OpenCV >= 4.10
     _PNG_PARAMS += [cv2.IMWRITE_PNG_FILTER, cv2.IMWRITE_PNG_FILTER_SUB]
