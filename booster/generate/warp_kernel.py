@@ -8,7 +8,8 @@ oracle makes them, so holes and the non-occlusion mask are identical; colours ar
 Why a kernel: the numpy path needs eight random-access passes (two scatter-max for the z-buffer, two
 gathers for acceptance, four complex scatter-adds) over 2 contributions per pixel, about 0.3-0.5 ms each
 at 640x480 here, plus elementwise work: 10-11 ms per image. The kernel runs each row in three passes over
-row-sized scratch that stays in L1 (z-buffer; acceptance with the weight and channel sums; normalisation).
+row-sized scratch that stays in L1 (z-buffer; acceptance and weights; one pass per channel), about
+3.5 ms per 640x480 RGB image on this machine.
 
 The edge-aware warp (:func:`ea_warp_rows`, used by :func:`booster.generate.edge_aware.warp_with_edges`)
 runs in the same row loop: after a row's plain warp, M_e and the carried disparity of that row are computed
@@ -87,8 +88,8 @@ def ea_warp_rows(img: np.ndarray, d: np.ndarray, eps: float, tau: float, width: 
                edge, carried)
 
 
-def _plain_row_py(img, d, ok, y, eps, round_out, out, wsum, holes, nonocc, thr, ps, fs, ws,
-                  acc):  # pragma: no cover - compiled by numba
+def _plain_row_py(img, d, ok, y, eps, round_out, out, wsum, holes, nonocc, thr, ps, fs, wa0, wa1, ws, acc,
+                  inv):  # pragma: no cover - compiled by numba
     """One row of the plain warp; thr .. inv are the row scratch arrays (see _warp_rows_py)."""
     w = d.shape[1]
     c = img.shape[2]
@@ -122,11 +123,8 @@ def _plain_row_py(img, d, ok, y, eps, round_out, out, wsum, holes, nonocc, thr, 
     for p in range(w + 4):
         thr[p] = thr[p] - eps  # float32, as the oracle computes it
         ws[p] = 0.0
-    # pass 2: accept the contributions within eps of the winner (a source is visible, nonocc, when its
-    # nearer contribution is accepted) and accumulate weights and weighted channels in the same pass
-    for p in range(w + 4):
-        for ch in range(c):
-            acc[p, ch] = 0.0
+    # pass 2: accept the contributions within eps of the winner; a source is visible (nonocc) when its
+    # nearer contribution is accepted
     for x in range(w):
         p = ps[x]
         dv = d[y, x]
@@ -134,26 +132,30 @@ def _plain_row_py(img, d, ok, y, eps, round_out, out, wsum, holes, nonocc, thr, 
         w0 = one - f
         a0 = ok[y, x] and w0 > min_w and dv >= thr[p]
         a1 = ok[y, x] and f > min_w and dv >= thr[p + 1]
-        nonocc[y, x] = a1 if f >= half else a0
-        if not (a0 or a1):
-            continue
         v0 = np.float64(w0) if a0 else 0.0
         v1 = np.float64(f) if a1 else 0.0
+        wa0[x] = v0
+        wa1[x] = v1
         ws[p] += v0
         ws[p + 1] += v1
-        for ch in range(c):
-            v = np.float64(img[y, x, ch])
-            acc[p, ch] += v0 * v
-            acc[p + 1, ch] += v1 * v
-    # pass 3: normalise (and round for integer images); a hole has no accepted contribution, its sums are 0
+        nonocc[y, x] = a1 if f >= half else a0
     for x in range(w):
         s = ws[x + 2]
         wsum[y, x] = s
-        hole = s <= 1e-6
+        hole = s <= 1e-6  # a hole has no accepted contribution: its sums are exactly 0
         holes[y, x] = hole
-        inv = 0.0 if hole else 1.0 / s
-        for ch in range(c):
-            r = acc[x + 2, ch] * inv
+        inv[x] = 0.0 if hole else 1.0 / s
+    # pass 3, per channel: weighted sums, normalised (and rounded for integer images)
+    for ch in range(c):
+        for p in range(w + 4):
+            acc[p] = 0.0
+        for x in range(w):
+            v = np.float64(img[y, x, ch])
+            p = ps[x]
+            acc[p] += wa0[x] * v
+            acc[p + 1] += wa1[x] * v
+        for x in range(w):
+            r = acc[x + 2] * inv[x]
             out[y, x, ch] = np.rint(r) if round_out else r
 
 
@@ -164,10 +166,13 @@ def _warp_rows_py(img, d, ok, eps, round_out, out, wsum, holes, nonocc):  # prag
     thr = np.empty(w + 4, np.float32)  # z-buffer, then acceptance threshold (winner - eps)
     ps = np.empty(w, np.int64)  # padded slot of each source's first contribution, floor(x_t) + 2
     fs = np.empty(w, np.float32)  # frac(x_t): weight of the second contribution (slot ps + 1)
+    wa0 = np.empty(w, np.float64)  # accepted weight of the first contribution (0 when rejected)
+    wa1 = np.empty(w, np.float64)  # accepted weight of the second contribution
     ws = np.empty(w + 4, np.float64)  # accepted weight per slot
-    acc = np.empty((w + 4, c), np.float64)  # weighted sum of each channel per slot
+    acc = np.empty(w + 4, np.float64)  # weighted sum of one channel per slot
+    inv = np.empty(w, np.float64)  # 1 / weight, 0 in holes
     for y in range(h):
-        _plain_row(img, d, ok, y, eps, round_out, out, wsum, holes, nonocc, thr, ps, fs, ws, acc)
+        _plain_row(img, d, ok, y, eps, round_out, out, wsum, holes, nonocc, thr, ps, fs, wa0, wa1, ws, acc, inv)
 
 
 def _carry_row_py(img, d, y, eps, tau, width, round_out, out, holes, edge, carried, cd, xs, ps, fs, thr, ws, acc,
@@ -280,11 +285,11 @@ def _warp_rows_ea_py(img, d, eps, tau, width, round_out, out, holes, holes_plain
     thr = np.empty(w + 4, np.float32)
     ps = np.empty(w, np.int64)
     fs = np.empty(w, np.float32)
-    wa0 = np.empty(w, np.float64)  # accepted weights of the carried sources' two contributions
+    wa0 = np.empty(w, np.float64)
     wa1 = np.empty(w, np.float64)
     ws = np.empty(w + 4, np.float64)
-    acc = np.empty((w + 4, c), np.float64)
-    acc1 = np.empty(w + 4, np.float64)  # one channel of the carried sums
+    acc = np.empty(w + 4, np.float64)
+    inv = np.empty(w, np.float64)
     wsum = np.empty((1, w), np.float32)  # the plain weights are not an output here
     cd = np.empty(w, np.float32)  # carried disparity of the row (0 = not carried)
     xs = np.empty(w, np.int64)  # columns of the carried sources
@@ -293,12 +298,12 @@ def _warp_rows_ea_py(img, d, eps, tau, width, round_out, out, holes, holes_plain
         for x in range(w):
             ok[0, x] = np.isfinite(d[y, x])
         _plain_row(img[y:y + 1], d[y:y + 1], ok, 0, eps, round_out, out[y:y + 1], wsum, holes[y:y + 1],
-                   nonocc[y:y + 1], thr, ps, fs, ws, acc)
+                   nonocc[y:y + 1], thr, ps, fs, wa0, wa1, ws, acc, inv)
         for x in range(w):
             holes_plain[y, x] = holes[y, x]
         if width > 0:
             _carry_row(img, d, y, eps, tau, width, round_out, out, holes, edge, carried, cd, xs, ps, fs, thr, ws,
-                       acc1, wa0, wa1)
+                       acc, wa0, wa1)
         else:
             for x in range(w):
                 edge[y, x] = x + 1 < w and d[y, x] - d[y, x + 1] > tau
