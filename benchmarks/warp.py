@@ -142,17 +142,19 @@ def edge_aware_warp(img, disp, backends, repeats) -> bool:
         for b in backends:
             times[(b, "plain")].append(timeit(lambda: forward_warp(img, disp, backend=b), 1)[0])
             times[(b, "ea")].append(timeit(lambda: warp_with_edges(img, disp, 1.0, 3, backend=b), 1)[0])
-    print(f"edge-aware warp (tau 1 px, width 3), {repeats} interleaved runs; best times:")
+    print(f"edge-aware warp (tau 1 px, width 3), {repeats} interleaved runs; EA/plain as the median of the "
+          "ratios of adjacent runs (robust to the load drifting between runs)")
     ok = True
     for b in backends:
         p, e = min(times[(b, "plain")]), min(times[(b, "ea")])
-        med = np.median(times[(b, "ea")]) / np.median(times[(b, "plain")])
-        print(f"  {b:6s}: plain {p:7.2f} ms, EA {e:7.2f} ms -> EA/plain {e / p:.2f} (medians {med:.2f}); "
+        paired = np.array(times[(b, "ea")]) / np.array(times[(b, "plain")])
+        q25, med, q75 = np.percentile(paired, [25, 50, 75])
+        print(f"  {b:6s}: best plain {p:7.2f} ms, EA {e:7.2f} ms; EA/plain {med:.2f} (quartiles {q25:.2f}-{q75:.2f}); "
               f"stereo-from-mono's {SFM_EA_MS:.0f} / {SFM_PLAIN_MS:.0f} ms -> {SFM_EA_MS / e:.0f}x (EA), "
-              f"{SFM_PLAIN_MS / p:.0f}x (plain)")
+              f"{SFM_PLAIN_MS / p:.0f}x (plain), best times")
         if b == "kernel":
-            ok = e / p <= 1.5
-            print("PASS" if ok else "FAIL", "(kernel EA warp <= 1.5x the plain warp, best times)")
+            ok = med <= 1.5
+            print("PASS" if ok else "FAIL", "(kernel EA warp <= 1.5x the plain warp, median paired ratio)")
     return ok
 
 
