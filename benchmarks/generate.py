@@ -215,8 +215,8 @@ def encode_choices(h: int = 480, w: int = 640, n: int = 6) -> None:
         planes = [np.frombuffer(r, np.uint8).reshape(-1, 4).T.copy().tobytes() for r in raws]  # byte planes
         codecs = {"lz4": pa.Codec("lz4"), "snappy": pa.Codec("snappy"), "zstd1": pa.Codec("zstd", compression_level=1),
                   "zstd3": pa.Codec("zstd", compression_level=3)}
-        cands = {name: (lambda c=c: [c.compress(r, asbytes=True) for r in raws]) for name, c in codecs.items()}
-        cands["byte-planes+zstd1"] = lambda: [codecs["zstd1"].compress(p, asbytes=True) for p in planes]
+        cands = {name: (lambda c=c, rs=raws: [c.compress(r, asbytes=True) for r in rs]) for name, c in codecs.items()}
+        cands["byte-planes+zstd1"] = lambda z=codecs["zstd1"], pl=planes: [z.compress(p, asbytes=True) for p in pl]
         enc = interleaved(cands)
         print(f"  {col + ' raw (current)':26s} {0:8.2f} {0:8.2f} {sum(map(len, raws)) / n / 1e3:8.1f}")
         for name, (te, comp) in enc.items():

@@ -140,8 +140,8 @@ def edge_aware_warp(img, disp, backends, repeats) -> bool:
     times = {(b, k): [] for b in backends for k in ("plain", "ea")}
     for _ in range(repeats):
         for b in backends:
-            times[(b, "plain")].append(timeit(lambda: forward_warp(img, disp, backend=b), 1)[0])
-            times[(b, "ea")].append(timeit(lambda: warp_with_edges(img, disp, 1.0, 3, backend=b), 1)[0])
+            times[(b, "plain")].append(timeit(lambda b=b: forward_warp(img, disp, backend=b), 1)[0])
+            times[(b, "ea")].append(timeit(lambda b=b: warp_with_edges(img, disp, 1.0, 3, backend=b), 1)[0])
     print(f"edge-aware warp (tau 1 px, width 3), {repeats} interleaved runs; EA/plain as the median of the "
           "ratios of adjacent runs (robust to the load drifting between runs)")
     ok = True

@@ -37,8 +37,16 @@ from pathlib import Path
 import pyarrow as pa
 import pyarrow.parquet as pq
 
-from booster.data.manifest import (MANIFEST_NAME, Manifest, Reject, ShardInfo, fsync_dir, read_manifest,
-                                   sha256_file, write_manifest)
+from booster.data.manifest import (
+    MANIFEST_NAME,
+    Manifest,
+    Reject,
+    ShardInfo,
+    fsync_dir,
+    read_manifest,
+    sha256_file,
+    write_manifest,
+)
 from booster.data.schema import COMPRESSION, SCHEMA, SCHEMA_VERSION
 from booster.errors import DataError
 
@@ -202,7 +210,7 @@ class ManifestAssembler:
         """A shard a writer completed (its ids and per-row sources, for the counts and done ids)."""
         dup = self.stored_ids & set(ids)
         if dup:
-            raise DataError(f"shard {info.name} repeats stored ids, e.g. '{sorted(dup)[0]}'")
+            raise DataError(f"shard {info.name} repeats stored ids, e.g. '{min(dup)}'")
         self._new_shards.append(info)
         self._new_sources.update(sources)
         self.stored_ids.update(ids)

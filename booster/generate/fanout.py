@@ -26,7 +26,13 @@ import time
 from pathlib import Path
 
 from booster.generate.config import GenerateConfig
-from booster.generate.stages import DepthStage, InpaintStage, read_batch, warp_batch, write_batch
+from booster.generate.stages import (
+    DepthStage,
+    InpaintStage,
+    read_batch,
+    warp_batch,
+    write_batch,
+)
 
 
 def job_hash(cfg: GenerateConfig, inputs_desc: dict) -> str:

@@ -29,7 +29,13 @@ import numpy as np
 from booster.data.schema import COLUMNS, encode_sample
 from booster.generate.config import GenerateConfig
 from booster.generate.inputs import InputRejected, load_item
-from booster.generate.single_view import Warped, assemble, donor_index, inpaint_seed, scale_and_warp
+from booster.generate.single_view import (
+    Warped,
+    assemble,
+    donor_index,
+    inpaint_seed,
+    scale_and_warp,
+)
 
 
 def _reason(err: Exception) -> str:
@@ -49,7 +55,7 @@ def _text(values) -> np.ndarray:
     return np.array([str(v) for v in values], dtype=object)
 
 
-def _empty_like_kind(a: np.ndarray) -> np.ndarray:
+def _empty_placeholder(a: np.ndarray) -> np.ndarray:
     return np.zeros((0,) * a.ndim if a.ndim < 3 else (0, 0) + a.shape[2:], a.dtype)
 
 
@@ -146,7 +152,7 @@ def warp_batch(batch: dict, cfg_json: str) -> dict:
             if wp is not None:
                 v = getattr(wp, f)
             else:
-                v = _empty_like_kind(t) if isinstance(t, np.ndarray) else type(t)(0)
+                v = _empty_placeholder(t) if isinstance(t, np.ndarray) else type(t)(0)
             cols[f].append(v)
     out = {"id": batch["id"], "error": _text(errs), "image": batch["image"], "prov": batch["prov"]}
     for f in _WARP_FIELDS:

@@ -47,7 +47,7 @@ def _load():
     except ImportError as exc:  # optional dependency: the numpy path is used instead
         _import_error = f"numba is not installed ({exc})"
         return None
-    opts = dict(nogil=True, error_model="numpy")
+    opts = {"nogil": True, "error_model": "numpy"}
     try:  # cached on disk next to this file; a read-only install compiles once per process instead
         jit = numba.njit(cache=True, **opts)
         _plain_row, _carry_row = jit(_plain_row_py), jit(_carry_row_py)
@@ -160,7 +160,7 @@ def _plain_row_py(img, d, ok, y, eps, round_out, out, wsum, holes, nonocc, thr, 
 
 
 def _warp_rows_py(img, d, ok, eps, round_out, out, wsum, holes, nonocc):  # pragma: no cover - compiled by numba
-    h, w, c = img.shape
+    h, w = d.shape
     # scratch for one row. Right pixels are indexed p = column + 2 over a padded row of w + 4 (columns
     # -2 .. w + 1), so that every contribution has a slot and the pads are simply never accepted
     thr = np.empty(w + 4, np.float32)  # z-buffer, then acceptance threshold (winner - eps)
@@ -281,7 +281,7 @@ def _carry_row_py(img, d, y, eps, tau, width, round_out, out, holes, edge, carri
 
 def _warp_rows_ea_py(img, d, eps, tau, width, round_out, out, holes, holes_plain, nonocc, edge,
                      carried):  # pragma: no cover - compiled by numba
-    h, w, c = img.shape
+    h, w = d.shape
     thr = np.empty(w + 4, np.float32)
     ps = np.empty(w, np.int64)
     fs = np.empty(w, np.float32)

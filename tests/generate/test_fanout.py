@@ -67,7 +67,7 @@ def test_generate_procedural_resume_after_crash_equals_uninterrupted(ray_session
     ra, rb = _rows_by_id(tmp_path / "full"), _rows_by_id(tmp_path / "crash")
     assert sorted(ra) == sorted(rb) == sorted(i["id"] for i in items)
     assert ra == rb  # every column of every row, bit for bit
-    a, st_a = _by_id(tmp_path / "full")
+    a, _ = _by_id(tmp_path / "full")
     b, st_b = _by_id(tmp_path / "crash")
     for k in a:
         _same(a[k], b[k])

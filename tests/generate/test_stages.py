@@ -6,7 +6,14 @@ import numpy as np
 
 from booster.generate.config import GenerateConfig
 from booster.generate.inputs import procedural_items
-from booster.generate.stages import DepthStage, InpaintStage, read_batch, warp_batch, warped_of, write_batch
+from booster.generate.stages import (
+    DepthStage,
+    InpaintStage,
+    read_batch,
+    warp_batch,
+    warped_of,
+    write_batch,
+)
 
 PROC = (40, 64)
 
