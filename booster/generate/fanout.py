@@ -183,8 +183,9 @@ def run_generate(items: list[dict], out: str | Path, cfg: GenerateConfig, inputs
     from booster.data.manifest import ShardInfo
     from booster.data.shard_sink import ManifestAssembler
 
-    if not ray.is_initialized():
-        ray.init(configure_logging=False, log_to_driver=False)
+    from booster.runtime.ray_session import data_context, ensure_ray
+
+    ensure_ray()
     ids = [it["id"] for it in items]
     if len(set(ids)) != len(ids):
         from booster.errors import DataError
@@ -198,11 +199,8 @@ def run_generate(items: list[dict], out: str | Path, cfg: GenerateConfig, inputs
     done = asm.done_ids
     todo = [it for it in items if it["id"] not in done]
     if todo:
-        import ray.data
-
-        ctx = ray.data.DataContext.get_current()
-        saved = (ctx.execution_options.preserve_order, ctx.enable_progress_bars)
-        try:
+        # build_dataset sets the order and the progress bars; they are restored as found afterwards
+        with data_context(preserve_order=False, enable_progress_bars=False):
             # the background fill's donors: every input, put in the object store once
             donor_ref = ray.put(items) if cfg.inpaint == "background" else None
             ds = build_dataset(todo, cfg, donor_ref, out, store_hash, proc_shape)
@@ -233,8 +231,6 @@ def run_generate(items: list[dict], out: str | Path, cfg: GenerateConfig, inputs
             finally:
                 asm.merge(force=True)  # whatever was written is listed, also when the job fails
             bar.close()
-        finally:
-            ctx.execution_options.preserve_order, ctx.enable_progress_bars = saved  # as found
         t_end = time.perf_counter()
         rate = n / max(t_end - t0, 1e-9)
         steady = (n - n_first) / max(t_end - t_first, 1e-9) if t_first is not None and n > n_first else rate

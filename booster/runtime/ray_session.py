@@ -46,19 +46,22 @@ def ensure_ray(address: str | None = None, *, log_to_driver: bool = False, local
 
 
 @contextmanager
-def data_context(**execution_options: Any) -> Iterator[Any]:
-    """Set Ray Data ``DataContext.execution_options`` fields for the block, restoring them after.
+def data_context(**settings: Any) -> Iterator[Any]:
+    """Set Ray Data context settings for the block and restore them after: a name of
+    ``DataContext.execution_options`` (``preserve_order``) is set there, any other on the ``DataContext``
+    itself (``enable_progress_bars``).
 
     ``with data_context(preserve_order=True): ...``
     """
-    import ray
+    import ray.data
 
     ctx = ray.data.DataContext.get_current()
-    saved = {k: getattr(ctx.execution_options, k) for k in execution_options}
+    targets = {k: ctx.execution_options if hasattr(ctx.execution_options, k) else ctx for k in settings}
+    saved = {k: getattr(t, k) for k, t in targets.items()}
     try:
-        for k, v in execution_options.items():
-            setattr(ctx.execution_options, k, v)
+        for k, v in settings.items():
+            setattr(targets[k], k, v)
         yield ctx
     finally:
         for k, v in saved.items():
-            setattr(ctx.execution_options, k, v)
+            setattr(targets[k], k, v)
