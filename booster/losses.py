@@ -2,8 +2,8 @@
 
 Paper, "Learning from Sparse Images":
 
-* ``L_sparse`` — L1 between prediction and ground truth on the valid pixels only (``gt > 0`` and
-  ``gt < max_disp``, AND the sample's ``valid`` mask). Dense synthetic/generated ground truth is the
+* ``L_sparse`` — L1 between prediction and ground truth on the valid pixels only (the sample's
+  ``valid`` mask and ``0 <= gt < max_disp``; without a mask ``0 < gt < max_disp``). Dense synthetic/generated ground truth is the
   same loss with (almost) every pixel valid. As in IGEV / StereoBase it is applied to every GRU
   prediction ``i = 0..N-1`` with weight ``gamma ** (N - i - 1)`` (the last prediction has weight 1),
   plus a smooth-L1 term on the initial disparity ``init_disp``.
@@ -11,7 +11,9 @@ Paper, "Learning from Sparse Images":
   ``sum (a * D_pred + b - D_mono)^2`` over the fit pixels; pixels whose squared residual is above the
   ``quantile``-quantile are dropped (the paper's ``M_l`` with ``tau_l = Q(.)``); ``(a', b')`` is refit on
   the rest and the loss is ``mean (a' * D_pred + b' - D_mono)^2`` over those kept pixels.
-* ``L = L_sparse + beta * L_DSSI``, DSSI only for the samples that carry a mono label (``has_mono``).
+* ``L = L_sparse + beta * L_DSSI``, DSSI only for the samples whose source is flagged for it (the batch's
+  ``dssi`` flags, from ``StoreSpec.dssi``: on for the pseudo-labelled sparse real source, off for dense
+  sources, whose ground truth already is dense).
 
 Reductions. Every term is first computed **per sample** (a masked mean over that sample's pixels) and
 the batch loss is the mean over the batch of the per-sample totals: each image weighs the same whatever
@@ -48,6 +50,12 @@ import torch.nn.functional as F
 DEFAULT_GAMMA = 0.9
 DEFAULT_MAX_DISP = 192.0
 DEFAULT_DSSI_QUANTILE = 0.9
+#: ``"disparity"``: L_DSSI times sg(var(D_pred) / var(D_mono)) over the kept pixels (pixel^2 units);
+#: ``"mono"``: the paper's formula as written, in the squared units of the mono map (see module docstring)
+DSSI_UNITS = ("disparity", "mono")
+DEFAULT_DSSI_UNITS = "disparity"
+#: beta of ``L = L_sparse + beta * L_DSSI`` (the paper does not give it; chosen by benchmarks/dssi.py)
+DEFAULT_DSSI_BETA = 1.0
 _VAR_REL_EPS = 1e-10
 _VAR_ABS_EPS = 1e-20
 
@@ -63,11 +71,12 @@ def _masked_mean_per_sample(x: torch.Tensor, mask: torch.Tensor) -> tuple[torch.
 
 
 def gt_mask(gt: torch.Tensor, valid: torch.Tensor | None, max_disp: float) -> torch.Tensor:
-    """(B,1,H,W) bool: ``valid`` (if given) AND ``gt > 0`` AND ``gt < max_disp`` AND finite."""
-    m = torch.isfinite(gt) & (gt > 0) & (gt < max_disp)
+    """(B,1,H,W) bool: finite AND ``gt < max_disp`` AND, with a ``valid`` mask, ``valid AND gt >= 0``
+    (the mask is authoritative: disparity 0 = at infinity, e.g. DiffMFS's farthest pixels), else ``gt > 0``."""
+    m = torch.isfinite(gt) & (gt < max_disp)
     if valid is not None:
-        m &= valid > 0.5
-    return m
+        return m & (valid > 0.5) & (gt >= 0)
+    return m & (gt > 0)
 
 
 # --------------------------------------------------------------------------------- sequence loss
@@ -149,13 +158,18 @@ def dssi_loss_per_sample(
     mono: torch.Tensor,
     valid: torch.Tensor | None = None,
     quantile: float = DEFAULT_DSSI_QUANTILE,
+    units: str = DEFAULT_DSSI_UNITS,
 ) -> tuple[torch.Tensor, torch.Tensor]:
     """DSSI per sample. pred, mono: (B,1,H,W) (or (B,H,W)); valid: same shape or None (all pixels).
 
+    ``units``: ``"mono"`` (squared mono-map units, the paper's formula) or ``"disparity"`` (that loss times
+    the detached ``var(pred) / var(mono)`` over the kept pixels: squared pixels of the prediction).
     Returns ``(loss (B,), used (B,) bool)``; ``used`` is False (and loss 0) for samples with < 2 fit pixels.
     """
     if not 0.0 < quantile <= 1.0:
         raise ValueError(f"dssi quantile must be in (0, 1], got {quantile}")
+    if units not in DSSI_UNITS:
+        raise ValueError(f"dssi units must be one of {DSSI_UNITS}, got {units!r}")
     b = pred.shape[0]
     p = pred.float().reshape(b, -1)
     y = mono.float().reshape(b, -1)
@@ -175,9 +189,24 @@ def dssi_loss_per_sample(
     a2, b2, n2 = _affine_fit(p, y, keep)
     res = (a2[:, None] * p + b2[:, None] - y) * keep
     loss = (res * res).sum(dim=1) / n2.clamp_min(1.0)
+    if units == "disparity":
+        loss = loss * _spread_ratio(p.detach(), y, keep)
     used = m.sum(dim=1) >= 2
     loss = torch.where(used, loss, torch.zeros_like(loss))
     return loss, used
+
+
+def _spread_ratio(p: torch.Tensor, y: torch.Tensor, m: torch.Tensor) -> torch.Tensor:
+    """Per row ``var(p) / var(y)`` over the pixels of m (B, N) -> (B,); 0 where y is constant there."""
+    nc = m.sum(dim=1).clamp_min(1.0)
+
+    def var(x: torch.Tensor) -> torch.Tensor:
+        mean = (x * m).sum(dim=1) / nc
+        return (((x - mean[:, None]) * m) ** 2).sum(dim=1) / nc
+
+    vy = var(y)
+    ok = vy > _VAR_ABS_EPS
+    return torch.where(ok, var(p) / torch.where(ok, vy, torch.ones_like(vy)), torch.zeros_like(vy))
 
 
 def dssi_loss(
@@ -185,9 +214,10 @@ def dssi_loss(
     mono: torch.Tensor,
     valid: torch.Tensor | None = None,
     quantile: float = DEFAULT_DSSI_QUANTILE,
+    units: str = DEFAULT_DSSI_UNITS,
 ) -> torch.Tensor:
     """Scalar: mean DSSI over the samples that have >= 2 fit pixels (0 if none)."""
-    loss, used = dssi_loss_per_sample(pred, mono, valid, quantile)
+    loss, used = dssi_loss_per_sample(pred, mono, valid, quantile, units)
     u = used.float()
     return (loss * u).sum() / u.sum().clamp_min(1.0)
 
@@ -202,44 +232,60 @@ def _cfg_get(cfg: Any, name: str, default: Any) -> Any:
 
 
 def loss_per_sample(outputs: Mapping[str, Any], batch: Mapping[str, Any], cfg: Any = None) -> dict[str, torch.Tensor]:
-    """Per-sample terms (B,): ``sequence``, ``init``, ``dssi`` (0 without mono), ``total``, ``epe``.
+    """Per-sample terms (B,): ``sequence``, ``init``, ``dssi`` (0 where the sample is not flagged), ``total``, ``epe``.
 
-    batch: ``disp`` (B,1,H,W), ``valid`` (B,1,H,W), optional ``mono`` (B,1,H,W) and ``has_mono`` (B,) bool.
+    batch: ``disp`` (B,1,H,W), ``valid`` (B,1,H,W), optional ``mono`` (B,1,H,W) and ``dssi`` (B,) bool —
+    the per-source DSSI flag of each sample (``StoreSpec.dssi``); no ``dssi`` key = no DSSI term. A flagged
+    sample must carry its mono label (``has_mono``, when the batch says): ValueError otherwise.
     cfg: a :class:`booster.train.config.LossConfig`, a mapping with the same names, or None (defaults).
     """
     gamma = _cfg_get(cfg, "gamma", DEFAULT_GAMMA)
     max_disp = _cfg_get(cfg, "max_disp", DEFAULT_MAX_DISP)
     init_weight = _cfg_get(cfg, "init_weight", 1.0)
-    beta = _cfg_get(cfg, "beta", 1.0)
+    beta = _cfg_get(cfg, "beta", DEFAULT_DSSI_BETA)
     q = _cfg_get(cfg, "dssi_quantile", DEFAULT_DSSI_QUANTILE)
+    units = _cfg_get(cfg, "dssi_units", DEFAULT_DSSI_UNITS)
     terms = sequence_loss_per_sample(outputs, batch["disp"], batch.get("valid"), gamma, max_disp, init_weight)
     total = terms["sequence"] + terms["init"]
     pred = outputs["disp"]
     dssi = torch.zeros_like(total)
-    has_mono = batch.get("has_mono")
-    if beta != 0 and has_mono is not None and batch.get("mono") is not None:
-        hm = torch.as_tensor(has_mono, device=pred.device).bool().reshape(-1)
-        if bool(hm.any()):
-            d, used = dssi_loss_per_sample(pred, batch["mono"], None, q)
-            dssi = torch.where(hm & used, d, torch.zeros_like(d))
-            total = total + beta * dssi
+    flag = dssi_flags(batch, pred.device)
+    if beta != 0 and bool(flag.any()):
+        if batch.get("mono") is None:
+            raise ValueError("batch: samples are flagged for DSSI but the batch has no 'mono' labels")
+        d, used = dssi_loss_per_sample(pred, batch["mono"], None, q, units)
+        dssi = torch.where(flag & used, d, torch.zeros_like(d))
+        total = total + beta * dssi
     return {"sequence": terms["sequence"], "init": terms["init"], "dssi": dssi, "total": total, "epe": terms["epe"]}
 
 
-def total_loss(outputs: Mapping[str, Any], batch: Mapping[str, Any], cfg: Any = None) -> tuple[torch.Tensor, dict[str, Any]]:
-    """``(loss, terms)``: loss = batch mean of ``sequence + init + beta * has_mono * dssi`` (scalar, grad).
+def dssi_flags(batch: Mapping[str, Any], device: torch.device | str = "cpu") -> torch.Tensor:
+    """(B,) bool: which samples of ``batch`` get the DSSI term (``batch["dssi"]``; all False without it).
 
-    ``terms`` (all detached): scalars ``sequence``, ``init``, ``dssi`` (mean over has_mono samples),
+    ValueError if a flagged sample has ``has_mono`` False (a flagged store without mono labels)."""
+    b = batch["disp"].shape[0]
+    if batch.get("dssi") is None:
+        return torch.zeros(b, dtype=torch.bool, device=device)
+    flag = torch.as_tensor(batch["dssi"], device=device).bool().reshape(-1)
+    hm = batch.get("has_mono")
+    if hm is not None and bool((flag & ~torch.as_tensor(hm, device=device).bool().reshape(-1)).any()):
+        raise ValueError("batch: a sample flagged for DSSI has no mono label (has_mono is False)")
+    return flag
+
+
+def total_loss(outputs: Mapping[str, Any], batch: Mapping[str, Any], cfg: Any = None) -> tuple[torch.Tensor, dict[str, Any]]:
+    """``(loss, terms)``: loss = batch mean of ``sequence + init + beta * dssi_flag * dssi`` (scalar, grad).
+
+    ``terms`` (all detached): scalars ``sequence``, ``init``, ``dssi`` (mean over the flagged samples),
     ``epe``, ``total``; and ``per_sample`` — the (B,) per-sample totals, for losses by source.
     """
     ps = loss_per_sample(outputs, batch, cfg)
     loss = ps["total"].mean()
-    hm = batch.get("has_mono")
-    n_mono = torch.as_tensor(hm).bool().sum().item() if hm is not None else 0
+    n_flagged = int(dssi_flags(batch).sum().item())
     terms: dict[str, Any] = {
         "sequence": ps["sequence"].detach().mean(),
         "init": ps["init"].detach().mean(),
-        "dssi": ps["dssi"].detach().sum() / max(n_mono, 1),
+        "dssi": ps["dssi"].detach().sum() / max(n_flagged, 1),
         "epe": ps["epe"].detach().mean(),
         "total": loss.detach(),
         "per_sample": ps["total"].detach(),

@@ -18,9 +18,11 @@ which gives the same pixels for a fraction of the cost):
 
 Resizing follows OpenCV's pixel-centre convention (``x' = (x + 0.5) s - 0.5``) for images and
 disparity alike, so a left pixel ``x`` matching right pixel ``x - d`` maps to ``x' `` matching
-``x' - s_x d``. Ground truth: a dense map (every pixel valid) is resized bilinearly; a map with
-invalid pixels (sparse LiDAR, occlusion holes) is resized with centre-aligned nearest neighbour, so
-no invalid zero is ever blended into a valid value. ``valid``/``nonocc`` use nearest; ``mono`` bilinear.
+``x' - s_x d``. Ground truth: a dense map (every pixel valid, by :meth:`StereoSample.valid_mask`: an
+explicit mask may mark disparity-0 pixels valid, as DiffMFS does for its farthest pixels) is resized
+bilinearly; a map with invalid pixels (sparse LiDAR, occlusion holes) is resized with centre-aligned
+nearest neighbour, so no invalid zero is ever blended into a valid value. ``valid``/``nonocc`` use
+nearest; ``mono`` bilinear.
 """
 
 from __future__ import annotations
@@ -85,15 +87,15 @@ def resize_disparity(
 ) -> tuple[np.ndarray, np.ndarray | None]:
     """Resize a left-view disparity map and its valid mask; values are multiplied by the x scale.
 
-    Dense (no invalid pixel): bilinear. Otherwise centre-aligned nearest neighbour, so resized valid
-    pixels hold exactly (scaled) source values and invalid pixels stay 0 / False.
+    Valid pixels: ``valid AND disp >= 0`` with a mask (disparity 0 = at infinity is valid), else
+    ``disp > 0`` (the rule of :meth:`StereoSample.valid_mask`). Dense (no invalid pixel): bilinear.
+    Otherwise centre-aligned nearest neighbour, so resized valid pixels hold exactly (scaled) source
+    values and invalid pixels stay 0 / False.
     """
     h, w = disp.shape
     size = (max(1, int(round(w * sx))), max(1, int(round(h * sy))))
     ex_sx = size[0] / w
-    ok = (disp > 0) & np.isfinite(disp)
-    if valid is not None:
-        ok &= valid
+    ok = np.isfinite(disp) & ((disp >= 0) & valid if valid is not None else disp > 0)
     dense = bool(ok.all())
     interp = cv2.INTER_LINEAR if dense else cv2.INTER_NEAREST_EXACT
     d = np.where(ok, disp, 0).astype(np.float32)

@@ -5,7 +5,9 @@ Conventions (the whole project relies on them):
 * ``left``/``right``: (H, W, 3) uint8 RGB.
 * ``disp``: (H, W) float32 disparity of the **left** view in pixels, x_right = x_left - disp.
   **Invalid = 0.** Readers turn inf/NaN/negative values into 0. ``None`` when a sample has no ground truth.
-* ``valid``: optional (H, W) bool; when ``None`` the valid set is ``disp > 0``.
+* ``valid``: optional (H, W) bool; when ``None`` the valid set is ``disp > 0``. An explicit mask is
+  authoritative: a pixel it marks valid with disparity exactly 0 (a point at infinity, e.g. the farthest
+  pixels of a DiffMFS sample, ``alpha * mono`` with ``mono = 0`` there) is valid ground truth.
 * ``nonocc``: optional (H, W) bool, True where the left pixel is visible in the right view.
 * ``mono``: optional (H, W) float32 relative (inverse-depth-like) disparity in [0, 1]; the monocular
   pseudo-label used by the DSSI loss. Larger = nearer.
@@ -37,13 +39,13 @@ class StereoSample:
         return int(self.left.shape[0]), int(self.left.shape[1])
 
     def valid_mask(self) -> np.ndarray:
-        """(H, W) bool: pixels with usable ground truth (explicit mask AND disp > 0 and finite)."""
+        """(H, W) bool: pixels with usable ground truth: ``valid AND disp >= 0`` with an explicit mask
+        (0 = at infinity), else ``disp > 0`` (0 = invalid); always finite."""
         if self.disp is None:
             return np.zeros(self.shape, dtype=bool)
-        m = np.isfinite(self.disp) & (self.disp > 0)
         if self.valid is not None:
-            m &= self.valid
-        return m
+            return np.isfinite(self.disp) & (self.disp >= 0) & self.valid
+        return np.isfinite(self.disp) & (self.disp > 0)
 
     def validate(self) -> "StereoSample":
         """Check dtypes and shapes; raise ValueError naming the sample and the field. Returns self."""

@@ -66,7 +66,9 @@ def donor_index(config: GenerateConfig, sample_id: str, n: int) -> int:
 def assemble(sample_id: str, image: np.ndarray, wp: Warped, right: np.ndarray, config: GenerateConfig,
              depth_name: str, extra_prov: dict | None = None) -> StereoSample:
     disp = wp.disp.copy()
-    valid = wp.nonocc.copy() if config.inpaint == "none" else None
+    # explicit mask: the farthest pixels have disparity exactly 0 (alpha * mono, mono = 0 there) and are valid
+    # ground truth (a store reads 0 without a mask as invalid); with no inpainting the holes are not
+    valid = wp.nonocc.copy() if config.inpaint == "none" else np.ones(disp.shape, dtype=bool)
     prov = {
         "generator": "diffmfs", "alpha": float(wp.alpha), "seed": int(config.seed), "unit": config.unit,
         "dmin": config.dmin, "dmax": config.dmax, "depth": depth_name, "inpaint": config.inpaint,

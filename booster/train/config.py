@@ -14,7 +14,8 @@ from pydantic import Field, model_validator
 
 from booster.config import Config
 from booster.data.augment import AugmentConfig
-from booster.losses import DEFAULT_DSSI_QUANTILE, DEFAULT_GAMMA, DEFAULT_MAX_DISP
+from booster.losses import (DEFAULT_DSSI_BETA, DEFAULT_DSSI_QUANTILE, DEFAULT_DSSI_UNITS, DEFAULT_GAMMA,
+                            DEFAULT_MAX_DISP)
 
 
 class ModelSpec(Config):
@@ -26,15 +27,21 @@ class StoreSpec(Config):
     path: str = Field(..., description="directory of a Parquet stereo store (manifest.json + shards)")
     ratio: float = Field(1.0, description="sampling weight relative to the other stores (>= 0)")
     name: str | None = Field(None, description="name used in logs (default: the directory name)")
-    dssi: bool = Field(True, description="apply the DSSI loss to this store's samples that carry a mono label")
+    dssi: bool = Field(
+        False, description="apply the DSSI loss to this store's samples (each must carry a mono label). The paper "
+        "applies it to the pseudo-labelled sparse real data only: true there, false for dense sources")
 
 
 class LossConfig(Config):
     gamma: float = Field(DEFAULT_GAMMA, gt=0, le=1, description="sequence weight gamma^(N-i-1)")
     max_disp: float = Field(DEFAULT_MAX_DISP, gt=0, description="ground truth >= this is ignored")
     init_weight: float = Field(1.0, ge=0, description="weight of the smooth-L1 init_disp term")
-    beta: float = Field(1.0, ge=0, description="DSSI factor: L = L_sparse + beta * L_DSSI (not given in the paper)")
+    beta: float = Field(DEFAULT_DSSI_BETA, ge=0, description="DSSI factor: L = L_sparse + beta * L_DSSI (not given "
+                        "in the paper; the default is chosen by benchmarks/dssi.py, docs/notes/train.md)")
     dssi_quantile: float = Field(DEFAULT_DSSI_QUANTILE, gt=0, le=1, description="DSSI keep quantile")
+    dssi_units: Literal["disparity", "mono"] = Field(
+        DEFAULT_DSSI_UNITS, description="disparity: L_DSSI x sg(var(pred)/var(mono)) (squared pixels, comparable "
+        "with L_sparse); mono: the paper's formula in the mono map's squared [0, 1] units")
 
 
 class MlflowSpec(Config):

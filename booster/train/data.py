@@ -9,8 +9,9 @@ Each draw's augmentation uses ``np.random.default_rng(draw.seed)`` — the seed 
 so a batch is the same whatever loader process built it and whether the run was resumed.
 
 Items follow ``StereoTorchDataset``'s item layout (``left``, ``right``, ``disp``, ``valid``, ``mono``,
-``has_mono``, ``source``, ``id``) plus ``store``: the index of the store in ``TrainConfig.stores``;
-``has_mono`` is False for stores configured with ``dssi: false``.
+``has_mono``, ``source``, ``id``) plus ``store``: the index of the store in ``TrainConfig.stores``, and
+``dssi``: the store's DSSI flag (``StoreSpec.dssi``), which alone decides whether the sample gets the DSSI
+term. A flagged store's sample without a mono label is a DataError naming the store and the sample.
 """
 
 from __future__ import annotations
@@ -21,16 +22,25 @@ import numpy as np
 import torch
 
 from booster.data.augment import StereoAugment, center_crop
+from booster.errors import DataError
 from booster.data.mixing import MixedDataset, MixedSampler
 
 
 def check_stores(cfg) -> None:
     """Open every training (and validation) store once, so a missing or damaged one is a DataError naming
-    its path before any worker, MLflow run or output directory is created."""
-    for s in cfg.stores:
-        open_store(s.path)
+    its path before any worker, MLflow run or output directory is created; a store flagged ``dssi: true``
+    must carry mono labels (its first sample is read to check)."""
+    for i, s in enumerate(cfg.stores):
+        store = open_store(s.path)
+        if s.dssi and len(store) and store[0].mono is None:
+            raise DataError(_no_mono(cfg.store_name(i), s.path, store[0].id))
     if getattr(cfg, "validation_store", None):
         open_store(cfg.validation_store)
+
+
+def _no_mono(name: str, path: str, sample_id: str) -> str:
+    return (f"store '{name}' ({path}) is flagged dssi: true but sample '{sample_id}' has no mono label; "
+            "pseudo-label the store (stage pseudo_label) or set dssi: false for it")
 
 
 def open_store(path: str):
@@ -42,19 +52,22 @@ def open_store(path: str):
 class _DrawItem:
     """Picklable ``item_fn`` for :class:`MixedDataset`: read, augment with the draw's seed, to tensors."""
 
-    def __init__(self, augment: StereoAugment | None, dssi: list[bool]) -> None:
+    def __init__(self, augment: StereoAugment | None, dssi: list[bool], names: list[str] | None = None) -> None:
         self.augment = augment
         self.dssi = dssi
+        self.names = names or [str(i) for i in range(len(dssi))]
 
     def __call__(self, store: Any, index: int, seed: int, store_id: int) -> dict[str, Any]:
         from booster.data.torch_dataset import sample_to_item
 
         sample = store[index]
+        if self.dssi[store_id] and sample.mono is None:
+            raise DataError(_no_mono(self.names[store_id], str(getattr(store, "path", "?")), sample.id))
         if self.augment is not None:
             sample = self.augment(sample, np.random.default_rng(seed))
         item = sample_to_item(sample)
         item["store"] = torch.tensor(store_id, dtype=torch.int64)
-        item["has_mono"] = item["has_mono"] & bool(self.dssi[store_id])  # DSSI switched off per store
+        item["dssi"] = torch.tensor(bool(self.dssi[store_id]))  # the source's flag, not "has a mono map"
         return item
 
 
@@ -78,7 +91,8 @@ class BatchStream:
         self.batch = cfg.micro_batch
         if len(self.sampler) < self.batch:
             raise ValueError(f"an epoch gives each worker {len(self.sampler)} samples, fewer than its batch {self.batch}")
-        self.dataset = _StoreDataset(self.stores, item_fn=_DrawItem(StereoAugment(cfg.augment), [s.dssi for s in cfg.stores]))
+        self.dataset = _StoreDataset(self.stores, item_fn=_DrawItem(
+            StereoAugment(cfg.augment), [s.dssi for s in cfg.stores], [cfg.store_name(i) for i in range(len(cfg.stores))]))
         self.loader = torch.utils.data.DataLoader(
             self.dataset, batch_size=self.batch, sampler=self.sampler, drop_last=True,
             num_workers=cfg.num_workers, persistent_workers=cfg.num_workers > 0,

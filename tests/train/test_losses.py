@@ -28,18 +28,34 @@ def test_sequence_weights_by_hand():
 
 
 def test_sequence_mask_excludes_invalid_and_large_gt():
-    gt = torch.tensor([[[[0.0, 5.0], [300.0, 7.0]]]])  # 0 invalid, 300 >= max_disp
-    valid = torch.tensor([[[[1.0, 1.0], [1.0, 0.0]]]])  # last pixel masked explicitly
+    gt = torch.tensor([[[[0.0, 5.0], [300.0, 7.0]]]])  # 0 invalid (no mask), 300 >= max_disp
     pred = torch.tensor([[[[100.0, 6.0], [100.0, 100.0]]]])
+    t = sequence_loss_per_sample({"disp_preds": [pred], "disp": pred}, gt, None, max_disp=192)
+    assert t["sequence"].item() == pytest.approx((1.0 + 93.0) / 2)  # 5 -> 6 and 7 -> 100
+    assert t["valid_px"].item() == 2
+    valid = torch.tensor([[[[0.0, 1.0], [1.0, 0.0]]]])  # an explicit mask drops the 0 and the 7
     t = sequence_loss_per_sample({"disp_preds": [pred], "disp": pred}, gt, valid, max_disp=192)
     assert t["sequence"].item() == pytest.approx(1.0)
     assert t["valid_px"].item() == 1
 
 
+def test_sequence_explicit_mask_keeps_zero_disparity():
+    """A pixel the mask marks valid with disparity exactly 0 (at infinity: DiffMFS's farthest pixels) is
+    supervised towards 0; without a mask 0 means invalid."""
+    gt = torch.tensor([[[[0.0, 4.0]]]])
+    pred = torch.tensor([[[[2.0, 4.0]]]])
+    masked = sequence_loss_per_sample({"disp": pred}, gt, torch.ones_like(gt))
+    assert masked["valid_px"].item() == 2 and masked["sequence"].item() == pytest.approx(1.0)  # (2 + 0) / 2
+    unmasked = sequence_loss_per_sample({"disp": pred}, gt, None)
+    assert unmasked["valid_px"].item() == 1 and unmasked["sequence"].item() == 0.0
+    negative = sequence_loss_per_sample({"disp": pred}, -gt - 1, torch.ones_like(gt))
+    assert negative["valid_px"].item() == 0  # negative disparity is never valid
+
+
 def test_sequence_no_valid_pixels_is_zero_and_finite_grad():
     gt = torch.zeros(2, 1, 4, 4)
     pred = torch.rand(2, 1, 4, 4, requires_grad=True)
-    loss = sequence_loss({"disp_preds": [pred], "disp": pred, "init_disp": pred}, gt, torch.ones_like(gt))
+    loss = sequence_loss({"disp_preds": [pred], "disp": pred, "init_disp": pred}, gt, torch.zeros_like(gt))
     loss.backward()
     assert loss.item() == 0.0
     assert torch.isfinite(pred.grad).all()
@@ -55,15 +71,42 @@ def test_dssi_zero_for_affine_map_of_mono(a, b):
     assert loss.max().item() < 1e-5 * mono.var().item()
 
 
-def test_dssi_invariant_to_scale_and_shift_of_pred():
+@pytest.mark.parametrize("units", ["mono", "disparity"])
+def test_dssi_invariant_to_shift_of_pred_and_scale_in_its_units(units):
+    """mono units: invariant to pred's scale and shift (the paper's formula). disparity units: invariant to
+    the shift, and scaling pred by s scales the loss by s^2 (squared pixels of the prediction)."""
     mono = _mono(seed=1)
     g = torch.Generator().manual_seed(2)
     pred = 20 * mono + 5 * torch.rand(mono.shape, generator=g)  # correlated, not affine
-    base = dssi_loss_per_sample(pred, mono)[0]
+    base = dssi_loss_per_sample(pred, mono, units=units)[0]
     assert base.min().item() > 1e-5
     for s, t in [(3.0, 0.0), (0.01, 7.0), (250.0, -40.0)]:
-        other = dssi_loss_per_sample(s * pred + t, mono)[0]
-        torch.testing.assert_close(other, base, rtol=1e-3, atol=1e-7)
+        other = dssi_loss_per_sample(s * pred + t, mono, units=units)[0]
+        expected = base if units == "mono" else base * s * s
+        torch.testing.assert_close(other, expected, rtol=1e-3, atol=1e-7)
+
+
+def test_dssi_disparity_units_is_the_pixel_residual_of_pred_from_mono():
+    """quantile 1 (no trimming): in disparity units the loss is var(pred) (1 - rho^2), the mean squared
+    residual (px^2) of the least-squares fit of pred from mono, checked with numpy's lstsq."""
+    import numpy as np
+
+    mono = _mono(b=2, seed=11)
+    g = torch.Generator().manual_seed(12)
+    pred = 30 * mono + 4 + 3 * torch.randn(mono.shape, generator=g)  # px: 30 px range, 3 px noise
+    loss = dssi_loss_per_sample(pred, mono, quantile=1.0, units="disparity")[0]
+    for i in range(2):
+        y = mono[i].reshape(-1).double().numpy()
+        p = pred[i].reshape(-1).double().numpy()
+        design = np.stack([y, np.ones_like(y)], axis=1)
+        res = p - design @ np.linalg.lstsq(design, p, rcond=None)[0]
+        assert loss[i].item() == pytest.approx(float(np.mean(res**2)), rel=1e-4)
+    assert 6.0 < loss.min().item() < 12.0  # ~ the 3 px noise, squared
+
+
+def test_dssi_units_rejects_unknown():
+    with pytest.raises(ValueError, match="units"):
+        dssi_loss_per_sample(_mono(), _mono(), units="metres")
 
 
 def test_dssi_removes_planted_outliers():
@@ -91,8 +134,9 @@ def test_dssi_valid_mask_restricts_fit():
     assert dssi_loss(pred_bad, mono, valid, quantile=1.0).item() < 1e-9
 
 
+@pytest.mark.parametrize("units", ["mono", "disparity"])
 @pytest.mark.parametrize("kind", ["constant_pred", "constant_both", "zeros", "one_pixel", "nan_mono"])
-def test_dssi_degenerate_inputs_finite(kind):
+def test_dssi_degenerate_inputs_finite(kind, units):
     mono = _mono(b=2, h=8, w=8, seed=6)
     pred = torch.full_like(mono, 7.0)
     valid = None
@@ -110,11 +154,13 @@ def test_dssi_degenerate_inputs_finite(kind):
         mono = mono.clone()
         mono[:, :, :2] = float("nan")
     pred = pred.clone().requires_grad_(True)
-    loss, used = dssi_loss_per_sample(pred, mono, valid)
+    loss, used = dssi_loss_per_sample(pred, mono, valid, units=units)
     loss.sum().backward()
     assert torch.isfinite(loss).all()
     assert torch.isfinite(pred.grad).all()
-    if kind == "constant_pred":
+    if kind == "constant_pred" and units == "disparity":
+        assert loss.abs().max().item() == 0.0  # a constant prediction has no spread: 0 px^2, no pull
+    elif kind == "constant_pred":
         # best constant fit: loss = variance of mono over the kept pixels (>= 0, <= full variance)
         full_var = mono.reshape(2, -1).var(dim=1, unbiased=False)
         assert (loss <= full_var + 1e-6).all() and (loss > 0).all()
@@ -139,17 +185,35 @@ def test_dssi_gradient_pushes_towards_mono():
     assert loss.item() < 0.5 * first
 
 
-def test_total_loss_applies_dssi_only_with_mono():
+def test_total_loss_applies_dssi_only_to_flagged_samples():
+    """Both samples carry mono; only the one whose source is flagged gets the DSSI term."""
     gt = torch.full((2, 1, 8, 8), 10.0)
     mono = _mono(b=2, h=8, w=8, seed=9)
     pred = gt + torch.rand(gt.shape)  # not affine in mono
     out = {"disp_preds": [pred], "disp": pred}
-    batch = {"disp": gt, "valid": torch.ones_like(gt), "mono": mono, "has_mono": torch.tensor([True, False])}
+    batch = {"disp": gt, "valid": torch.ones_like(gt), "mono": mono, "has_mono": torch.tensor([True, True]),
+             "dssi": torch.tensor([True, False])}
     loss, terms = total_loss(out, batch, {"beta": 2.0, "dssi_quantile": 1.0})
     seq = sequence_loss_per_sample(out, gt, batch["valid"])["sequence"]
     d0 = dssi_loss_per_sample(pred[:1], mono[:1], quantile=1.0)[0]
+    assert d0.item() > 1e-3
     expected = ((seq[0] + 2.0 * d0[0]) + seq[1]) / 2
     assert loss.item() == pytest.approx(expected.item(), rel=1e-5)
     assert terms["per_sample"].shape == (2,)
     assert terms["dssi"].item() == pytest.approx(d0.item(), rel=1e-5)
     assert math.isfinite(terms["total"].item())
+
+
+def test_total_loss_no_dssi_without_flags_and_error_for_flag_without_mono():
+    gt = torch.full((2, 1, 8, 8), 10.0)
+    mono = _mono(b=2, h=8, w=8, seed=10)
+    pred = (gt + torch.rand(gt.shape)).requires_grad_(True)
+    out = {"disp_preds": [pred], "disp": pred}
+    seq = sequence_loss_per_sample(out, gt, torch.ones_like(gt))["sequence"].mean()
+    base = {"disp": gt, "valid": torch.ones_like(gt), "mono": mono, "has_mono": torch.tensor([True, True])}
+    for flags in (None, torch.tensor([False, False])):  # a mono map alone switches nothing on
+        batch = base if flags is None else {**base, "dssi": flags}
+        loss, terms = total_loss(out, batch, {"beta": 5.0})
+        assert loss.item() == pytest.approx(seq.item(), rel=1e-6) and terms["dssi"].item() == 0.0
+    with pytest.raises(ValueError, match="no mono label"):
+        total_loss(out, {**base, "has_mono": torch.tensor([True, False]), "dssi": torch.tensor([True, True])})

@@ -15,12 +15,18 @@ from booster.workflow.registry import Resources, stage
 RUN_NAME = "run"
 #: TrainConfig fields the stage sets itself (from its inputs and the workflow run)
 STAGE_OWNED = ("stores", "validation_store", "output_dir", "name")
+#: stage kinds whose stores get DSSI unless ``dssi:`` says otherwise: the pseudo-labelled sparse real data
+#: (the paper's DrivingStereo). Dense sources (SceneFlow, procedural, DiffMFS, whose dense ground truth is
+#: itself an affine map of its mono) default to off, so mixtures and Table 1's arms differ only in data.
+DSSI_KINDS = ("pseudo_label",)
 
 
 class TrainStageConfig(Config):
     train: dict[str, Any] = Field(default_factory=dict, description="booster.train.TrainConfig fields (not stores/output_dir/name)")
     ratios: dict[str, float] = Field(default_factory=dict, description="sampling ratio per input stage id (default 1)")
-    dssi: dict[str, bool] = Field(default_factory=dict, description="DSSI on/off per input stage id (default on)")
+    dssi: dict[str, bool] = Field(
+        default_factory=dict, description="DSSI on/off per input stage id; default: on for the output of a "
+        "pseudo_label stage (the sparse real source), off for every other (dense) source")
     local: bool = Field(False, description="single process instead of Ray Train (small machines, tests)")
 
     @model_validator(mode="after")
@@ -31,12 +37,19 @@ class TrainStageConfig(Config):
         self.build(["<input>"])  # raises with the TrainConfig field path
         return self
 
-    def build(self, store_paths: list[str], names: list[str] | None = None, **extra: Any):
+    def sources(self, names: list[str], kinds: list[str | None]) -> list[dict[str, Any]]:
+        """Per data input (stage id, its stage kind): ``{"name", "ratio", "dssi"}`` as training will use them."""
+        return [{"name": n, "ratio": self.ratios.get(n, 1.0), "dssi": self.dssi.get(n, k in DSSI_KINDS)}
+                for n, k in zip(names, kinds)]
+
+    def build(self, store_paths: list[str], names: list[str] | None = None, kinds: list[str | None] | None = None,
+              **extra: Any):
+        """The TrainConfig for these input stores (``kinds``: the stage kind that made each, for DSSI's default)."""
         from booster.train.config import TrainConfig
 
         names = names or [Path(p).parent.name for p in store_paths]
-        stores = [{"path": p, "name": n, "ratio": self.ratios.get(n, 1.0), "dssi": self.dssi.get(n, True)}
-                  for p, n in zip(store_paths, names)]
+        kinds = kinds or [None] * len(names)
+        stores = [{"path": p, **src} for p, src in zip(store_paths, self.sources(names, kinds))]
         return parse_config(TrainConfig, {**self.train, "stores": stores, **extra}, "train")
 
 
@@ -58,9 +71,10 @@ def train(cfg: TrainStageConfig, inputs, ctx):
     data = inputs["data"] if isinstance(inputs["data"], list) else [inputs["data"]]
     paths = [str(o.path / o.result.get("dataset", "store")) for o in data]
     names = [o.stage_id for o in data]
-    unknown = sorted(set(cfg.ratios) - set(names))
-    if unknown:
-        raise ValueError(f"ratios name {unknown} but the stage's data inputs are {names}")
+    for field in ("ratios", "dssi"):
+        unknown = sorted(set(getattr(cfg, field)) - set(names))
+        if unknown:
+            raise ValueError(f"{field} name {unknown} but the stage's data inputs are {names}")
     mlflow: dict[str, Any] = {"enabled": False}
     exp = _experiment_of(ctx)
     if exp:
@@ -70,9 +84,10 @@ def train(cfg: TrainStageConfig, inputs, ctx):
     if "validation" in inputs:
         v = inputs["validation"]
         extra["validation_store"] = str(v.path / v.result.get("dataset", "store"))
-    tcfg = cfg.build(paths, names, **extra)
+    tcfg = cfg.build(paths, names, [o.kind for o in data], **extra)
     run_dir = ctx.out_dir / RUN_NAME
-    ctx.log(f"training {tcfg.model.name} for {tcfg.steps} steps on {', '.join(f'{n} x{tcfg.stores[i].ratio:g}' for i, n in enumerate(names))}")
+    ctx.log(f"training {tcfg.model.name} for {tcfg.steps} steps on "
+            + ", ".join(f"{n} x{s.ratio:g}{' +DSSI' if s.dssi else ''}" for n, s in zip(names, tcfg.stores)))
     if cfg.local:
         from booster.train.local import run_local as run
     else:
