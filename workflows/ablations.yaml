@@ -85,7 +85,7 @@ stages:
   train_sf:         {kind: train, inputs: {data: [sf]}}
   train_mono:       {kind: train, inputs: {data: [gen_ea_sd]}}
   train_sf_mono:    {kind: train, inputs: {data: [sf, gen_ea_sd]}, config: {ratios: {sf: 5, gen_ea_sd: 6}}}
-  train_sf_mono_ds: {kind: train, inputs: {data: [sf, gen_ea_sd, ds]}, config: {ratios: {sf: 5, gen_ea_sd: 6, ds: 1}}}
+  train_sf_mono_ds: {kind: train, inputs: {data: [sf, gen_ea_sd, ds]}, config: {ratios: {sf: 5, gen_ea_sd: 6, ds: 1}, dssi: {ds: true}}}
   eval_sf:          {kind: evaluate, inputs: {checkpoint: train_sf}, tags: {group: data mixture, arm: SF, baseline: SF}}
   eval_mono:        {kind: evaluate, inputs: {checkpoint: train_mono}, tags: {group: data mixture, arm: MONO, baseline: SF}}
   eval_sf_mono:     {kind: evaluate, inputs: {checkpoint: train_sf_mono}, tags: {group: data mixture, arm: SF+MONO, baseline: SF}}
@@ -100,6 +100,6 @@ stages:
 
   # ---- (c) model (SF+MONO+DS) -----------------------------------------------------------------------
   train_stereobase: {kind: train, inputs: {data: [sf, gen_ea_sd, ds]},
-                     config: {ratios: {sf: 5, gen_ea_sd: 6, ds: 1}, train: {model: {name: stereobase}}}}
+                     config: {ratios: {sf: 5, gen_ea_sd: 6, ds: 1}, dssi: {ds: true}, train: {model: {name: stereobase}}}}
   eval_stereobase:  {kind: evaluate, inputs: {checkpoint: train_stereobase}, tags: {group: model, arm: StereoBase, baseline: StereoBase}}
   eval_ours:        {kind: evaluate, inputs: {checkpoint: train_sf_mono_ds}, tags: {group: model, arm: ours, baseline: StereoBase}}

@@ -82,6 +82,6 @@ stages:
   train:
     kind: train
     inputs: {data: [synthetic, diffmfs, real]}
-    config: {ratios: {synthetic: 5, diffmfs: 6, real: 1}}
+    config: {ratios: {synthetic: 5, diffmfs: 6, real: 1}, dssi: {synthetic: false, diffmfs: false, real: true}}
   eval_booster: {kind: evaluate, inputs: {checkpoint: train}, tags: {group: zero-shot, arm: BooSTer (small), baseline: SGBM}}
   eval_sgbm:    {kind: evaluate, config: {predictor: sgbm}, tags: {group: zero-shot, arm: SGBM, baseline: SGBM}}

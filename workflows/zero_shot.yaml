@@ -86,7 +86,7 @@ stages:
   train:
     kind: train
     inputs: {data: [sceneflow, generate, drivingstereo]}
-    config: {ratios: {sceneflow: 5, generate: 6, drivingstereo: 1}}
+    config: {ratios: {sceneflow: 5, generate: 6, drivingstereo: 1}, dssi: {sceneflow: false, generate: false, drivingstereo: true}}
     resources: {custom: {gpu_train: 0.001}}
   eval_booster: {kind: evaluate, inputs: {checkpoint: train}, tags: {group: zero-shot, arm: BooSTer, baseline: SGBM}}
   eval_sgbm:    {kind: evaluate, config: {predictor: sgbm}, tags: {group: zero-shot, arm: SGBM, baseline: SGBM}}

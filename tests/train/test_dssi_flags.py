@@ -76,3 +76,31 @@ def test_train_stage_resolves_each_source_flag_explicitly():
     assert all("dssi" in s for s in tcfg.model_dump()["stores"])  # explicit in the resolved config
     over = TrainStageConfig(dssi={"ds": False, "sceneflow": True})
     assert [s["dssi"] for s in over.sources(names, kinds)] == [True, False, False]
+
+
+def _effective(path, sets=()):
+    from booster.workflow.spec import load_workflow
+
+    wf = load_workflow(path, list(sets))
+    out = {}
+    for s in wf.stages.values():
+        if s.kind == "train":
+            data = s.inputs["data"] if isinstance(s.inputs["data"], list) else [s.inputs["data"]]
+            out[s.id] = {src["name"]: src["dssi"] for src in s.config.sources(data, [wf.stages[i].kind for i in data])}
+    return out
+
+
+@pytest.mark.parametrize("sets", [(), ("scale=tiny",)], ids=["paper", "tiny"])
+def test_paper_workflows_apply_dssi_to_the_sparse_real_source_only(sets):
+    """zero_shot / demo / ablations: on exactly for the pseudo-labelled store; data_generation (Table 1):
+    off for every arm, so its arms differ only in their data."""
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[2] / "workflows"
+    assert _effective(root / "zero_shot.yaml", sets)["train"] == {"sceneflow": False, "generate": False, "drivingstereo": True}
+    assert _effective(root / "demo.yaml", sets)["train"] == {"synthetic": False, "diffmfs": False, "real": True}
+    abl = _effective(root / "ablations.yaml", sets)
+    assert abl["train_sf_mono_ds"] == abl["train_stereobase"] == {"sf": False, "gen_ea_sd": False, "ds": True}
+    assert not any(v for arm in abl.values() for k, v in arm.items() if k != "ds")
+    table1 = _effective(root / "data_generation.yaml", sets)
+    assert len(table1) == 6 and not any(v for arm in table1.values() for v in arm.values())
