@@ -110,7 +110,7 @@ def build(seed: int, size: str = "small"):
 
 
 def train_arm(arm: Arm, train: dict[str, torch.Tensor], seed: int, steps: int, batch_size: int = 2,
-              lr: float = 4e-4, iters: int = 3, size: str = "small"):
+              lr: float = 1e-3, iters: int = 3, size: str = "small"):
     """Train a fresh ``size`` booster model (init and batch order from ``seed``) with ``arm``'s loss on the
     sparse-labelled ``train`` batch: AdamW (wd 0.05), gradient norm clipped at 1, linear warm-up 10 % then
     constant lr. Returns the model (eval mode)."""
@@ -188,7 +188,7 @@ def ratio_table(models: dict[str, torch.nn.Module | None], batch: dict[str, torc
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--steps", type=int, default=150, help="training steps per ablation run")
+    ap.add_argument("--steps", type=int, default=200, help="training steps per ablation run")
     ap.add_argument("--seeds", default="0,1")
     ap.add_argument("--arms", default="sparse,mono:1,disparity:0.5,disparity:1,disparity:2",
                     help="comma list: sparse | UNITS:BETA")

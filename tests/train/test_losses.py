@@ -217,3 +217,21 @@ def test_total_loss_no_dssi_without_flags_and_error_for_flag_without_mono():
         assert loss.item() == pytest.approx(seq.item(), rel=1e-6) and terms["dssi"].item() == 0.0
     with pytest.raises(ValueError, match="no mono label"):
         total_loss(out, {**base, "has_mono": torch.tensor([True, False]), "dssi": torch.tensor([True, True])})
+
+
+@pytest.mark.parametrize("units", ["mono", "disparity"])
+def test_dssi_pull_and_mono_units(units):
+    """The mono map's units are arbitrary (relative depth). In disparity units the loss and its gradient do
+    not change when mono is rescaled; in the paper's mono units they scale with its square."""
+    mono = _mono(b=2, seed=13)
+    g = torch.Generator().manual_seed(14)
+    base_pred = 25 * mono + 2 * torch.randn(mono.shape, generator=g)
+
+    def grad(m):
+        pred = base_pred.clone().requires_grad_(True)
+        dssi_loss(pred, m, units=units).backward()
+        return pred.grad
+
+    g1, g2 = grad(mono), grad(0.01 * mono + 0.5)
+    expected = g1 if units == "disparity" else g1 * 1e-4
+    torch.testing.assert_close(g2, expected, rtol=2e-3, atol=1e-3 * float(expected.abs().max()))  # float32 mono
