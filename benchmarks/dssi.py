@@ -29,6 +29,7 @@ import torch
 
 DENSITY = 0.05  # LiDAR-like: 5 % of the pixels labelled
 ROW_SPACING = 4
+ABLATION_STEPS = 200  # per run (the recorded ablation and tests/train/test_dssi_ablation.py)
 
 
 @dataclass(frozen=True)
@@ -188,7 +189,7 @@ def ratio_table(models: dict[str, torch.nn.Module | None], batch: dict[str, torc
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--steps", type=int, default=200, help="training steps per ablation run")
+    ap.add_argument("--steps", type=int, default=ABLATION_STEPS, help="training steps per ablation run")
     ap.add_argument("--seeds", default="0,1")
     ap.add_argument("--arms", default="sparse,mono:1,disparity:0.5,disparity:1,disparity:2",
                     help="comma list: sparse | UNITS:BETA")
