@@ -14,7 +14,7 @@ The ablation arms share everything but the loss (same scenes, same model init an
 so the EPE ratio against the sparse-only arm of the same seed is the measure; absolute figures depend on
 the (shared, 2-core) machine only through time, not value.
 
-    PYTHONPATH=$PWD .venv/bin/python benchmarks/dssi.py                        # ratios + ablation (~5 min)
+    PYTHONPATH=$PWD .venv/bin/python benchmarks/dssi.py                  # as recorded (--seeds 0 and 1)
     PYTHONPATH=$PWD .venv/bin/python benchmarks/dssi.py --steps 60 --arms sparse,disparity:1
 """
 
@@ -29,7 +29,7 @@ import torch
 
 DENSITY = 0.05  # LiDAR-like: 5 % of the pixels labelled
 ROW_SPACING = 4
-ABLATION_STEPS = 200  # per run (the recorded ablation and tests/train/test_dssi_ablation.py)
+ABLATION_STEPS = 200  # per run (the recorded ablation in docs/notes/train.md)
 
 
 @dataclass(frozen=True)
@@ -111,14 +111,17 @@ def build(seed: int, size: str = "small"):
 
 
 def train_arm(arm: Arm, train: dict[str, torch.Tensor], seed: int, steps: int, batch_size: int = 2,
-              lr: float = 1e-3, iters: int = 3, size: str = "small"):
+              lr: float = 1e-3, iters: int = 3, size: str = "small", init_state: dict | None = None):
     """Train a fresh ``size`` booster model (init and batch order from ``seed``) with ``arm``'s loss on the
     sparse-labelled ``train`` batch: AdamW (wd 0.05), gradient norm clipped at 1, linear warm-up 10 % then
-    constant lr. Returns the model (eval mode)."""
+    constant lr. ``init_state``: start from these weights (a warm start) instead of the seed's init.
+    Returns the model (eval mode)."""
     from booster.losses import total_loss
     from booster.train.config import LossConfig
 
     model = build(seed, size)
+    if init_state is not None:
+        model.load_state_dict(init_state)
     model.train()
     loss_cfg = LossConfig(beta=arm.beta, dssi_units=arm.units)
     opt = torch.optim.AdamW(model.parameters(), lr=lr, weight_decay=0.05)
@@ -157,17 +160,32 @@ def dense_scores(pred: torch.Tensor, gt: torch.Tensor) -> dict[str, float]:
 
 
 def run_ablation(arms: list[Arm], seeds: list[int], steps: int, n_train: int = 24, n_test: int = 8,
-                 size: str = "small", height: int = 64, width: int = 128, log=print) -> list[dict]:
+                 size: str = "small", height: int = 64, width: int = 128, warm_start: int = 0, log=print) -> list[dict]:
     """Every arm x seed -> rows ``{arm, seed, epe, d1, d3, epe_ratio (vs the sparse-only arm of that seed),
-    seconds, model}``; the first arm should be sparse-only (beta 0) for the ratios."""
+    seconds, model}``; the first arm should be sparse-only (beta 0) for the ratios.
+
+    ``warm_start`` > 0: each seed's model is first trained that many steps on *dense* ground truth of other
+    procedural scenes (a SceneFlow stand-in, no DSSI), and every arm fine-tunes from those weights: the
+    regime in which the paper applies DSSI (a model that already matches, meeting sparse real data)."""
+    import copy
+
     train = make_batch(list(range(n_train)), height, width)
     test = make_batch(list(range(100_000, 100_000 + n_test)), height, width)
+    dense = None
+    if warm_start:
+        dense = make_batch(list(range(50_000, 50_000 + n_train)), height, width)
+        dense["disp"], dense["valid"] = dense["gt"], torch.ones_like(dense["gt"])
+        dense["dssi"] = torch.zeros_like(dense["dssi"])
     rows = []
     for seed in seeds:
-        base = None
+        base, init = None, None
+        if warm_start:
+            t = time.perf_counter()
+            init = copy.deepcopy(train_arm(Arm("disparity", 0.0), dense, seed, warm_start, size=size).state_dict())
+            log(f"  seed {seed}  warm start: {warm_start} dense steps ({time.perf_counter() - t:.0f} s)")
         for arm in arms:
             t = time.perf_counter()
-            model = train_arm(arm, train, seed, steps, size=size)
+            model = train_arm(arm, train, seed, steps, size=size, init_state=init)
             scores = dense_scores(predict(model, test), test["gt"])
             base = scores["epe"] if arm.beta == 0 and base is None else base
             row = {"arm": arm.name, "units": arm.units, "beta": arm.beta, "seed": seed, **scores,
@@ -191,10 +209,11 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--steps", type=int, default=ABLATION_STEPS, help="training steps per ablation run")
     ap.add_argument("--seeds", default="0,1")
-    ap.add_argument("--arms", default="sparse,mono:1,disparity:0.5,disparity:1,disparity:2",
+    ap.add_argument("--arms", default="sparse,disparity:1,disparity:4",
                     help="comma list: sparse | UNITS:BETA")
     ap.add_argument("--size", default="small", choices=["tiny", "small"])
     ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--warm-start", type=int, default=0, help="dense (SceneFlow-like) steps before the arms fine-tune")
     args = ap.parse_args(argv)
     torch.set_num_threads(args.threads)
     arms = [Arm.parse(a) for a in args.arms.split(",")]
@@ -203,7 +222,7 @@ def main(argv: list[str] | None = None) -> int:
           f"dense given mono; torch threads {args.threads} (machine shared: times are indicative only)")
 
     print(f"\nablation: {args.steps} steps, batch 2, {len(seeds)} seeds; held-out dense scores over all pixels")
-    rows = run_ablation(arms, seeds, args.steps, size=args.size)
+    rows = run_ablation(arms, seeds, args.steps, size=args.size, warm_start=args.warm_start)
 
     probe = make_batch(list(range(4)))  # sparse-labelled training scenes
     sparse_model = next(r["model"] for r in rows if r["beta"] == 0 and r["seed"] == seeds[0])

@@ -38,6 +38,21 @@ DSSI details (choices the paper leaves open, made here):
   the variance of ``D_mono`` over the kept pixels, finite, with finite (zero) gradient. A sample with
   fewer than 2 fit pixels returns loss 0 and counts as "not used".
 * Computed in float32 even under autocast.
+
+Units (``units``, ``LossConfig.dssi_units``; a choice the paper leaves open, made from benchmarks/dssi.py):
+
+* ``"mono"`` is the formula as written: squared units of the [0, 1] mono map. Its gradient on the
+  prediction is ``2 a' (a' D_pred + b' - D_mono) / N``, i.e. ``2 a'^2`` times the residual in pixels with
+  ``a' ~ 1 / disparity range``: on 5 %-labelled batches it is ~2e-3 of the sparse L1's gradient at 64x128
+  (16 px range) and ~3e-4 at paper resolutions, so at any sensible beta DSSI does not pull.
+* ``"disparity"`` (default) multiplies the per-image loss by the detached ``var(D_pred) / var(D_mono)``
+  over the kept pixels: the mono map expressed in the prediction's pixel spread. The gradient becomes
+  ``2 rho^2 (D_pred - (D_mono - b') / a') / N``: an L2 pull, in pixels, towards the mono map aligned to the
+  prediction, gated by the squared correlation ``rho^2`` (so an untrained, uncorrelated prediction gets no
+  spurious pull, and a constant one none at all), the same direction as ``"mono"``, independent of the mono
+  map's arbitrary scale. (Dividing by the fitted ``a'^2`` instead has the same gradient without the
+  ``rho^2`` gate, and blows up as ``a' -> 0``.) With quantile 1 it equals ``var(D_pred) (1 - rho^2)``, the
+  mean squared residual (px^2) of fitting the prediction from the mono map.
 """
 
 from __future__ import annotations
