@@ -18,7 +18,7 @@ can run, found by following imports (``booster.workflow.code_version``); comment
 count. ``code`` names extra modules for code a stage reaches without importing it.
 
 A stage whose config is not the config its work runs with (a train stage builds a TrainConfig from its
-inputs) registers ``effective(cfg, inputs) -> Config``: what ``booster workflow plan --json`` shows and what
+inputs) registers ``effective(cfg, inputs, input_kinds) -> Config``: what ``booster workflow plan --json`` shows and what
 the cache key hashes (its ``result_dump``, execution-only fields left out).
 """
 
@@ -78,11 +78,12 @@ class StageDef:
     resources: Resources
     code: tuple[str, ...]  # extra modules whose code is part of the code version (beyond what is imported)
     description: str
-    effective: Callable[[Config, dict[str, list[str]]], Config] | None = None
+    effective: Callable[[Config, dict[str, list[str]], dict[str, str]], Config] | None = None
 
-    def effective_config(self, cfg: Config, inputs: dict[str, list[str]]) -> Config:
-        """The config the stage's work runs with, given its input stage ids per input name."""
-        return cfg if self.effective is None else self.effective(cfg, inputs)
+    def effective_config(self, cfg: Config, inputs: dict[str, list[str]], kinds: dict[str, str]) -> Config:
+        """The config the stage's work runs with, given its input stage ids per input name and the kind of
+        each input stage."""
+        return cfg if self.effective is None else self.effective(cfg, inputs, kinds)
 
     @property
     def ray_max_retries(self) -> int:
@@ -113,7 +114,7 @@ def stage(
     resumable: bool = False,
     resources: Resources | None = None,
     code: tuple[str, ...] = (),
-    effective: Callable[[Config, dict[str, list[str]]], Config] | None = None,
+    effective: Callable[[Config, dict[str, list[str]], dict[str, str]], Config] | None = None,
 ) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
     """Register ``fn`` as the stage kind ``kind`` (see module docstring)."""
     if not (isinstance(config, type) and issubclass(config, Config)):

@@ -236,7 +236,7 @@ def load_workflow(path: str | Path, sets: list[str] | None = None) -> Workflow:
     stages = {sid: resolved[sid] for sid in order}
     for s in stages.values():
         try:
-            s.effective = s.defn.effective_config(s.config, s.input_ids)
+            s.effective = s.defn.effective_config(s.config, s.input_ids, {d: stages[d].kind for d in s.deps})
         except ConfigError as err:
             raise ConfigError(f"{path}: stages.{s.id}: {err}") from None
         s.key_parts = key_parts(s, stages)
