@@ -63,7 +63,8 @@ def test_dssi_defaults_off_and_flagged_store_needs_mono(stores, tmp_path):
 
 
 def test_train_stage_resolves_each_source_flag_explicitly():
-    stage = TrainStageConfig(ratios={"sceneflow": 5, "diffmfs": 6, "ds": 1})
+    tiny = {"model": {"config": {"size": "tiny"}}}
+    stage = TrainStageConfig(train=tiny, ratios={"sceneflow": 5, "diffmfs": 6, "ds": 1})
     names = ["sceneflow", "diffmfs", "ds"]
     kinds = ["ingest_source", "generate_diffmfs", "pseudo_label"]
     assert stage.sources(names, kinds) == [
@@ -74,7 +75,7 @@ def test_train_stage_resolves_each_source_flag_explicitly():
     tcfg = stage.build(["/a/store", "/b/store", "/c/store"], names, kinds)
     assert [s.dssi for s in tcfg.stores] == [False, False, True]
     assert all("dssi" in s for s in tcfg.model_dump()["stores"])  # explicit in the resolved config
-    over = TrainStageConfig(dssi={"ds": False, "sceneflow": True})
+    over = TrainStageConfig(train=tiny, dssi={"ds": False, "sceneflow": True})
     assert [s["dssi"] for s in over.sources(names, kinds)] == [True, False, False]
 
 
@@ -96,7 +97,7 @@ def test_paper_workflows_apply_dssi_to_the_sparse_real_source_only(sets):
     off for every arm, so its arms differ only in their data."""
     from pathlib import Path
 
-    root = Path(__file__).resolve().parents[2] / "workflows"
+    root = Path(__file__).resolve().parents[2] / "booster" / "workflows"
     assert _effective(root / "zero_shot.yaml", sets)["train"] == {"sceneflow": False, "generate": False, "drivingstereo": True}
     assert _effective(root / "demo.yaml", sets)["train"] == {"synthetic": False, "diffmfs": False, "real": True}
     abl = _effective(root / "ablations.yaml", sets)

@@ -24,7 +24,8 @@ def test_paths_and_uris(tmp_path, monkeypatch):
 @pytest.mark.parametrize("as_uri", [False, True])
 def test_run_file_round_trips_through_the_storage(tmp_path, as_uri):
     root = (tmp_path / "store").as_uri() if as_uri else str(tmp_path / "store")
-    cfg = TrainConfig(output_dir=root, name="run-a", mlflow={"enabled": False}, stores=[{"path": str(tmp_path)}])
+    cfg = TrainConfig(output_dir=root, name="run-a", mlflow={"enabled": False}, stores=[{"path": str(tmp_path)}],
+                      model={"config": {"size": "tiny"}})
     run_dir = storage.join(storage.storage_root(root), "run-a")
     create_run(cfg, run_dir, None, resume_hint="--resume X")
     assert (tmp_path / "store" / "run-a" / RUN_FILE).is_file()  # really written where the URI points
@@ -40,4 +41,4 @@ def test_run_file_round_trips_through_the_storage(tmp_path, as_uri):
 
 def test_multi_day_default_survives_more_than_one_failure():
     assert TrainConfig.model_fields["max_failures"].default >= 5
-    assert TrainConfig(max_failures=-1, stores=[{"path": "/x"}]).max_failures == -1
+    assert TrainConfig(max_failures=-1, stores=[{"path": "/x"}], model={"config": {"size": "tiny"}}).max_failures == -1
