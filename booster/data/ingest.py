@@ -19,6 +19,7 @@ from booster.config import Config
 from booster.data.manifest import Manifest
 from booster.data.procedural import ProceduralConfig, render_scene
 from booster.data.sample import StereoSample
+from booster.runtime.seeds import stable_seed
 from booster.data.store_writer import StoreWriter
 from booster.errors import DataError, UserError
 from booster.io.limits import pixel_limit
@@ -49,8 +50,9 @@ class IngestConfig(Config):
 
 
 def procedural_seed(base_seed: int, index: int) -> int:
-    """Scene seed of item ``index``: well-mixed, so base seeds 0 and 1 give unrelated scenes."""
-    return int(np.random.SeedSequence([int(base_seed) & 0xFFFFFFFF, int(index)]).generate_state(1)[0])
+    """Scene seed of item ``index`` (:func:`booster.runtime.seeds.stable_seed`): well-mixed, so base seeds 0
+    and 1 give unrelated scenes."""
+    return stable_seed(base_seed, index, "procedural-scene") >> 1  # 63 bits: fits an int64 column
 
 
 def procedural_items(cfg: IngestConfig) -> list[tuple[str, Callable[[], StereoSample]]]:

@@ -44,8 +44,12 @@ def file_items(root: str | Path) -> list[dict]:
 
 
 def procedural_items(n: int, seed: int = 0) -> list[dict]:
-    """``n`` procedural single-view inputs; scene seeds derived from (seed, index)."""
-    return [{"id": f"procedural-sv-{i:06d}", "path": "", "proc_seed": int(seed) * 1_000_003 + i} for i in range(int(n))]
+    """``n`` procedural single-view inputs; scene seeds derived from (seed, index) by the one seed derivation."""
+    from booster.runtime.seeds import stable_seed
+
+    # 63 bits: the seed travels in an int64 column
+    return [{"id": f"procedural-sv-{i:06d}", "path": "", "proc_seed": stable_seed(seed, i, "single-view-scene") >> 1}
+            for i in range(int(n))]
 
 
 def select_items(images: str | Path | None, procedural: int | None, seed: int,

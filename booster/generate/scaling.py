@@ -7,23 +7,14 @@ order, and gives the same alpha every time.
 
 from __future__ import annotations
 
-import hashlib
 from typing import Literal
 
 import numpy as np
 
+from booster.runtime.seeds import item_rng, stable_seed
+
 Unit = Literal["px", "width"]
-
-
-def stable_seed(global_seed: int, sample_id: str, salt: str = "") -> int:
-    """64-bit integer from sha256 of ``"<global_seed>|<salt>|<sample_id>"``; identical across processes."""
-    payload = f"{int(global_seed)}|{salt}|{sample_id}".encode()
-    return int.from_bytes(hashlib.sha256(payload).digest()[:8], "little")
-
-
-def sample_rng(global_seed: int, sample_id: str, salt: str = "") -> np.random.Generator:
-    """A numpy Generator private to one sample (and one purpose, via ``salt``)."""
-    return np.random.default_rng(stable_seed(global_seed, sample_id, salt))
+__all__ = ["sample_alpha", "scale_disparity", "stable_seed"]
 
 
 def sample_alpha(global_seed: int, sample_id: str, dmin: float, dmax: float, unit: Unit = "px",
@@ -35,7 +26,7 @@ def sample_alpha(global_seed: int, sample_id: str, dmin: float, dmax: float, uni
     """
     if not (0 <= dmin <= dmax):
         raise ValueError(f"need 0 <= dmin <= dmax, got dmin={dmin}, dmax={dmax}")
-    u = float(sample_rng(global_seed, sample_id, "alpha").uniform(dmin, dmax))
+    u = float(item_rng(global_seed, sample_id, "alpha").uniform(dmin, dmax))
     if unit == "width":
         if width is None or width <= 0:
             raise ValueError("unit='width' needs the image width")

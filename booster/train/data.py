@@ -40,7 +40,7 @@ def check_stores(cfg) -> None:
 
 def _no_mono(name: str, path: str, sample_id: str) -> str:
     return (f"store '{name}' ({path}) is flagged dssi: true but sample '{sample_id}' has no mono label; "
-            "pseudo-label the store (stage pseudo_label) or set dssi: false for it")
+            "pseudo-label the store (stage sparse_real, or `booster pseudo-label STORE`) or set dssi: false for it")
 
 
 def open_store(path: str):

@@ -40,7 +40,7 @@ BUILTIN_KINDS = {
     "toy_sum": "booster.workflow.stages.toy",
     "ingest_procedural": "booster.workflow.stages.data",
     "ingest_source": "booster.workflow.stages.data",
-    "pseudo_label": "booster.workflow.stages.data",
+    "sparse_real": "booster.workflow.stages.data",
     "generate_diffmfs": "booster.workflow.stages.generate",
     "train": "booster.workflow.stages.train",
     "evaluate": "booster.workflow.stages.evaluate",

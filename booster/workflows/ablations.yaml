@@ -31,7 +31,7 @@ defaults:
   generate_diffmfs:
     images: ${data_root}/single_view          # COCO / ADE20K / ... images
     generate: {depth: depth_anything, depth_model: "${depth_model}", sd_model: "${sd_model}", ea: true, inpaint: sd}
-  pseudo_label: {mono: depth_anything, depth: {model: "${depth_model}", workers: 4, gpus_per_worker: 1.0}, source_name: drivingstereo}
+  sparse_real: {mono: depth_anything, depth: {model: "${depth_model}", workers: 4, gpus_per_worker: 1.0}, source_name: drivingstereo}
   train:
     train:
       model: {config: {size: "${model_size}"}}
@@ -56,7 +56,7 @@ profiles:
         procedural_height: 64
         procedural_width: 128
         generate: {depth: given, inpaint: telea, dmin: 2.0, dmax: 10.0, unit: px, shard_size: 8, batch_size: 4}
-      pseudo_label: {mono: given, sparsify: {density: 0.05, row_spacing: 4}, shard_size: 8}
+      sparse_real: {mono: given, sparsify: {density: 0.05, row_spacing: 4}, shard_size: 8}
       train:
         local: true
         train:
@@ -86,7 +86,7 @@ stages:
   # ---- data ---------------------------------------------------------------------------------------
   sf:      {kind: ingest_source, config: {source: sceneflow, root: "${data_root}/sceneflow"}}
   ds_raw:  {kind: ingest_source, config: {source: drivingstereo, root: "${data_root}/drivingstereo"}}
-  ds:      {kind: pseudo_label, inputs: {data: ds_raw}}
+  ds:      {kind: sparse_real, inputs: {data: ds_raw}}
   gen_none:  {kind: generate_diffmfs, config: {generate: {ea: false, inpaint: none}}}
   gen_sd:    {kind: generate_diffmfs, config: {generate: {ea: false, inpaint: sd}}}
   gen_ea_sd: {kind: generate_diffmfs, config: {generate: {ea: true, inpaint: sd}}}

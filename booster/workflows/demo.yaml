@@ -29,7 +29,7 @@ defaults:
     procedural_width: ${width}
     generate: {depth: given, ea: true, inpaint: telea, dmin: 2.0, dmax: 28.0, unit: px, shard_size: 16, batch_size: 8,
                gpus_per_worker: 0.0}
-  pseudo_label: {mono: given, sparsify: {density: 0.05, row_spacing: 4}, source_name: sparse_real, shard_size: 16}
+  sparse_real: {mono: given, sparsify: {density: 0.05, row_spacing: 4}, source_name: sparse_real, shard_size: 16}
   train:
     local: true
     train:
@@ -56,7 +56,7 @@ profiles:
     defaults:
       ingest_source: {n: 4, shard_size: 4}
       generate_diffmfs: {procedural: 4, generate: {shard_size: 4, batch_size: 4}}
-      pseudo_label: {shard_size: 4}
+      sparse_real: {shard_size: 4}
       train: {train: {model: {config: {size: tiny}}, iters: 2, valid_iters: 2, checkpoint_every: 2, cpus_per_worker: 0.5}}
       evaluate:
         benchmark_options: {procedural: {count: 2}}
@@ -78,7 +78,7 @@ stages:
   synthetic:  {kind: ingest_source, config: {seed: 0}}
   diffmfs:    {kind: generate_diffmfs, config: {generate: {seed: 0}}}
   real_raw:   {kind: ingest_source, config: {seed: 7}}
-  real:       {kind: pseudo_label, inputs: {data: real_raw}}
+  real:       {kind: sparse_real, inputs: {data: real_raw}}
   train:
     kind: train
     inputs: {data: [synthetic, diffmfs, real]}

@@ -33,7 +33,7 @@ defaults:
       depth_workers: 8
       inpaint_workers: 8
       gpus_per_worker: 1.0
-  pseudo_label: {mono: depth_anything, depth: {model: "${depth_model}", workers: 4, gpus_per_worker: 1.0}, source_name: drivingstereo}
+  sparse_real: {mono: depth_anything, depth: {model: "${depth_model}", workers: 4, gpus_per_worker: 1.0}, source_name: drivingstereo}
   train:
     train:
       model: {name: booster, config: {size: full, hybrid: {dino: {path: "${dino_model}"}, vgg: {weights: "${vgg_weights}"}}}}
@@ -58,7 +58,7 @@ profiles:
         procedural_width: 128
         generate: {depth: given, inpaint: telea, dmin: 2.0, dmax: 10.0, unit: px, shard_size: 8, batch_size: 4,
                    depth_workers: 1, inpaint_workers: 1, gpus_per_worker: 0.0}
-      pseudo_label: {mono: given, sparsify: {density: 0.05, row_spacing: 4}, shard_size: 8}
+      sparse_real: {mono: given, sparsify: {density: 0.05, row_spacing: 4}, shard_size: 8}
       train:
         local: true
         train:
@@ -87,7 +87,7 @@ profiles:
 stages:
   sceneflow:         {kind: ingest_source, config: {source: sceneflow, root: "${data_root}/sceneflow"}}
   drivingstereo_raw: {kind: ingest_source, config: {source: drivingstereo, root: "${data_root}/drivingstereo"}}
-  drivingstereo:     {kind: pseudo_label, inputs: {data: drivingstereo_raw}}
+  drivingstereo:     {kind: sparse_real, inputs: {data: drivingstereo_raw}}
   generate:          {kind: generate_diffmfs, resources: {custom: {gpu_generate: 0.001}}}
   train:
     kind: train

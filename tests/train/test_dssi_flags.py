@@ -66,7 +66,7 @@ def test_train_stage_resolves_each_source_flag_explicitly():
     tiny = {"model": {"config": {"size": "tiny"}}}
     stage = TrainStageConfig(train=tiny, ratios={"sceneflow": 5, "diffmfs": 6, "ds": 1})
     names = ["sceneflow", "diffmfs", "ds"]
-    kinds = ["ingest_source", "generate_diffmfs", "pseudo_label"]
+    kinds = ["ingest_source", "generate_diffmfs", "sparse_real"]
     assert stage.sources(names, kinds) == [
         {"name": "sceneflow", "ratio": 5, "dssi": False},
         {"name": "diffmfs", "ratio": 6, "dssi": False},

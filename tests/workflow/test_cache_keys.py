@@ -28,7 +28,7 @@ def _keys(sets: list[str]) -> dict[str, str]:
     ["defaults.train.train.num_workers=6"],                 # DataLoader processes
     ["defaults.train.train.workers=2", "defaults.train.train.cpus_per_worker=2"],
     ["defaults.evaluate.eval.num_workers=5", "defaults.evaluate.eval.shard_size=9"],
-    ["defaults.pseudo_label.depth.workers=2"],
+    ["defaults.sparse_real.depth.workers=2"],
 ])
 def test_execution_settings_leave_every_key_unchanged(sets):
     assert _keys(sets) == _keys([])

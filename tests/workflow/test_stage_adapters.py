@@ -14,7 +14,7 @@ from tests.workflow.helpers import write_doc
 
 
 def test_lidar_mask_density_and_rows():
-    from booster.workflow.stages.data import lidar_mask
+    from booster.data.sparsify import lidar_mask
 
     m = lidar_mask((128, 256), 0.05, 4, seed=3)
     assert abs(m.mean() - 0.05) < 0.01
@@ -24,13 +24,13 @@ def test_lidar_mask_density_and_rows():
     assert not np.array_equal(m, lidar_mask((128, 256), 0.05, 4, seed=4))
 
 
-def test_pseudo_label_sample_thins_disparity_and_keeps_given_mono():
+def test_sparse_real_sample_thins_disparity_and_keeps_given_mono():
     from booster.data.procedural import ProceduralConfig, render_scene
-    from booster.workflow.stages.data import PseudoLabelConfig, pseudo_label_sample
+    from booster.workflow.stages.data import SparseRealConfig, sparse_real_sample
 
     s = render_scene(5, ProceduralConfig(height=64, width=128, max_disp=12.0))
-    cfg = PseudoLabelConfig(sparsify={"density": 0.05}, source_name="sparse_real")
-    out = pseudo_label_sample(s, cfg, s.mono)
+    cfg = SparseRealConfig(sparsify={"density": 0.05}, source_name="sparse_real")
+    out = sparse_real_sample(s, cfg, s.mono)
     kept = out.disp > 0
     assert 0.02 < kept.mean() < 0.08
     assert np.array_equal(out.valid, kept)
@@ -52,7 +52,7 @@ def _doc(tmp_path, stages):
         ({"e": {"kind": "evaluate", "config": {"benchmarks": ["kitti2099"]}}}, "unknown benchmark 'kitti2099'"),
         ({"g": {"kind": "generate_diffmfs", "config": {"procedural": 4}}}, "generate.depth: given"),
         ({"g": {"kind": "generate_diffmfs", "config": {"procedural": 4, "images": "/x", "generate": {"depth": "given"}}}}, "exactly one"),
-        ({"p": {"kind": "pseudo_label", "config": {"sparsify": {"density": 2}}}}, "density"),
+        ({"p": {"kind": "sparse_real", "config": {"sparsify": {"density": 2}}}}, "density"),
     ],
 )
 def test_stage_configs_fail_at_load_naming_the_field(tmp_path, stages, expect):
@@ -69,12 +69,12 @@ def test_data_stages_in_process(tmp_path):
     doc = _doc(tmp_path, {
         "raw": {"kind": "ingest_source", "config": {"source": "procedural", "n": 3, "shard_size": 2,
                                                      "procedural": {"height": 64, "width": 128, "max_disp": 12.0}}},
-        "real": {"kind": "pseudo_label", "inputs": {"data": "raw"}, "config": {"sparsify": {"density": 0.05}, "source_name": "sparse_real"}},
+        "real": {"kind": "sparse_real", "inputs": {"data": "raw"}, "config": {"sparsify": {"density": 0.05}, "source_name": "sparse_real"}},
     })
     s = run_workflow(load_workflow(write_doc(tmp_path, doc)), local=True, track=False, echo=lambda m: None)
     assert s.ok, [f.error for f in s.failures()]
     raw = StereoStore(tmp_path / "out" / "stages" / "ingest_source" / s.stages["raw"].key / "store")
-    real = StereoStore(tmp_path / "out" / "stages" / "pseudo_label" / s.stages["real"].key / "store")
+    real = StereoStore(tmp_path / "out" / "stages" / "sparse_real" / s.stages["real"].key / "store")
     assert len(raw) == len(real) == 3 and sorted(raw.ids) == sorted(real.ids)
     by_id = {x.id: x for x in raw}
     for b in real:
@@ -88,7 +88,7 @@ def test_data_stages_in_process(tmp_path):
 @pytest.mark.slow
 @pytest.mark.ray
 @pytest.mark.timeout(300)
-def test_pseudo_label_with_depth_anything_leaves_the_input_store_alone(tmp_path, ray_session):
+def test_sparse_real_with_depth_anything_leaves_the_input_store_alone(tmp_path, ray_session):
     """mono: depth_anything runs booster.generate's pseudo-labeller (tiny random Depth Anything saved with
     save_pretrained, loaded by path) on the stage's own copy; the consumed store is unchanged."""
     from booster.data.store import StereoStore
@@ -98,7 +98,7 @@ def test_pseudo_label_with_depth_anything_leaves_the_input_store_alone(tmp_path,
     da = save_tiny_depth_anything(tmp_path / "tiny-da")
     doc = _doc(tmp_path, {
         "raw": {"kind": "ingest_source", "config": {"source": "procedural", "n": 2, "procedural": {"height": 64, "width": 128}}},
-        "ds": {"kind": "pseudo_label", "inputs": {"data": "raw"},
+        "ds": {"kind": "sparse_real", "inputs": {"data": "raw"},
                "config": {"mono": "depth_anything", "depth": {"model": str(da), "short_side": 28, "cpus_per_worker": 0.25},
                           "sparsify": {"density": 0.1}}},
     })

@@ -1,5 +1,5 @@
-"""Data stages: procedural scenes and dataset sources into stereo stores, and pseudo-labelled sparse
-"real" stores. Each writes its store to ``<out_dir>/store`` and resumes a cut-off store in place."""
+"""Data stages: procedural scenes and dataset sources into stereo stores, and the sparse "real" source
+(``sparse_real``: LiDAR-like thinning and mono pseudo-labels). Each writes its store to ``<out_dir>/store`` and resumes a cut-off store in place."""
 
 from __future__ import annotations
 
@@ -11,7 +11,8 @@ from pydantic import Field
 from booster.config import Config
 from booster.data.ingest import IngestConfig
 from booster.data.procedural import ProceduralConfig
-from booster.generate.config import PseudoLabelConfig as GenPseudoLabelConfig
+from booster.data.sparsify import SparsifyConfig, sparsify
+from booster.generate.config import PseudoLabelConfig
 from booster.workflow.registry import Resources, stage
 
 STORE = "store"
@@ -51,16 +52,14 @@ def ingest_source(cfg: IngestConfig, inputs, ctx):
     return _store_result(manifest, ctx)
 
 
-class SparsifyConfig(Config):
-    density: float = Field(0.05, gt=0, le=1, description="fraction of pixels that keep ground truth")
-    row_spacing: int = Field(4, ge=1, description="scan lines every N rows (LiDAR beams), jittered by ±1")
+class SparseRealConfig(Config):
+    """A store -> the sparse "real" source of the mixture: LiDAR-like thinned disparity (optional) and a mono
+    pseudo-label (the source's own, Depth Anything's through ``booster pseudo-label``'s code, or none)."""
 
-
-class PseudoLabelConfig(Config):
     mono: Literal["given", "depth_anything", "none"] = Field(
         "given", description="mono label: keep the source's (given depth), Depth Anything on the left image, or drop it")
-    depth: GenPseudoLabelConfig = Field(
-        default_factory=GenPseudoLabelConfig,
+    depth: PseudoLabelConfig = Field(
+        default_factory=PseudoLabelConfig,
         description="mono: depth_anything -> booster.generate.pseudo_label settings (model, workers, GPUs)")
     sparsify: SparsifyConfig | None = Field(None, description="thin the disparity to a LiDAR-like pattern")
     source_name: str = Field("pseudo", description="source name of the written samples")
@@ -68,47 +67,23 @@ class PseudoLabelConfig(Config):
     shard_size: int = Field(64, ge=1)
 
 
-def lidar_mask(shape: tuple[int, int], density: float, row_spacing: int, seed: int) -> np.ndarray:
-    """(H, W) bool LiDAR-like pattern: scan lines every ``row_spacing`` rows (random phase, ±1 row jitter),
-    points along each line kept with probability ``density * row_spacing`` so the expected fraction of
-    kept pixels is ``density`` (capped at one point per pixel of every line)."""
-    h, w = shape
-    rng = np.random.default_rng(seed)
-    mask = np.zeros((h, w), dtype=bool)
-    phase = int(rng.integers(0, row_spacing))
-    rows = np.arange(phase, h, row_spacing)
-    rows = np.clip(rows + rng.integers(-1, 2, size=rows.size) * (row_spacing > 2), 0, h - 1)
-    p = min(1.0, density * row_spacing)
-    for r in np.unique(rows):
-        mask[r] = rng.random(w) < p
-    return mask
-
-
-def _sample_seed(base: int, sample_id: str) -> int:
-    import hashlib
-
-    return int.from_bytes(hashlib.sha256(f"{base}:{sample_id}".encode()).digest()[:4], "little")
-
-
-def pseudo_label_sample(sample, cfg: PseudoLabelConfig, mono: np.ndarray | None):
+def sparse_real_sample(sample, cfg: SparseRealConfig, mono: np.ndarray | None):
     """The sample with sparse disparity (invalid = 0), ``valid`` = kept pixels, and the mono label."""
     import dataclasses
 
     disp, valid, nonocc = sample.disp, sample.valid, sample.nonocc
     if cfg.sparsify is not None and disp is not None:
-        keep = lidar_mask(sample.shape, cfg.sparsify.density, cfg.sparsify.row_spacing, _sample_seed(cfg.seed, sample.id))
-        keep &= sample.valid_mask()
-        disp = np.where(keep, disp, 0.0).astype(np.float32)
-        valid, nonocc = keep, None
+        disp, valid = sparsify(disp, sample.valid_mask(), cfg.sparsify, cfg.seed, sample.id)
+        nonocc = None
     prov = {**sample.provenance, "pseudo_label": {"mono": cfg.mono, "sparsify": cfg.sparsify.model_dump() if cfg.sparsify else None,
                                                   "from_source": sample.source}}
     return dataclasses.replace(sample, source=cfg.source_name, disp=disp, valid=valid, nonocc=nonocc, mono=mono,
                                provenance=prov)
 
 
-@stage("pseudo_label", config=PseudoLabelConfig, inputs=("data",), version="1", resumable=True,
+@stage("sparse_real", config=SparseRealConfig, inputs=("data",), version="1", resumable=True,
        resources=Resources(cpu=0.5))
-def pseudo_label(cfg: PseudoLabelConfig, inputs, ctx):
+def sparse_real(cfg: SparseRealConfig, inputs, ctx):
     """A store -> the same pairs with mono pseudo-labels (given or Depth Anything) and optionally
     LiDAR-sparse disparity: the "real" source of the mixture (DrivingStereo-like)."""
     from booster.data.store import StereoStore, StoreWriter
@@ -124,7 +99,7 @@ def pseudo_label(cfg: PseudoLabelConfig, inputs, ctx):
                 s = src[i]
                 if s.id in done:
                     continue
-                w.add(pseudo_label_sample(s, cfg, s.mono if cfg.mono == "given" else None))
+                w.add(sparse_real_sample(s, cfg, s.mono if cfg.mono == "given" else None))
             w.close()
     if cfg.mono == "depth_anything" and not _labelled(ctx.out_dir):
         # pass 2: Depth Anything on every left image through the generator's Ray Data actor pool; it rewrites

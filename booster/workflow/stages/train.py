@@ -19,7 +19,7 @@ STAGE_OWNED = ("stores", "validation_store", "output_dir", "name")
 #: stage kinds whose stores get DSSI unless ``dssi:`` says otherwise: the pseudo-labelled sparse real data
 #: (the paper's DrivingStereo). Dense sources (SceneFlow, procedural, DiffMFS, whose dense ground truth is
 #: itself an affine map of its mono) default to off, so mixtures and Table 1's arms differ only in data.
-DSSI_KINDS = ("pseudo_label",)
+DSSI_KINDS = ("sparse_real",)
 
 
 class TrainStageConfig(Config):
@@ -27,7 +27,7 @@ class TrainStageConfig(Config):
     ratios: dict[str, float] = Field(default_factory=dict, description="sampling ratio per input stage id (default 1)")
     dssi: dict[str, bool] = Field(
         default_factory=dict, description="DSSI on/off per input stage id; default: on for the output of a "
-        "pseudo_label stage (the sparse real source), off for every other (dense) source")
+        "sparse_real stage (the sparse real source), off for every other (dense) source")
     local: bool = Field(False, description="single process instead of Ray Train (small machines, tests)")
 
     @model_validator(mode="after")
