@@ -237,7 +237,7 @@ def main(argv: list[str] | None = None) -> int:
 
     print("\nablation (dense EPE over all held-out pixels; ratio = EPE / sparse-only EPE of the same seed)")
     print(f"| {'arm':<28} | " + " | ".join(f"seed {s} EPE | ratio" for s in seeds) + " | mean >3px % |")
-    print(f"|{'-' * 30}|" + "|".join("-" * 20 for _ in seeds) + "|-------------|")
+    print(f"|{'-' * 30}|" + "".join(f"{'-' * 13}|{'-' * 7}|" for _ in seeds) + f"{'-' * 13}|")
     for arm in arms:
         rs = [r for r in rows if r["arm"] == arm.name]
         cells = " | ".join(f"{r['epe']:>11.3f} | {r['epe_ratio']:.3f}" for r in rs)
