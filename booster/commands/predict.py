@@ -1,72 +1,184 @@
-"""`booster predict LEFT RIGHT --checkpoint CKPT --out DIR`: disparity maps for one pair or folders of pairs."""
+"""`booster predict LEFT [RIGHT] (--checkpoint CKPT | --onnx FILE) --out DIR`: disparity, and with a
+calibration metric depth and point clouds, for one pair or a folder of pairs."""
 
 from __future__ import annotations
 
 import argparse
+import sys
+from collections import defaultdict
 from pathlib import Path
 
 NAME = "predict"
-HELP = "predict disparity for a stereo pair (or folders of pairs) with a trained checkpoint"
+HELP = "predict disparity (and metric depth / point clouds) for stereo pairs with a checkpoint or ONNX graph"
 DESCRIPTION = (
     "Writes, per pair, NAME.pfm (float disparity in px), NAME.png (16-bit, value = disparity x 256, "
     "0 = invalid; larger disparities are clipped to 255.99) and NAME_color.png (colourised, with a colour bar). "
-    "LEFT and RIGHT are two image files, or two folders whose images are paired by file name."
+    "With a calibration (--calib, or --focal and --baseline) also NAME_depth.pfm (metres, 0 = invalid) and "
+    "NAME_depth.png (16-bit millimetres, 0 = invalid or beyond 65.535 m), and with --ply NAME.ply (binary, "
+    "coloured points of the valid pixels, metres, camera frame x right / y down / z forward). "
+    "LEFT and RIGHT are two image files or two folders paired by file name; LEFT alone is a folder in a "
+    "detected layout: KITTI (image_2/ + image_3/), Middlebury/ETH3D scenes (im0/im1), or NAME_left/NAME_right "
+    "(NAME_L/NAME_R) images. Files without a partner, or ambiguous ones, are named in a warning."
 )
-IMAGE_SUFFIXES = {".png", ".jpg", ".jpeg", ".webp", ".tif", ".tiff", ".bmp", ".ppm"}
 PNG_MAX = 65535 / 256.0
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("left", help="left image, or a folder of left images")
-    p.add_argument("right", help="right image, or a folder of right images with the same file names")
-    p.add_argument("--checkpoint", required=True, help="checkpoint folder (model.safetensors + model.json)")
+    p.add_argument("left", help="left image, a folder of left images, or one folder in a detected pair layout")
+    p.add_argument("right", nargs="?", default=None,
+                   help="right image, or a folder of right images with the same file names (omit for a layout folder)")
+    src = p.add_mutually_exclusive_group(required=True)
+    src.add_argument("--checkpoint", help="checkpoint folder (model.safetensors + model.json)")
+    src.add_argument("--onnx", help="ONNX graph written by `booster export`, run with onnxruntime")
     p.add_argument("--out", required=True, help="output folder (created)")
-    p.add_argument("--iters", type=int, default=None, help="refinement iterations (default: the model's test_iters)")
-    p.add_argument("--device", default="cpu", help="torch device (default cpu)")
+    p.add_argument("--iters", type=int, default=None,
+                   help="refinement iterations (default: the model's test_iters; an ONNX graph has its own)")
+    p.add_argument("--device", default="cpu", help="torch device (default cpu); with --onnx, cuda picks onnxruntime's CUDA provider")
+    p.add_argument("--half", action="store_true",
+                   help="reduced precision: float16 autocast on CUDA, bfloat16 on a CPU that supports it")
+    p.add_argument("--batch-size", type=int, default=4, help="pairs of the same size predicted together (default 4)")
+    cal = p.add_argument_group("metric depth")
+    cal.add_argument("--calib", help="calibration file: Middlebury calib.txt, KITTI calib_cam_to_cam.txt or P2/P3 "
+                                     "calib, or JSON/YAML with fx, fy, cx, cy, baseline [m] (, doffs [px])")
+    cal.add_argument("--focal", type=float, help="focal length in px (instead of --calib; needs --baseline)")
+    cal.add_argument("--baseline", type=float, help="baseline in metres (with --focal)")
+    cal.add_argument("--cx", type=float, help="principal point x in px (with --focal; default: image centre)")
+    cal.add_argument("--cy", type=float, help="principal point y in px (with --focal; default: image centre)")
+    cal.add_argument("--doffs", type=float, default=0.0, help="cx_right - cx_left in px (with --focal; default 0)")
+    cal.add_argument("--ply", action="store_true", help="also write a coloured binary PLY point cloud per pair")
 
 
-def match_pairs(left: Path, right: Path) -> list[tuple[str, Path, Path]]:
-    """(name, left, right) pairs: two files, or two folders matched by file name."""
+def calibration_source(args: argparse.Namespace):
+    """A function (H, W) -> StereoCalibration, or None when no depth was asked for; bad flags -> UserError."""
+    from booster.errors import UserError
+    from booster.io.calibration import StereoCalibration, read_calibration
+
+    flags = [f"--{n}" for n in ("focal", "baseline", "cx", "cy") if getattr(args, n) is not None]
+    if args.doffs:
+        flags.append("--doffs")
+    if args.calib and flags:
+        raise UserError(f"give either --calib or --focal/--baseline, not both (got --calib and {', '.join(flags)})")
+    if args.calib:
+        calib = read_calibration(args.calib)
+        return lambda h, w: calib
+    if flags:
+        if args.focal is None or args.baseline is None:
+            raise UserError("metric depth from flags needs both --focal PX and --baseline M")
+        from booster.io.calibration import make_calibration
+
+        def at(h: int, w: int) -> StereoCalibration:
+            cx = args.cx if args.cx is not None else (w - 1) / 2.0
+            cy = args.cy if args.cy is not None else (h - 1) / 2.0
+            return make_calibration(dict(fx=args.focal, fy=args.focal, cx=cx, cy=cy, baseline=args.baseline,
+                               doffs=args.doffs), "command line")
+
+        at(64, 64)  # refuse bad values before any prediction
+        return at
+    if args.ply:
+        raise UserError("--ply needs a calibration: --calib FILE, or --focal PX --baseline M")
+    return None
+
+
+def make_predictor(args: argparse.Namespace):
+    """A function (lefts (B,H,W,3) uint8, rights) -> disparities (B,H,W) float32, and a label."""
     from booster.errors import UserError
 
-    if left.is_file() and right.is_file():
-        return [(left.stem, left, right)]
-    if left.is_dir() and right.is_dir():
-        lefts = sorted(p for p in left.iterdir() if p.suffix.lower() in IMAGE_SUFFIXES)
-        if not lefts:
-            raise UserError(f"no images in {left} (looked for {', '.join(sorted(IMAGE_SUFFIXES))})")
-        missing = [p.name for p in lefts if not (right / p.name).is_file()]
-        if missing:
-            raise UserError(f"{len(missing)} left image(s) have no partner of the same name in {right}: "
-                            f"{', '.join(missing[:5])}{' ...' if len(missing) > 5 else ''}")
-        return [(p.stem, p, right / p.name) for p in lefts]
-    for p in (left, right):
-        if not p.exists():
-            raise UserError(f"not found: {p}")
-    raise UserError(f"LEFT and RIGHT must both be files or both be folders (got {left} and {right})")
+    if args.onnx:
+        from booster.export.onnx_runtime import OnnxPredictor
+
+        if args.half:
+            raise UserError("--half applies to --checkpoint models; export a reduced-precision graph instead")
+        providers = ["CPUExecutionProvider"]
+        if args.device.startswith("cuda"):
+            import onnxruntime as ort
+
+            if "CUDAExecutionProvider" not in ort.get_available_providers():
+                raise UserError("--device cuda with --onnx needs onnxruntime-gpu (CUDAExecutionProvider not available)")
+            providers = ["CUDAExecutionProvider", "CPUExecutionProvider"]
+        onnx = OnnxPredictor(args.onnx, providers=providers)
+        baked = onnx.metadata.get("booster.iters")
+        if args.iters is not None and baked is not None and int(baked) != args.iters:
+            raise UserError(f"{args.onnx} was exported with {baked} iterations; re-export with --iters {args.iters}")
+        return onnx.predict_batch, f"onnx {Path(args.onnx).name}"
+    from booster.models import load_checkpoint
+    from booster.models.inference import half_dtype, predict_batch
+
+    label = "torch"
+    if args.half:
+        label += f" {str(half_dtype(args.device)).replace('torch.', '')}"
+    model = load_checkpoint(args.checkpoint, map_location=args.device)
+    return (lambda lefts, rights: predict_batch(model, lefts, rights, iters=args.iters, device=args.device,
+                                                half=args.half)), label
 
 
 def run(args: argparse.Namespace) -> int:
     import numpy as np
     from tqdm import tqdm
 
+    from booster.errors import UserError
     from booster.io import read_image, write_disparity_png, write_pfm
-    from booster.models import load_checkpoint
-    from booster.models.inference import predict_pair
+    from booster.io.depth import depth_from_disparity, write_depth_png_mm
+    from booster.io.pairs import find_pairs
+    from booster.io.pointcloud import backproject, write_ply
     from booster.viz import save_disparity_with_colorbar
 
-    pairs = match_pairs(Path(args.left), Path(args.right))
+    if args.batch_size < 1:
+        raise UserError(f"--batch-size must be >= 1 (got {args.batch_size})")
+    calib_at = calibration_source(args)
+    scan = find_pairs(args.left, args.right)
+    for w in scan.warnings:
+        print(f"booster predict: warning: {w}", file=sys.stderr)
+    predict, label = make_predictor(args)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    model = load_checkpoint(args.checkpoint, map_location=args.device)
-    clipped = 0
-    for name, lp, rp in tqdm(pairs, desc="predict", unit="pair", disable=len(pairs) < 2):
-        disp = predict_pair(model, read_image(lp), read_image(rp), iters=args.iters, device=args.device)
+    stats = {"clipped": 0, "far": 0, "points": 0}
+
+    def write(name: str, left: np.ndarray, disp: np.ndarray) -> None:
         write_pfm(out / f"{name}.pfm", disp)
         if np.nanmax(disp) > PNG_MAX:
-            clipped += 1
+            stats["clipped"] += 1
         write_disparity_png(out / f"{name}.png", np.minimum(disp, PNG_MAX))
         save_disparity_with_colorbar(out / f"{name}_color.png", disp, title=f"{name}: disparity [px]")
-    print(f"wrote {len(pairs)} disparity map(s) to {out}"
-          + (f" ({clipped} clipped to {PNG_MAX:.2f} px in the 16-bit PNG)" if clipped else ""))
+        if calib_at is None:
+            return
+        calib = calib_at(*disp.shape)
+        depth = depth_from_disparity(disp, calib)  # (H, W) metres, NaN invalid
+        write_pfm(out / f"{name}_depth.pfm", np.nan_to_num(depth, nan=0.0))
+        stats["far"] += write_depth_png_mm(out / f"{name}_depth.png", depth)
+        if args.ply:
+            pts, colors = backproject(depth, calib, left)
+            write_ply(out / f"{name}.ply", pts, colors)
+            stats["points"] += len(pts)
+
+    pending: dict[tuple, list] = defaultdict(list)  # image shape -> [(name, left, right)], same-size batches
+
+    def flush(shape: tuple) -> None:
+        group = pending.pop(shape)
+        disps = predict(np.stack([g[1] for g in group]), np.stack([g[2] for g in group]))  # (B,H,W)
+        for (name, left, _), disp in zip(group, disps):
+            write(name, left, disp)
+
+    with tqdm(total=len(scan.pairs), desc=f"predict ({label})", unit="pair", disable=len(scan.pairs) < 2) as bar:
+        for pair in scan.pairs:
+            left, right = read_image(pair.left), read_image(pair.right)
+            if left.shape != right.shape:
+                raise UserError(f"{pair.left} and {pair.right} differ in size: {left.shape[:2]} vs {right.shape[:2]}")
+            pending[left.shape].append((pair.name, left, right))
+            if len(pending[left.shape]) >= args.batch_size:
+                n = len(pending[left.shape])
+                flush(left.shape)
+                bar.update(n)
+        for shape in list(pending):
+            n = len(pending[shape])
+            flush(shape)
+            bar.update(n)
+    extras = []
+    if stats["clipped"]:
+        extras.append(f"{stats['clipped']} clipped to {PNG_MAX:.2f} px in the 16-bit PNG")
+    if calib_at is not None:
+        extras.append("metric depth" + (f", {stats['points']} points in PLY" if args.ply else ""))
+    if stats["far"]:
+        extras.append(f"{stats['far']} depth pixels beyond 65.535 m written as 0 in the mm PNG")
+    print(f"wrote {len(scan.pairs)} disparity map(s) to {out} [{scan.layout}, {label}]"
+          + (f" ({'; '.join(extras)})" if extras else ""))
     return 0

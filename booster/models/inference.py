@@ -1,11 +1,18 @@
-"""Running a stereo model on numpy images: one pair -> disparity (H, W) float32 in px."""
+"""Running a stereo model on numpy images: pairs -> disparity (H, W) float32 in px.
+
+* :func:`predict_pair` one pair; :func:`predict_batch` a batch of same-size pairs in one forward pass.
+* ``half=True`` runs under autocast: float16 on CUDA, bfloat16 on a CPU that supports it
+  (:func:`half_dtype` says which, or why not). Outputs are always float32.
+"""
 
 from __future__ import annotations
+
+import contextlib
 
 import numpy as np
 import torch
 
-from booster.errors import DataError
+from booster.errors import DataError, UserError
 
 
 def to_tensor(image: np.ndarray) -> torch.Tensor:
@@ -13,18 +20,70 @@ def to_tensor(image: np.ndarray) -> torch.Tensor:
     return torch.from_numpy(np.ascontiguousarray(image)).permute(2, 0, 1).unsqueeze(0).float()
 
 
-@torch.inference_mode()
-def predict_pair(model: torch.nn.Module, left: np.ndarray, right: np.ndarray, iters: int | None = None,
-                 device: str | torch.device = "cpu") -> np.ndarray:
-    """Disparity of the left view, (H, W) float32 px, for uint8 RGB ``left``/``right`` (H, W, 3)."""
+def to_batch(images: np.ndarray) -> torch.Tensor:
+    """(B,H,W,3) uint8 RGB -> (B,3,H,W) float32 in [0,255]."""
+    return torch.from_numpy(np.ascontiguousarray(images)).permute(0, 3, 1, 2).float()
+
+
+def cpu_supports_bf16() -> bool:
+    """True where oneDNN has native bfloat16 kernels on this CPU (AVX512-BF16 / AMX)."""
+    try:
+        return bool(torch.ops.mkldnn._is_mkldnn_bf16_supported())
+    except (AttributeError, RuntimeError):
+        return False
+
+
+def half_dtype(device: str | torch.device) -> torch.dtype:
+    """The reduced precision ``--half`` uses on ``device``: float16 on CUDA, bfloat16 on a CPU with bf16
+    support; otherwise a :class:`UserError` saying so."""
+    kind = torch.device(device).type
+    if kind == "cuda":
+        return torch.float16
+    if kind == "cpu":
+        if cpu_supports_bf16():
+            return torch.bfloat16
+        raise UserError("--half: this CPU has no native bfloat16 support (AVX512-BF16/AMX); run without --half")
+    raise UserError(f"--half: not supported on device '{device}' (CUDA: float16, CPU: bfloat16)")
+
+
+def _autocast(device: str | torch.device, half: bool):
+    if not half:
+        return contextlib.nullcontext()
+    dev = torch.device(device)
+    return torch.autocast(device_type=dev.type, dtype=half_dtype(dev))
+
+
+def _check_pair(left: np.ndarray, right: np.ndarray) -> None:
     if left.shape != right.shape:
         raise DataError(f"left and right images differ in size: {left.shape} vs {right.shape}")
-    if left.ndim != 3 or left.shape[2] != 3:
+    if left.ndim not in (3, 4) or left.shape[-1] != 3:
         raise DataError(f"expected (H, W, 3) RGB images, got {left.shape}")
+
+
+@torch.inference_mode()
+def predict_batch(model: torch.nn.Module, lefts: np.ndarray, rights: np.ndarray, iters: int | None = None,
+                  device: str | torch.device = "cpu", half: bool = False) -> np.ndarray:
+    """Disparities (B, H, W) float32 px of the left views, for uint8 RGB ``lefts``/``rights`` (B, H, W, 3).
+
+    The model is put in eval mode for the call and restored afterwards.
+    """
+    _check_pair(lefts, rights)
+    if lefts.ndim != 4:
+        raise DataError(f"expected a batch (B, H, W, 3), got {lefts.shape}")
     was_training = model.training
     model.eval()
     try:
-        out = model(to_tensor(left).to(device), to_tensor(right).to(device), iters=iters)
+        with _autocast(device, half):
+            out = model(to_batch(lefts).to(device), to_batch(rights).to(device), iters=iters)
     finally:
         model.train(was_training)
-    return out["disp"][0, 0].float().cpu().numpy()
+    return out["disp"][:, 0].float().cpu().numpy()
+
+
+def predict_pair(model: torch.nn.Module, left: np.ndarray, right: np.ndarray, iters: int | None = None,
+                 device: str | torch.device = "cpu", half: bool = False) -> np.ndarray:
+    """Disparity of the left view, (H, W) float32 px, for uint8 RGB ``left``/``right`` (H, W, 3)."""
+    _check_pair(left, right)
+    if left.ndim != 3:
+        raise DataError(f"expected (H, W, 3) RGB images, got {left.shape}")
+    return predict_batch(model, left[None], right[None], iters=iters, device=device, half=half)[0]
