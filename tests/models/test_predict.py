@@ -46,5 +46,7 @@ def test_predict_single_pair_and_unmatched_folder(tmp_path, capsys):
                "--checkpoint", str(tmp_path / "ck"), "--out", str(tmp_path / "o1"), "--iters", "1"])
     assert rc == 0 and (tmp_path / "o1" / "a.pfm").is_file()
     rc = main(["predict", str(tmp_path / "L"), str(tmp_path / "R"), "--checkpoint", str(tmp_path / "ck"),
-               "--out", str(tmp_path / "o2")])
-    assert rc == 2 and "c.png" in capsys.readouterr().err
+               "--out", str(tmp_path / "o2"), "--iters", "1"])
+    # the partnerless c.png is named in a warning; the matched pair is still predicted
+    assert rc == 0 and "c.png" in capsys.readouterr().err
+    assert (tmp_path / "o2" / "a.pfm").is_file() and not (tmp_path / "o2" / "c.pfm").exists()

@@ -1,0 +1,103 @@
+"""`booster predict`: layouts, same-size batches, metric depth files and point clouds, --half."""
+
+import numpy as np
+import pytest
+import torch
+
+from booster.cli import main
+from booster.io import read_image, read_pfm, write_image
+from booster.io.calibration import StereoCalibration
+from booster.io.depth import depth_from_disparity
+from booster.models import build_model, load_checkpoint, save_checkpoint
+from booster.models.inference import cpu_supports_bf16, predict_batch, predict_pair
+
+
+@pytest.fixture(scope="module")
+def ckpt(tmp_path_factory):
+    torch.manual_seed(0)
+    return save_checkpoint(build_model("stereobase", {"size": "tiny"}), tmp_path_factory.mktemp("ck") / "ck")
+
+
+def _scene(rng, h=64, w=96, shift=3):
+    """A textured pair whose right view is the left shifted by ``shift`` px (so disparity is positive)."""
+    wide = rng.integers(0, 255, (h, w + shift, 3), dtype=np.uint8)
+    return wide[:, shift:], wide[:, :w]
+
+
+def test_batch_equals_one_by_one(ckpt):
+    model = load_checkpoint(ckpt)
+    rng = np.random.default_rng(1)
+    pairs = [_scene(rng) for _ in range(3)]
+    lefts, rights = np.stack([p[0] for p in pairs]), np.stack([p[1] for p in pairs])
+    batch = predict_batch(model, lefts, rights, iters=2)
+    assert batch.shape == (3, 64, 96)
+    for i, (left, right) in enumerate(pairs):
+        np.testing.assert_allclose(batch[i], predict_pair(model, left, right, iters=2), rtol=0, atol=1e-4)
+
+
+def test_suffix_folder_mixed_sizes_depth_and_ply(ckpt, tmp_path, capsys):
+    rng = np.random.default_rng(2)
+    src = tmp_path / "caps"
+    src.mkdir()
+    for name, (h, w) in {"a": (64, 96), "b": (64, 96), "c": (96, 64)}.items():
+        left, right = _scene(rng, h, w)
+        write_image(src / f"{name}_left.png", left)
+        write_image(src / f"{name}_right.png", right)
+    write_image(src / "lonely_left.png", left)
+    rc = main(["predict", str(src), "--checkpoint", str(ckpt), "--out", str(tmp_path / "out"), "--iters", "2",
+               "--batch-size", "2", "--focal", "500", "--baseline", "0.1", "--doffs", "1.5", "--ply"])
+    cap = capsys.readouterr()
+    assert rc == 0, cap.err
+    assert "lonely_left.png" in cap.err and "warning" in cap.err
+    assert "wrote 3" in cap.out and "[suffix" in cap.out
+    model = load_checkpoint(ckpt)
+    for name in ("a", "b", "c"):
+        left, right = read_image(src / f"{name}_left.png"), read_image(src / f"{name}_right.png")
+        disp = read_pfm(tmp_path / "out" / f"{name}.pfm")
+        np.testing.assert_allclose(disp, predict_pair(model, left, right, iters=2), rtol=0, atol=1e-4)
+        h, w = disp.shape
+        cal = StereoCalibration(fx=500, fy=500, cx=(w - 1) / 2, cy=(h - 1) / 2, baseline=0.1, doffs=1.5)
+        depth = read_pfm(tmp_path / "out" / f"{name}_depth.pfm")
+        ok = disp > 0
+        np.testing.assert_allclose(depth[ok], 500 * 0.1 / (disp[ok] + 1.5), rtol=1e-5)
+        assert (depth[~ok] == 0).all()
+        ply = (tmp_path / "out" / f"{name}.ply").read_bytes()
+        assert f"element vertex {int(np.isfinite(depth_from_disparity(disp, cal)).sum())}\n".encode() in ply
+
+
+def test_calib_file_drives_depth(ckpt, tmp_path):
+    rng = np.random.default_rng(3)
+    left, right = _scene(rng)
+    write_image(tmp_path / "l.png", left)
+    write_image(tmp_path / "r.png", right)
+    (tmp_path / "c.yaml").write_text("fx: 720\nfy: 720\ncx: 40\ncy: 30\nbaseline: 0.54\n")
+    assert main(["predict", str(tmp_path / "l.png"), str(tmp_path / "r.png"), "--checkpoint", str(ckpt),
+                 "--out", str(tmp_path / "o"), "--iters", "1", "--calib", str(tmp_path / "c.yaml")]) == 0
+    disp = read_pfm(tmp_path / "o" / "l.pfm")
+    depth = read_pfm(tmp_path / "o" / "l_depth.pfm")
+    ok = disp > 0
+    np.testing.assert_allclose(depth[ok], 720 * 0.54 / disp[ok], rtol=1e-5)
+    assert not (tmp_path / "o" / "l.ply").exists()
+
+
+def test_flags_refused_before_any_work(ckpt, tmp_path, capsys):
+    args = ["predict", str(tmp_path), "--checkpoint", str(ckpt), "--out", str(tmp_path / "o")]
+    assert main(args + ["--ply"]) == 2
+    assert main(args + ["--focal", "500"]) == 2
+    assert main(args + ["--focal", "500", "--baseline", "-1"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 3 and "--ply needs a calibration" in err[0] and "--baseline" in err[1] and "'baseline'" in err[2]
+
+
+@pytest.mark.skipif(not cpu_supports_bf16(), reason="this CPU has no native bfloat16")
+def test_half_runs_bf16_on_cpu_close_to_fp32(ckpt):
+    model = load_checkpoint(ckpt)
+    rng = np.random.default_rng(4)
+    left, right = _scene(rng, 96, 128, shift=6)
+    full = predict_pair(model, left, right, iters=2)
+    half = predict_pair(model, left, right, iters=2, half=True)
+    assert half.dtype == np.float32 and np.isfinite(half).all()
+    assert not np.array_equal(half, full)  # autocast took effect
+    # bf16 keeps 8 significant bits (relative step 2^-8); the network's mean output may not drift by more than
+    # a few such steps of the disparity range
+    assert abs(half.mean() - full.mean()) < 8 * 2**-8 * max(1.0, float(np.abs(full).max()))
