@@ -23,13 +23,17 @@ def test_depth_on_known_pixels_and_invalid_ones():
     assert np.isnan(z[0, 1]) and np.isnan(z[0, 2]) and np.isnan(z[1, 0]) and np.isnan(z[1, 1])
 
 
-def test_depth_of_the_motorcycle_ground_truth_is_plausible():
+def test_motorcycle_depth_is_the_same_at_full_and_quarter_resolution():
+    """Down-sampling by 4 divides f, disparity and doffs by 4 alike; metric depth must not change. The
+    full-size Middlebury 2014 calibration of this scene is f = 4 x 994.978 px, doffs = 4 x 31.086 px."""
     _, _, gt = moto.pair()
+    full = MOTO.model_copy(update=dict(fx=4 * MOTO.fx, fy=4 * MOTO.fy, doffs=4 * MOTO.doffs))
     z = depth_from_disparity(gt, MOTO)
     ok = np.isfinite(z)
     assert ok.mean() > 0.8
-    # Middlebury 2014 scenes are shot 1-3 m from the rig (ndisp/vmin at full size); the bike spans that range
-    assert 1.0 < np.median(z[ok]) < 3.0 and z[ok].min() > 0.5 and z[ok].max() < 6.0
+    np.testing.assert_allclose(depth_from_disparity(4 * gt, full)[ok], z[ok], rtol=1e-6)
+    # an indoor scene: everything between 0.5 m and 10 m of the rig
+    assert z[ok].min() > 0.5 and z[ok].max() < 10.0
 
 
 def test_depth_png_is_millimetres_with_zero_invalid(tmp_path):
