@@ -13,8 +13,6 @@ from booster.io import read_pfm, write_image
 from booster.models import build_model, save_checkpoint
 from tests.predict import motorcycle as moto
 
-pytest.importorskip("onnxruntime")  # the [onnx] extra (a third-party package, not ours)
-
 PARITY_PX = 0.05
 ITERS = 4
 
