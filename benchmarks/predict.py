@@ -29,12 +29,14 @@ def _pairs(n: int, h: int, w: int):
     return np.ascontiguousarray(wide[:, :, 4:]), np.ascontiguousarray(wide[:, :, :w])
 
 
-def _rate(fn, lefts, rights, batch: int) -> float:
+def _rate(fn, lefts, rights, batch: int, label: str = "") -> float:
     fn(lefts[:batch], rights[:batch])  # warm-up (allocations, oneDNN / onnxruntime kernel selection)
     t0 = time.perf_counter()
     for i in range(0, len(lefts), batch):
         fn(lefts[i:i + batch], rights[i:i + batch])
-    return len(lefts) / (time.perf_counter() - t0)
+    rate = len(lefts) / (time.perf_counter() - t0)
+    print(f"  {label} batch {batch}: {rate:.2f} pairs/s", flush=True)
+    return rate
 
 
 def main() -> None:
@@ -61,12 +63,12 @@ def main() -> None:
     rows: list[tuple[str, int, float]] = []
     for b in (1, args.batch):
         rows.append(("torch fp32", b, _rate(lambda l, r: predict_batch(model, l, r, device=args.device),
-                                            lefts, rights, b)))
+                                            lefts, rights, b, "torch fp32")))
     try:
         hd = str(half_dtype(args.device)).replace("torch.", "")
         for b in (1, args.batch):
             rows.append((f"torch {hd} (--half)", b, _rate(
-                lambda l, r: predict_batch(model, l, r, device=args.device, half=True), lefts, rights, b)))
+                lambda l, r: predict_batch(model, l, r, device=args.device, half=True), lefts, rights, b, hd)))
     except UserError as err:
         print(f"half: skipped ({err})")
     export_s = None
@@ -81,7 +83,7 @@ def main() -> None:
             model.to(args.device)
             ort = OnnxPredictor(f"{tmp}/m.onnx", threads=torch.get_num_threads())
             for b in (1, args.batch):
-                rows.append(("onnxruntime CPU", b, _rate(ort.predict_batch, lefts, rights, b)))
+                rows.append(("onnxruntime CPU", b, _rate(ort.predict_batch, lefts, rights, b, "onnxruntime")))
     base = rows[0][2]
     print(f"\n{args.model} ({args.size}), {args.height}x{args.width}, {model.refinement.cfg.test_iters} iterations, "
           f"{args.pairs} pairs, device {args.device}, torch threads {torch.get_num_threads()}")
