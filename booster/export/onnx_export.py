@@ -90,7 +90,12 @@ def export_onnx(model: torch.nn.Module, path: str | Path, iters: int | None = No
     for k, v in meta.items():
         entry = proto.metadata_props.add()
         entry.key, entry.value = k, v
+    # torch writes the weights beside the graph (model.onnx.data); onnx.load read them in, so save one
+    # self-contained file (graphs of these models are far below protobuf's 2 GB) and drop the side file
     onnx.save(proto, str(out))
+    side = out.with_name(out.name + ".data")
+    if side.is_file():
+        side.unlink()
     onnx.checker.check_model(str(out))
     diff = None
     if verify:

@@ -34,6 +34,7 @@ def exported(request, tmp_path_factory):
     save_checkpoint(build_model(request.param, {"size": "small"}), d / "ck")
     assert main(["export", "--checkpoint", str(d / "ck"), "--out", str(d / "model.onnx"), "--iters", str(ITERS),
                  "--height", "128", "--width", "160"]) == 0
+    assert not (d / "model.onnx.data").exists()  # one self-contained file
     return d
 
 
