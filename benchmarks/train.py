@@ -1,12 +1,14 @@
-"""Training throughput on this CPU: samples/s of a full training step (forward, losses, backward,
-clip, AdamW) for ``stereobase`` and ``booster`` at a 256x512 crop, and of the data loader alone
-(store read + decode + augmentation + collation, in loader worker processes).
+"""Training speed on this CPU: seconds per full training step (forward, losses, backward, clip, AdamW)
+of the "fast" step (today's defaults) against the "reference" step (before issue 16), both built from
+config (:data:`STEPS`) and measured in the same run, interleaved and repeated, for ``stereobase`` and
+``booster`` at a 128x256 crop, batch 2, 2 torch threads; and the data loader alone (store read +
+decode + augmentation + collation, in loader worker processes).
 
-The loader must be at least 3x faster than the step, so it never starves the model; the ratio
-loader/step is printed for each model, both measured in the same run.
+The printed speed-up is reference/fast (best of the repeats, and per repeat). The loader must be at
+least 3x faster than the fast step, so it never starves the model.
 
-    .venv/bin/python benchmarks/train.py                 # small models, 256x512, batch 2
-    .venv/bin/python benchmarks/train.py --size tiny --steps 2
+    PYTHONPATH=$PWD .venv/bin/python benchmarks/train.py
+    PYTHONPATH=$PWD .venv/bin/python benchmarks/train.py --size tiny --steps 2 --repeat 1
 
 Models: the ``small`` presets by default (the ``full`` ones are GPU-sized; stated in the output).
 """
@@ -31,16 +33,28 @@ def build_store(root: Path, n: int, h: int, w: int) -> Path:
     return root
 
 
-def make_config(store: Path, args, model: str, out: Path):
+#: The two training steps the benchmark compares, as config overrides (model config, TrainConfig fields).
+#: "reference" is the step as it was before issue 16 (gather lookup, 6 GRU iterations = the small
+#: preset's train_iters and the demo's setting); "fast" is today's default step.
+STEPS: dict[str, dict] = {
+    "reference": {"model": {"refinement": {"kernels": "reference"}}, "train": {"iters": 6}},
+    "fast": {"model": {"refinement": {"kernels": "fast"}}, "train": {"iters": 6}},
+}
+
+
+def make_config(store: Path, model: str, step: str, *, crop, batch: int, steps: int, out: Path,
+                size: str = "small", loader_workers: int = 0, threads: int = 2):
+    """The TrainConfig of one benchmarked step (``step``: a key of :data:`STEPS`)."""
     from booster.train.config import TrainConfig
 
+    over = STEPS[step]
     return TrainConfig.model_validate(dict(
-        model={"name": model, "config": {"size": args.size}},
+        model={"name": model, "config": {"size": size, **over["model"]}},
         stores=[{"path": str(store), "ratio": 1}],
-        augment={"crop_size": tuple(args.crop)},
-        batch_size=args.batch, steps=args.steps + 1, iters=args.iters, checkpoint_every=10_000,
-        num_workers=args.loader_workers, output_dir=str(out), mlflow={"enabled": False, "log_every": 1000},
-        progress=False,
+        augment={"crop_size": tuple(crop)},
+        batch_size=batch, steps=steps, checkpoint_every=10_000,
+        num_workers=loader_workers, output_dir=str(out), mlflow={"enabled": False, "log_every": 1000},
+        progress=False, **over["train"],
     ))
 
 
@@ -58,7 +72,7 @@ def bench_loader(cfg, batches: int) -> float:
 
 
 def bench_train(cfg, ckpt_root: Path) -> tuple[float, int]:
-    """Samples/s of training steps 2..N (step 1 is warm-up); returns (samples/s, parameter count)."""
+    """Seconds per training step over steps 3..N (steps 1-2 are warm-up); returns (s/step, parameter count)."""
     from booster.train.loop import WorkerContext, train_worker
 
     times: list[float] = []
@@ -73,18 +87,18 @@ def bench_train(cfg, ckpt_root: Path) -> tuple[float, int]:
 
     train_worker(cfg, WorkerContext(checkpoint_root=str(ckpt_root), model_fn=model_fn,
                                     on_step=lambda s, m: times.append(time.perf_counter())))
-    dts = [b - a for a, b in zip(times[:-1], times[1:])]
-    return cfg.batch_size / (sum(dts) / len(dts)), nparams["n"]
+    dts = [b - a for a, b in zip(times[1:-1], times[2:])]
+    return sum(dts) / len(dts), nparams["n"]
 
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--size", default="small", choices=["tiny", "small", "full"], help="model preset")
-    p.add_argument("--crop", type=int, nargs=2, default=[256, 512], help="training crop H W")
-    p.add_argument("--image", type=int, nargs=2, default=[320, 640], help="stored image size H W")
+    p.add_argument("--crop", type=int, nargs=2, default=[128, 256], help="training crop H W")
+    p.add_argument("--image", type=int, nargs=2, default=[160, 320], help="stored image size H W")
     p.add_argument("--batch", type=int, default=2, help="batch size")
-    p.add_argument("--iters", type=int, default=4, help="GRU iterations per training step")
-    p.add_argument("--steps", type=int, default=3, help="timed training steps (after 1 warm-up)")
+    p.add_argument("--steps", type=int, default=3, help="timed training steps per measurement (after 2 warm-up)")
+    p.add_argument("--repeat", type=int, default=2, help="reference/fast measurements, interleaved")
     p.add_argument("--loader-workers", type=int, default=2, help="data-loader processes")
     p.add_argument("--loader-batches", type=int, default=12, help="timed loader batches")
     p.add_argument("--threads", type=int, default=2, help="torch threads for the training step")
@@ -100,19 +114,30 @@ def main() -> None:
         store = build_store(tmp / "store", 24, *args.image)
         print(f"store: 24 procedural scenes {args.image[0]}x{args.image[1]} ({time.perf_counter() - t:.1f} s), "
               f"load average {os.getloadavg()[0]:.1f}", flush=True)
-        print(f"crop {args.crop[0]}x{args.crop[1]}, batch {args.batch}, {args.iters} GRU iters, "
-              f"'{args.size}' presets, {args.threads} torch threads, {os.cpu_count()} CPUs", flush=True)
-        cfg0 = make_config(store, args, "stereobase", tmp / "out")
-        loader_sps = bench_loader(cfg0, args.loader_batches)
+        print(f"crop {args.crop[0]}x{args.crop[1]}, batch {args.batch}, '{args.size}' presets, {args.threads} torch "
+              f"threads, {os.cpu_count()} CPUs; steps: " + "; ".join(f"{k} = {v}" for k, v in STEPS.items()), flush=True)
+
+        def config(model: str, step: str, workers: int = 0):
+            return make_config(store, model, step, crop=args.crop, batch=args.batch, steps=args.steps + 2,
+                               out=tmp / "out", size=args.size, loader_workers=workers, threads=args.threads)
+
+        loader_sps = bench_loader(config("stereobase", "fast", args.loader_workers), args.loader_batches)
         print(f"data loader ({args.loader_workers} workers, full augmentation): {loader_sps:8.2f} samples/s", flush=True)
         for model in args.models.split(","):
-            cfg = make_config(store, args, model, tmp / "out")
-            cfg = cfg.model_copy(update={"num_workers": 0})  # the step alone: no loader processes competing
-            sps, n = bench_train(cfg, tmp / f"ck-{model}")
-            ratio = loader_sps / sps
+            secs: dict[str, list[float]] = {k: [] for k in STEPS}
+            for r in range(args.repeat):
+                for step in STEPS:  # interleaved, so a change in machine load hits both alike
+                    s, n = bench_train(config(model, step), tmp / f"ck-{model}-{step}-{r}")
+                    secs[step].append(s)
+                    print(f"  {model:10s} {step:9s} run {r + 1}: {s:7.3f} s/step  (load avg {os.getloadavg()[0]:.1f})",
+                          flush=True)
+            ref, fast = min(secs["reference"]), min(secs["fast"])
+            ratio = loader_sps * fast / args.batch
             verdict = "OK (>= 3x)" if ratio >= 3 else "TOO SLOW (< 3x)"
-            print(f"train step {model:10s} ({n / 1e6:.2f} M params): {sps:8.3f} samples/s   "
-                  f"loader/step = {ratio:6.1f}x  {verdict}  (load avg {os.getloadavg()[0]:.1f})", flush=True)
+            print(f"train step {model:10s} ({n / 1e6:.2f} M params): reference {ref:.3f} s/step, fast {fast:.3f} "
+                  f"s/step (best of {args.repeat}) -> speed-up {ref / fast:.2f}x; per-repeat speed-ups "
+                  + ", ".join(f"{a / b:.2f}x" for a, b in zip(secs["reference"], secs["fast"]))
+                  + f"; loader/fast step = {ratio:.1f}x {verdict}", flush=True)
 
 
 if __name__ == "__main__":

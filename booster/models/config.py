@@ -35,6 +35,10 @@ class RefinementConfig(Config):
     spx_channels: int = Field(24, description="width of the image-feature path that upsamples init_disp")
     corr_radius: int = Field(4, description="lookup radius (2r+1 samples) in the geometry volume")
     corr_levels: int = Field(2, description="levels of the geometry / all-pairs pyramid")
+    kernels: Literal["fast", "reference"] = Field(
+        "fast", description="implementation of the same function: fast (grid_sample geometry lookup, fused "
+        "ConvGRU z/r gates) or reference (the pre-issue-16 gather lookup and separate gate convs); no "
+        "parameter depends on it")
     train_iters: int = Field(22, ge=1)
     test_iters: int = Field(32, ge=1)
 

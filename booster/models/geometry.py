@@ -30,6 +30,23 @@ def linear_sample_1d(values: torch.Tensor, pos: torch.Tensor) -> torch.Tensor:
     return out
 
 
+def linear_sample_1d_grid(values: torch.Tensor, pos: torch.Tensor) -> torch.Tensor:
+    """The same function as :func:`linear_sample_1d` (zero outside [0, L-1] per neighbour) by one
+    ``grid_sample`` over a (N, C, 1, L) image: one fused kernel forward and backward instead of two
+    gathers, masks and a scatter-add (about 10x faster on CPU). Equal up to float rounding of the
+    normalised coordinate (|diff| ~ 1e-6 of the values' scale)."""
+    length = values.shape[-1]
+    if length == 1:  # grid_sample's normalisation divides by L-1
+        return linear_sample_1d(values, pos)
+    x = pos * (2.0 / (length - 1)) - 1.0  # align_corners=True: -1 / +1 are the centres of 0 / L-1
+    grid = torch.stack([x, torch.zeros_like(x)], dim=-1).unsqueeze(1)  # (N, 1, K, 2)
+    out = F.grid_sample(values.unsqueeze(2), grid, mode="bilinear", padding_mode="zeros", align_corners=True)
+    return out.squeeze(2)  # (N, C, K)
+
+
+SAMPLERS = {"gather": linear_sample_1d, "grid_sample": linear_sample_1d_grid}
+
+
 def all_pairs_correlation(left: torch.Tensor, right: torch.Tensor) -> torch.Tensor:
     """(B,C,H,W) x2 -> (B, H, W, W): corr[b, y, x1, x2] = <left[:, y, x1], right[:, y, x2]> / sqrt(C)."""
     c = left.shape[1]
@@ -40,8 +57,9 @@ class GeometryLookup:
     """Built once per forward pass; called once per GRU iteration."""
 
     def __init__(self, geo_volume: torch.Tensor, left: torch.Tensor, right: torch.Tensor,
-                 levels: int = 2, radius: int = 4):
+                 levels: int = 2, radius: int = 4, sampler: str = "grid_sample"):
         b, c, d, h, w = geo_volume.shape
+        self.sample = SAMPLERS[sampler]
         self.shape = (b, h, w)
         self.radius = radius
         geo = geo_volume.permute(0, 3, 4, 1, 2).reshape(b * h * w, c, d)  # (N, C, D)
@@ -63,7 +81,7 @@ class GeometryLookup:
         out = []
         for lvl, (geo, corr) in enumerate(zip(self.geo_pyramid, self.corr_pyramid)):
             s = 2.0**lvl
-            out.append(linear_sample_1d(geo, d / s + offsets).flatten(1))            # (N, C*K)
-            out.append(linear_sample_1d(corr, (x - d) / s + offsets).flatten(1))     # (N, K)
+            out.append(self.sample(geo, d / s + offsets).flatten(1))            # (N, C*K)
+            out.append(self.sample(corr, (x - d) / s + offsets).flatten(1))     # (N, K)
         feats = torch.cat(out, dim=1)  # (N, F)
         return feats.view(b, h, w, -1).permute(0, 3, 1, 2).contiguous()

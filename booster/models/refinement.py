@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import torch
 import torch.nn as nn
+from torch.profiler import record_function
 
 from booster.errors import ConfigError
 from booster.models.blocks import ConvNormAct
@@ -49,7 +50,7 @@ class StereoBaseRefinement(nn.Module):
             [nn.Conv2d(cfg.hidden_dim, 3 * cfg.hidden_dim, 3, padding=1) for _ in range(3)])
         lookup_channels = cfg.corr_levels * (volume_channels + 1) * (2 * cfg.corr_radius + 1)
         self.update = MultiLevelUpdate(cfg.hidden_dim, lookup_channels, cfg.motion_dim, cfg.disp_head_dim,
-                                       cfg.mask_channels)
+                                       cfg.mask_channels, fused_gates=cfg.kernels == "fast")
         self.up_gru = UpsampleWeights(cfg.mask_channels, s2, norm="batch")
         self.init_feat = nn.Sequential(ConvNormAct(c4, cfg.spx_channels), ConvNormAct(cfg.spx_channels, cfg.spx_channels,
                                                                                       activation="relu"))
@@ -59,32 +60,44 @@ class StereoBaseRefinement(nn.Module):
                 feats_r: list[torch.Tensor], iters: int, all_preds: bool = True) -> dict:
         cfg = self.cfg
         d4 = cfg.max_disp // 4
-        stem2_l = self.stem2(left)                                   # (B,s2,H/2,W/2)
-        f4_l = torch.cat([feats_l[0], self.stem4(stem2_l)], 1)       # (B,c4,H/4,W/4)
-        f4_r = torch.cat([feats_r[0], self.stem4(self.stem2(right))], 1)
-        m_l, m_r = self.match(f4_l), self.match(f4_r)
-        volumes = [groupwise_correlation(m_l, m_r, d4, cfg.num_groups)]  # (B,G,D4,H/4,W/4)
-        if cfg.concat_channels:
-            volumes.append(concat_volume(self.concat(m_l), self.concat(m_r), d4))  # (B,2Cc,D4,H/4,W/4)
-        geo = self.hourglass(torch.cat(volumes, 1), feats_l[1:])     # (B,Cv,D4,H/4,W/4)
-        disp = soft_argmin(self.classifier(geo).squeeze(1))          # (B,1,H/4,W/4), 1/4-px units
+        # record_function labels name the parts in a torch.profiler trace (benchmarks/profile_train.py)
+        with record_function("stems"):
+            stem2_l = self.stem2(left)                                   # (B,s2,H/2,W/2)
+            f4_l = torch.cat([feats_l[0], self.stem4(stem2_l)], 1)       # (B,c4,H/4,W/4)
+            f4_r = torch.cat([feats_r[0], self.stem4(self.stem2(right))], 1)
+            m_l, m_r = self.match(f4_l), self.match(f4_r)
+        with record_function("cost_volume"):
+            volumes = [groupwise_correlation(m_l, m_r, d4, cfg.num_groups)]  # (B,G,D4,H/4,W/4)
+            if cfg.concat_channels:
+                volumes.append(concat_volume(self.concat(m_l), self.concat(m_r), d4))  # (B,2Cc,D4,H/4,W/4)
+        with record_function("hourglass"):
+            geo = self.hourglass(torch.cat(volumes, 1), feats_l[1:])     # (B,Cv,D4,H/4,W/4)
+            disp = soft_argmin(self.classifier(geo).squeeze(1))          # (B,1,H/4,W/4), 1/4-px units
         init_disp4 = disp
 
-        net, ctx = [], []
-        for (hidden, context), gate in zip(self.context(left), self.context_gates):
-            net.append(hidden)
-            ctx.append(tuple(gate(context).split(cfg.hidden_dim, dim=1)))
-        lookup = GeometryLookup(geo, m_l, m_r, levels=cfg.corr_levels, radius=cfg.corr_radius)
+        with record_function("context"):
+            net, ctx = [], []
+            for (hidden, context), gate in zip(self.context(left), self.context_gates):
+                net.append(hidden)
+                ctx.append(tuple(gate(context).split(cfg.hidden_dim, dim=1)))
+        with record_function("lookup_build"):
+            lookup = GeometryLookup(geo, m_l, m_r, levels=cfg.corr_levels, radius=cfg.corr_radius,
+                                    sampler="gather" if cfg.kernels == "reference" else "grid_sample")
 
         preds = []
         for it in range(iters):
-            disp = disp.detach()
-            net, delta, mask_feat = self.update(net, ctx, lookup(disp), disp)
-            disp = disp + delta
+            with record_function(f"gru_iter_{it}"):
+                disp = disp.detach()
+                with record_function(f"gru_lookup_{it}"):
+                    looked = lookup(disp)                                # (B,L,H/4,W/4)
+                net, delta, mask_feat = self.update(net, ctx, looked, disp)
+                disp = disp + delta
             if all_preds or it == iters - 1:
-                preds.append(convex_upsample(disp * 4.0, self.up_gru(mask_feat, stem2_l)))  # (B,1,H,W)
+                with record_function(f"upsample_iter_{it}"):
+                    preds.append(convex_upsample(disp * 4.0, self.up_gru(mask_feat, stem2_l)))  # (B,1,H,W)
 
-        init_w = self.up_init(self.init_feat(f4_l), stem2_l)
-        init_disp = convex_upsample(init_disp4 * 4.0, init_w)
+        with record_function("upsample_init"):
+            init_w = self.up_init(self.init_feat(f4_l), stem2_l)
+            init_disp = convex_upsample(init_disp4 * 4.0, init_w)
         out = {"disp": preds[-1] if preds else init_disp, "disp_preds": preds, "init_disp": init_disp}
         return out

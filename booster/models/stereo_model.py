@@ -8,6 +8,7 @@ from typing import Any
 import torch
 import torch.nn as nn
 import torch.nn.functional as F
+from torch.profiler import record_function
 
 from booster.config import Config
 from booster.models.refinement import StereoBaseRefinement
@@ -67,7 +68,8 @@ class StereoModel(nn.Module):
         b = left.shape[0]
         both, (h, w) = pad_to_multiple(torch.cat([left, right], 0).float())  # (2B,3,Hp,Wp)
         both = (both - self.mean) / self.std
-        feats = self.encoder(both)  # shared weights: one pass over both views
+        with record_function("encoder"):
+            feats = self.encoder(both)  # shared weights: one pass over both views
         feats_l = [f[:b] for f in feats]
         feats_r = [f[b:] for f in feats]
         out = self.refinement(both[:b], both[b:], feats_l, feats_r, iters=iters, all_preds=all_preds)

@@ -26,20 +26,30 @@ class MotionEncoder(nn.Module):
 
 
 class ConvGRU(nn.Module):
-    """h (B,Ch,H,W), context gates (cz, cr, cq) each (B,Ch,H,W), inputs (B,Ci,H,W) -> new h."""
+    """h (B,Ch,H,W), context gates (cz, cr, cq) each (B,Ch,H,W), inputs (B,Ci,H,W) -> new h.
 
-    def __init__(self, hidden: int, inputs: int):
+    ``fused_gates``: the z and r gate convolutions (same input) run as one convolution with both weight
+    sets concatenated — the same function and the same parameters (``convz``, ``convr``), one kernel
+    call and one input reorder instead of two."""
+
+    def __init__(self, hidden: int, inputs: int, fused_gates: bool = True):
         super().__init__()
         self.convz = nn.Conv2d(hidden + inputs, hidden, 3, padding=1)
         self.convr = nn.Conv2d(hidden + inputs, hidden, 3, padding=1)
         self.convq = nn.Conv2d(hidden + inputs, hidden, 3, padding=1)
+        self.fused_gates = fused_gates
 
     def forward(self, h: torch.Tensor, ctx: tuple[torch.Tensor, ...], *x: torch.Tensor) -> torch.Tensor:
         cz, cr, cq = ctx
         xs = torch.cat(x, dim=1)
         hx = torch.cat([h, xs], dim=1)
-        z = torch.sigmoid(self.convz(hx) + cz)
-        r = torch.sigmoid(self.convr(hx) + cr)
+        if self.fused_gates:
+            w = torch.cat([self.convz.weight, self.convr.weight], 0)  # (2Ch, Ch+Ci, 3, 3)
+            bias = torch.cat([self.convz.bias, self.convr.bias], 0)
+            z, r = torch.sigmoid(F.conv2d(hx, w, bias, padding=1) + torch.cat([cz, cr], 1)).chunk(2, dim=1)
+        else:
+            z = torch.sigmoid(self.convz(hx) + cz)
+            r = torch.sigmoid(self.convr(hx) + cr)
         q = torch.tanh(self.convq(torch.cat([r * h, xs], dim=1)) + cq)
         return (1 - z) * h + z * q
 
@@ -55,12 +65,13 @@ def resize_to(x: torch.Tensor, ref: torch.Tensor) -> torch.Tensor:
 class MultiLevelUpdate(nn.Module):
     """One refinement iteration over hidden states [h4, h8, h16] (each ``hidden`` channels)."""
 
-    def __init__(self, hidden: int, lookup_channels: int, motion_dim: int, head_dim: int, mask_channels: int):
+    def __init__(self, hidden: int, lookup_channels: int, motion_dim: int, head_dim: int, mask_channels: int,
+                 fused_gates: bool = True):
         super().__init__()
         self.motion = MotionEncoder(lookup_channels, motion_dim)
-        self.gru16 = ConvGRU(hidden, hidden)
-        self.gru08 = ConvGRU(hidden, 2 * hidden)
-        self.gru04 = ConvGRU(hidden, motion_dim + hidden)
+        self.gru16 = ConvGRU(hidden, hidden, fused_gates)
+        self.gru08 = ConvGRU(hidden, 2 * hidden, fused_gates)
+        self.gru04 = ConvGRU(hidden, motion_dim + hidden, fused_gates)
         self.disp_head = nn.Sequential(nn.Conv2d(hidden, head_dim, 3, padding=1), nn.ReLU(inplace=True),
                                        nn.Conv2d(head_dim, 1, 3, padding=1))
         self.mask = nn.Sequential(nn.Conv2d(hidden, mask_channels, 3, padding=1), nn.ReLU(inplace=True))

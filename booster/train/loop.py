@@ -33,6 +33,7 @@ from typing import Any, Callable
 
 import torch
 import torch.distributed as dist
+from torch.profiler import record_function
 
 from booster.losses import total_loss
 from booster.train.checkpoint import load_training_checkpoint, save_training_checkpoint
@@ -83,8 +84,12 @@ def build_optimizer(model: torch.nn.Module, cfg: TrainConfig):
 
 
 def _autocast(cfg: TrainConfig, device: torch.device):
+    """bf16 autocast: on CUDA for ``auto`` and ``bf16``; on CPU only for ``bf16`` (fast where the CPU has
+    AMX / AVX512-BF16 — oneDNN runs the convolutions in bf16 — slow emulation elsewhere)."""
     if device.type == "cuda" and cfg.amp in ("auto", "bf16"):
         return torch.autocast(device_type="cuda", dtype=torch.bfloat16)
+    if device.type == "cpu" and cfg.amp == "bf16":
+        return torch.autocast(device_type="cpu", dtype=torch.bfloat16)
     return contextlib.nullcontext()
 
 
@@ -239,23 +244,26 @@ def train_worker(cfg: TrainConfig, ctx: WorkerContext | None = None) -> TrainSta
         optimizer.zero_grad(set_to_none=True)
         sums: dict[str, float] = {}
         for micro in range(cfg.grad_accum):
-            batch = _to_device(stream.next(), device)
-            with _autocast(cfg, device):
+            with record_function("data"):
+                batch = _to_device(stream.next(), device)
+            with _autocast(cfg, device), record_function("model"):
                 outputs = model(batch["left"], batch["right"], iters=cfg.iters)
-            outputs = {k: ([t.float() for t in v] if isinstance(v, (list, tuple)) else
-                           v.float() if torch.is_tensor(v) else v) for k, v in outputs.items()}
-            loss, terms = total_loss(outputs, batch, cfg.loss)
+            with record_function("loss"):
+                outputs = {k: ([t.float() for t in v] if isinstance(v, (list, tuple)) else
+                               v.float() if torch.is_tensor(v) else v) for k, v in outputs.items()}
+                loss, terms = total_loss(outputs, batch, cfg.loss)
             (loss / cfg.grad_accum).backward()
             for k in ("total", "sequence", "init", "dssi", "epe"):
                 sums[k] = sums.get(k, 0.0) + float(terms[k]) / cfg.grad_accum
             window_src += _source_sums(terms, batch, n_sources)
         if distributed:
             _average_gradients(params, world)
-        grad_norm = float(torch.nn.utils.clip_grad_norm_(params, cfg.grad_clip))
-        if not math.isfinite(sums["total"]) or not math.isfinite(grad_norm):
-            raise FloatingPointError(f"non-finite loss {sums['total']} / grad norm {grad_norm} at step {step}")
-        optimizer.step()
-        scheduler.step()
+        with record_function("optimizer"):
+            grad_norm = float(torch.nn.utils.clip_grad_norm_(params, cfg.grad_clip))
+            if not math.isfinite(sums["total"]) or not math.isfinite(grad_norm):
+                raise FloatingPointError(f"non-finite loss {sums['total']} / grad norm {grad_norm} at step {step}")
+            optimizer.step()
+            scheduler.step()
         state.step = step
 
         metrics = {f"loss/{k}": v for k, v in sums.items()}

@@ -1,9 +1,10 @@
 """Cost volumes, soft-argmin, 1-D sampling, geometry lookup and convex upsampling on inputs whose answer is known."""
 
+import pytest
 import torch
 
 from booster.models.correlation import concat_volume, groupwise_correlation, shift_right, soft_argmin
-from booster.models.geometry import GeometryLookup, all_pairs_correlation, linear_sample_1d
+from booster.models.geometry import SAMPLERS, GeometryLookup, all_pairs_correlation, linear_sample_1d
 from booster.models.upsample import convex_upsample
 
 
@@ -45,19 +46,37 @@ def test_soft_argmin_of_sharp_scores_is_the_argmax():
     torch.testing.assert_close(soft_argmin(logits), torch.full((2, 1, 4, 5), 7.0))
 
 
-def test_linear_sample_interpolates_and_zeroes_outside():
+@pytest.mark.parametrize("sampler", sorted(SAMPLERS))
+def test_linear_sample_interpolates_and_zeroes_outside(sampler):
     vals = torch.tensor([[[0.0, 10.0, 20.0, 30.0]]])
-    pos = torch.tensor([[0.0, 0.5, 2.25, 3.0, -1.0, 3.5, 4.0]])
-    out = linear_sample_1d(vals, pos)[0, 0]
-    torch.testing.assert_close(out, torch.tensor([0.0, 5.0, 22.5, 30.0, 0.0, 15.0, 0.0]))
+    pos = torch.tensor([[0.0, 0.5, 2.25, 3.0, -1.0, 3.5, 4.0, -0.5]])
+    out = SAMPLERS[sampler](vals, pos)[0, 0]
+    # outside neighbours read 0: at 3.5 half of 30, at -0.5 half of 0
+    torch.testing.assert_close(out, torch.tensor([0.0, 5.0, 22.5, 30.0, 0.0, 15.0, 0.0, 0.0]))
 
 
-def test_geometry_lookup_reads_volume_and_correlation_at_the_estimate():
+def test_grid_sampler_equals_the_gather_reference_in_value_and_gradient():
+    torch.manual_seed(3)
+    vals = torch.randn(50, 4, 16, dtype=torch.float64, requires_grad=True)
+    pos = (torch.rand(50, 9, dtype=torch.float64) * 24 - 4).requires_grad_()  # inside, edges and outside
+    ref = linear_sample_1d(vals, pos)
+    fast = SAMPLERS["grid_sample"](vals, pos)
+    torch.testing.assert_close(fast, ref)
+    g = torch.randn_like(ref)
+    grads_ref = torch.autograd.grad(ref, (vals, pos), g)
+    grads_fast = torch.autograd.grad(fast, (vals, pos), g)
+    torch.testing.assert_close(grads_fast[0], grads_ref[0])
+    inner = (pos.detach() > 0.01) & (pos.detach() < 14.99) & ((pos.detach() % 1) > 0.01)  # away from kinks
+    torch.testing.assert_close(grads_fast[1][inner], grads_ref[1][inner])
+
+
+@pytest.mark.parametrize("sampler", sorted(SAMPLERS))
+def test_geometry_lookup_reads_volume_and_correlation_at_the_estimate(sampler):
     torch.manual_seed(1)
     b, c, d, h, w = 1, 3, 8, 2, 12
     geo = torch.randn(b, c, d, h, w)
     fl, fr = torch.randn(b, 5, h, w), torch.randn(b, 5, h, w)
-    look = GeometryLookup(geo, fl, fr, levels=2, radius=1)
+    look = GeometryLookup(geo, fl, fr, levels=2, radius=1, sampler=sampler)
     disp = torch.full((b, 1, h, w), 3.0)
     out = look(disp)  # (B, 2*(C+1)*3, H, W)
     assert out.shape == (b, 2 * (c + 1) * 3, h, w) == (b, look.out_channels, h, w)
