@@ -4,7 +4,7 @@ config (:data:`STEPS`) and measured in the same run, interleaved and repeated, f
 ``booster`` at a 128x256 crop, batch 2, 2 torch threads; and the data loader alone (store read +
 decode + augmentation + collation, in loader worker processes).
 
-The printed speed-up is reference/fast (best of the repeats, and per repeat). The loader must be at
+The printed speed-up is reference/<step> for every other step (best of the repeats, and per repeat). The loader must be at
 least 3x faster than the fast step, so it never starves the model.
 
     PYTHONPATH=$PWD .venv/bin/python benchmarks/train.py
@@ -38,7 +38,8 @@ def build_store(root: Path, n: int, h: int, w: int) -> Path:
 #: preset's train_iters and the demo's setting); "fast" is today's default step.
 STEPS: dict[str, dict] = {
     "reference": {"model": {"refinement": {"kernels": "reference"}}, "train": {"iters": 6}},
-    "fast": {"model": {"refinement": {"kernels": "fast"}}, "train": {"iters": 6}},
+    "fast": {"model": {"refinement": {"kernels": "fast"}}, "train": {"iters": 3}},
+    "fast-bf16": {"model": {"refinement": {"kernels": "fast"}}, "train": {"iters": 3, "amp": "bf16"}},
 }
 
 
@@ -131,14 +132,17 @@ def main() -> None:
                     secs[step].append(s)
                     print(f"  {model:10s} {step:9s} run {r + 1}: {s:7.3f} s/step  (load avg {os.getloadavg()[0]:.1f})",
                           flush=True)
-            ref, fast = min(secs["reference"]), min(secs["fast"])
-            ratio = loader_sps * fast / args.batch
-            verdict = "OK (>= 3x)" if ratio >= 3 else "TOO SLOW (< 3x)"
-            print(f"train step {model:10s} ({n / 1e6:.2f} M params): reference {ref:.3f} s/step, fast {fast:.3f} "
-                  f"s/step (best of {args.repeat}) -> speed-up {ref / fast:.2f}x; per-repeat speed-ups "
-                  + ", ".join(f"{a / b:.2f}x" for a, b in zip(secs["reference"], secs["fast"]))
-                  + f"; loader/fast step = {ratio:.1f}x {verdict}", flush=True)
-
+            ref = min(secs["reference"])
+            for step in STEPS:
+                if step == "reference":
+                    continue
+                best = min(secs[step])
+                ratio = loader_sps * best / args.batch
+                verdict = "OK (>= 3x)" if ratio >= 3 else "TOO SLOW (< 3x)"
+                print(f"train step {model:10s} ({n / 1e6:.2f} M params): reference {ref:.3f} s/step, {step} {best:.3f} "
+                      f"s/step (best of {args.repeat}) -> speed-up {ref / best:.2f}x; per-repeat "
+                      + ", ".join(f"{a / b:.2f}x" for a, b in zip(secs["reference"], secs[step]))
+                      + f"; loader/step = {ratio:.1f}x {verdict}", flush=True)
 
 if __name__ == "__main__":
     main()
