@@ -39,7 +39,6 @@ def build_store(root: Path, n: int, h: int, w: int) -> Path:
 STEPS: dict[str, dict] = {
     "reference": {"model": {"refinement": {"kernels": "reference"}}, "train": {"iters": 6}},
     "fast": {"model": {"refinement": {"kernels": "fast"}}, "train": {"iters": 3}},
-    "fast-bf16": {"model": {"refinement": {"kernels": "fast"}}, "train": {"iters": 3, "amp": "bf16"}},
 }
 
 
