@@ -7,7 +7,7 @@ decode + augmentation + collation, in loader worker processes).
 The printed speed-up is reference/<step> for every other step (best of the repeats, and per repeat). The loader must be at
 least 3x faster than the fast step, so it never starves the model.
 
-    PYTHONPATH=$PWD .venv/bin/python benchmarks/train.py
+    OMP_WAIT_POLICY=PASSIVE PYTHONPATH=$PWD .venv/bin/python benchmarks/train.py
     PYTHONPATH=$PWD .venv/bin/python benchmarks/train.py --size tiny --steps 2 --repeat 1
 
 Models: the ``small`` presets by default (the ``full`` ones are GPU-sized; stated in the output).
@@ -71,11 +71,15 @@ def bench_loader(cfg, batches: int) -> float:
     return batches * cfg.micro_batch / dt
 
 
-def bench_train(cfg, ckpt_root: Path) -> tuple[float, int]:
-    """Seconds per training step over steps 3..N (steps 1-2 are warm-up); returns (s/step, parameter count)."""
+def bench_train(cfg, ckpt_root: Path) -> tuple[float, float, int]:
+    """Wall and process-CPU seconds per training step over steps 3..N (steps 1-2 are warm-up); returns
+    (wall s/step, CPU s/step, parameter count). CPU seconds (all threads) depend less on how many other
+    processes share the cores than wall seconds do (run with OMP_WAIT_POLICY=PASSIVE so idle OpenMP
+    threads do not spin)."""
     from booster.train.loop import WorkerContext, train_worker
 
     times: list[float] = []
+    cpu: list[float] = []
     nparams = {}
 
     def model_fn(c):
@@ -86,9 +90,11 @@ def bench_train(cfg, ckpt_root: Path) -> tuple[float, int]:
         return m
 
     train_worker(cfg, WorkerContext(checkpoint_root=str(ckpt_root), model_fn=model_fn,
-                                    on_step=lambda s, m: times.append(time.perf_counter())))
+                                    on_step=lambda s, m: (times.append(time.perf_counter()),
+                                                          cpu.append(time.process_time()))))
     dts = [b - a for a, b in zip(times[1:-1], times[2:])]
-    return sum(dts) / len(dts), nparams["n"]
+    cts = [b - a for a, b in zip(cpu[1:-1], cpu[2:])]
+    return sum(dts) / len(dts), sum(cts) / len(cts), nparams["n"]
 
 
 def main() -> None:
@@ -125,21 +131,24 @@ def main() -> None:
         print(f"data loader ({args.loader_workers} workers, full augmentation): {loader_sps:8.2f} samples/s", flush=True)
         for model in args.models.split(","):
             secs: dict[str, list[float]] = {k: [] for k in STEPS}
+            cpus: dict[str, list[float]] = {k: [] for k in STEPS}
             for r in range(args.repeat):
                 for step in STEPS:  # interleaved, so a change in machine load hits both alike
-                    s, n = bench_train(config(model, step), tmp / f"ck-{model}-{step}-{r}")
+                    s, c, n = bench_train(config(model, step), tmp / f"ck-{model}-{step}-{r}")
                     secs[step].append(s)
-                    print(f"  {model:10s} {step:9s} run {r + 1}: {s:7.3f} s/step  (load avg {os.getloadavg()[0]:.1f})",
-                          flush=True)
-            ref = min(secs["reference"])
+                    cpus[step].append(c)
+                    print(f"  {model:10s} {step:9s} run {r + 1}: {s:7.3f} s/step wall, {c:7.3f} CPU-s/step  "
+                          f"(load avg {os.getloadavg()[0]:.1f})", flush=True)
+            ref, ref_cpu = min(secs["reference"]), min(cpus["reference"])
             for step in STEPS:
                 if step == "reference":
                     continue
-                best = min(secs[step])
+                best, best_cpu = min(secs[step]), min(cpus[step])
                 ratio = loader_sps * best / args.batch
                 verdict = "OK (>= 3x)" if ratio >= 3 else "TOO SLOW (< 3x)"
-                print(f"train step {model:10s} ({n / 1e6:.2f} M params): reference {ref:.3f} s/step, {step} {best:.3f} "
-                      f"s/step (best of {args.repeat}) -> speed-up {ref / best:.2f}x; per-repeat "
+                print(f"train step {model:10s} ({n / 1e6:.2f} M params): reference {ref:.3f} s/step ({ref_cpu:.3f} CPU-s), "
+                      f"{step} {best:.3f} s/step ({best_cpu:.3f} CPU-s), best of {args.repeat} -> speed-up "
+                      f"{ref / best:.2f}x wall, {ref_cpu / best_cpu:.2f}x CPU; per-repeat wall "
                       + ", ".join(f"{a / b:.2f}x" for a, b in zip(secs["reference"], secs[step]))
                       + f"; loader/step = {ratio:.1f}x {verdict}", flush=True)
 
