@@ -1,5 +1,5 @@
 """Training speed on this CPU: seconds per full training step (forward, losses, backward, clip, AdamW)
-of the "fast" step (today's defaults) against the "reference" step (before issue 16), both built from
+of the "fast" step (today's kernels, 3 GRU iterations) against the "reference" step (before issue 16), both built from
 config (:data:`STEPS`) and measured in the same run, interleaved and repeated, for ``stereobase`` and
 ``booster`` at a 128x256 crop, batch 2, 2 torch threads; and the data loader alone (store read +
 decode + augmentation + collation, in loader worker processes).
@@ -35,7 +35,8 @@ def build_store(root: Path, n: int, h: int, w: int) -> Path:
 
 #: The two training steps the benchmark compares, as config overrides (model config, TrainConfig fields).
 #: "reference" is the step as it was before issue 16 (gather lookup, 6 GRU iterations = the small
-#: preset's train_iters and the demo's setting); "fast" is today's default step.
+#: preset's train_iters and the demo's setting); "fast" = today's default kernels with 3 training iterations
+#: (a recipe chooses ``iters``; 3 is the proposal of docs/notes/training-speed.md, accuracy still to show).
 STEPS: dict[str, dict] = {
     "reference": {"model": {"refinement": {"kernels": "reference"}}, "train": {"iters": 6}},
     "fast": {"model": {"refinement": {"kernels": "fast"}}, "train": {"iters": 3}},

@@ -126,7 +126,7 @@ _TINY_REFINEMENT = dict(
 _SMALL_REFINEMENT = dict(
     max_disp=64, num_groups=8, concat_channels=4, hidden_dim=32, context_widths=[16, 24, 32],
     stem_channels=[16, 16], motion_dim=32, disp_head_dim=48, mask_channels=16, spx_channels=12,
-    train_iters=3, test_iters=8,  # 3 in training: the fast CPU step (docs/notes/training-speed.md)
+    train_iters=6, test_iters=8,
 )
 _TINY_DINO = dict(hidden_size=32, num_hidden_layers=2, num_attention_heads=2, mlp_ratio=2)
 _SMALL_DINO = dict(hidden_size=64, num_hidden_layers=2, num_attention_heads=2, mlp_ratio=2)
