@@ -178,16 +178,29 @@ def _maybe_inject_fault(cfg: TrainConfig, step: int, rank: int) -> None:
     raise RuntimeError(f"injected failure at step {step} on rank {rank}")
 
 
-def train_worker(cfg: TrainConfig, ctx: WorkerContext | None = None) -> TrainState:
-    """Run (or resume) training on this worker. Returns the final step and the logged history."""
-    from booster.train.data import BatchStream, validation_items
+@dataclass
+class _Run:
+    """Everything one worker trains with (built by :func:`_build_run`)."""
 
-    ctx = ctx or WorkerContext()
-    device = ctx.device
-    rank, world = ctx.rank, ctx.world_size
-    distributed = _distributed(world)
+    model: torch.nn.Module
+    optimizer: Any
+    scheduler: Any
+    params: list[torch.nn.Parameter]
+    stream: Any  # booster.train.data.BatchStream
+    device: torch.device
+    distributed: bool
+    ckpt_root: Path
+    config_json: str
+    extra: dict[str, Any] = field(default_factory=dict)  # written into every checkpoint
+
+
+def _build_run(cfg: TrainConfig, ctx: WorkerContext) -> _Run:
+    """Model (synchronised BatchNorm across GPU workers, rank 0's weights everywhere), AdamW + OneCycle and
+    this worker's share of the mixed batch stream."""
+    from booster.train.data import BatchStream
+
+    distributed = _distributed(ctx.world_size)
     torch.manual_seed(cfg.seed)
-
     if ctx.model_fn is not None:
         model = ctx.model_fn(cfg)
     else:
@@ -196,131 +209,159 @@ def train_worker(cfg: TrainConfig, ctx: WorkerContext | None = None) -> TrainSta
         model = build_model(cfg.model.name, cfg.model.config)
     if cfg.use_bn_sync and distributed:
         model = torch.nn.SyncBatchNorm.convert_sync_batchnorm(model)  # global batch statistics across GPUs
-    model.to(device)
+    model.to(ctx.device)
     if distributed:
         _broadcast_model(model)
     optimizer, scheduler = build_optimizer(model, cfg)
-    params = [p for p in model.parameters() if p.requires_grad]
-    stream = BatchStream(cfg, rank, world, stores=ctx.stores)
-    n_sources = len(cfg.stores)
-    source_names = [cfg.store_name(i) for i in range(n_sources)]
+    return _Run(model=model, optimizer=optimizer, scheduler=scheduler,
+                params=[p for p in model.parameters() if p.requires_grad],
+                stream=BatchStream(cfg, ctx.rank, ctx.world_size, stores=ctx.stores), device=ctx.device,
+                distributed=distributed, ckpt_root=Path(ctx.checkpoint_root or tempfile.mkdtemp(prefix="booster-ckpt-")),
+                config_json=cfg.model_dump_json(indent=2),
+                extra={"mlflow_run_id": ctx.train_run_id} if ctx.train_run_id else {})
 
-    state = TrainState()
-    extra: dict[str, Any] = {}
-    if ctx.restore_dir:
-        ck = load_training_checkpoint(ctx.restore_dir, model, optimizer, scheduler, restore_rng=True)
-        state.step = state.resumed_from = int(ck["step"])
-        samplers = (ck.get("extra") or {}).get("samplers") or [ck["sampler"]]
-        if len(samplers) != world:
-            from booster.errors import ConfigError
 
-            raise ConfigError(f"checkpoint {ctx.restore_dir} was written by {len(samplers)} workers; "
-                              f"resume it with workers={len(samplers)} (this run has {world})")
-        stream.load_state_dict(samplers[rank])
-        extra = dict(ck.get("extra") or {})
-        if rank == 0:
-            log.info("resumed from %s at step %d", ctx.restore_dir, state.step)
-            if ctx.log_metrics is not None:
-                ctx.log_metrics({"resumed_from": float(state.step)}, state.step)
-    if ctx.train_run_id:
-        extra["mlflow_run_id"] = ctx.train_run_id
+def _restore(run: _Run, ctx: WorkerContext, state: TrainState) -> None:
+    """Weights, optimizer, schedule, RNG and this worker's sampler position from ``ctx.restore_dir``."""
+    ck = load_training_checkpoint(ctx.restore_dir, run.model, run.optimizer, run.scheduler, restore_rng=True)
+    state.step = state.resumed_from = int(ck["step"])
+    samplers = (ck.get("extra") or {}).get("samplers") or [ck["sampler"]]
+    if len(samplers) != ctx.world_size:
+        from booster.errors import ConfigError
 
-    val_items = None
-    if cfg.validation_store and rank == 0:
-        val_items = validation_items(cfg.validation_store, cfg.val_samples, cfg.val_crop)
+        raise ConfigError(f"checkpoint {ctx.restore_dir} was written by {len(samplers)} workers; "
+                          f"resume it with workers={len(samplers)} (this run has {ctx.world_size})")
+    run.stream.load_state_dict(samplers[ctx.rank])
+    run.extra = {**(ck.get("extra") or {}), **run.extra}
+    if ctx.rank == 0:
+        log.info("resumed from %s at step %d", ctx.restore_dir, state.step)
+        if ctx.log_metrics is not None:
+            ctx.log_metrics({"resumed_from": float(state.step)}, state.step)
 
-    ckpt_root = Path(ctx.checkpoint_root or tempfile.mkdtemp(prefix="booster-ckpt-"))
-    config_json = cfg.model_dump_json(indent=2)
-    window: dict[str, float] = {}
-    window_src = torch.zeros(2, n_sources, dtype=torch.float64)
-    window_steps, t_window = 0, time.perf_counter()
-    _set_train_mode(model, cfg.freeze_bn)
+
+def _train_step(run: _Run, cfg: TrainConfig, step: int) -> tuple[dict[str, float], torch.Tensor]:
+    """One optimizer step: ``grad_accum`` micro-batches, gradient all-reduce, clip, AdamW, schedule.
+    Returns the step's metrics and the (2, n_sources) per-source loss sums and counts."""
+    run.optimizer.zero_grad(set_to_none=True)
+    sums: dict[str, float] = {}
+    src = torch.zeros(2, len(cfg.stores), dtype=torch.float64)
+    for _ in range(cfg.grad_accum):
+        with record_function("data"):
+            batch = _to_device(run.stream.next(), run.device)
+        with _autocast(cfg, run.device), record_function("model"):
+            outputs = run.model(batch["left"], batch["right"], iters=cfg.iters)
+        with record_function("loss"):
+            outputs = {k: ([t.float() for t in v] if isinstance(v, (list, tuple)) else
+                           v.float() if torch.is_tensor(v) else v) for k, v in outputs.items()}
+            loss, terms = total_loss(outputs, batch, cfg.loss)
+        (loss / cfg.grad_accum).backward()
+        for k in ("total", "sequence", "init", "dssi", "epe"):
+            sums[k] = sums.get(k, 0.0) + float(terms[k]) / cfg.grad_accum
+        src += _source_sums(terms, batch, len(cfg.stores))
+    if run.distributed:
+        _average_gradients(run.params, dist.get_world_size())
+    with record_function("optimizer"):
+        grad_norm = float(torch.nn.utils.clip_grad_norm_(run.params, cfg.grad_clip))
+        if not math.isfinite(sums["total"]) or not math.isfinite(grad_norm):
+            raise FloatingPointError(f"non-finite loss {sums['total']} / grad norm {grad_norm} at step {step}")
+        run.optimizer.step()
+        run.scheduler.step()
+    metrics = {f"loss/{k}": v for k, v in sums.items()}
+    metrics["grad_norm"] = grad_norm
+    metrics["lr"] = float(run.optimizer.param_groups[0]["lr"])
+    return metrics, src
+
+
+class MetricWindow:
+    """Step metrics averaged over the ``log_every`` steps since the last flush, with per-source losses and
+    shares (summed over workers) and the window's samples/s."""
+
+    def __init__(self, cfg: TrainConfig):
+        self.names = [cfg.store_name(i) for i in range(len(cfg.stores))]
+        self.batch_size = cfg.batch_size
+        self._reset()
+
+    def _reset(self) -> None:
+        self.sums: dict[str, float] = {}
+        self.src = torch.zeros(2, len(self.names), dtype=torch.float64)
+        self.steps, self.t0 = 0, time.perf_counter()
+
+    def add(self, metrics: dict[str, float], src: torch.Tensor) -> None:
+        for k, v in metrics.items():
+            self.sums[k] = self.sums.get(k, 0.0) + v
+        self.src += src
+        self.steps += 1
+
+    def flush(self, distributed: bool) -> dict[str, float]:
+        """The window's averages (every rank must call it: the source sums are all-reduced); then empty."""
+        src = self.src.clone()
+        if distributed:
+            dist.all_reduce(src)
+        dt = time.perf_counter() - self.t0
+        logged = {k: v / self.steps for k, v in self.sums.items()}
+        logged["samples_per_s"] = self.steps * self.batch_size / max(dt, 1e-9)
+        for i, name in enumerate(self.names):
+            if src[1, i] > 0:
+                logged[f"loss/source/{name}"] = float(src[0, i] / src[1, i])
+                logged[f"share/source/{name}"] = float(src[1, i] / src[1].sum())
+        self._reset()
+        return logged
+
+
+def train_worker(cfg: TrainConfig, ctx: WorkerContext | None = None) -> TrainState:
+    """Run (or resume) training on this worker. Returns the final step and the logged history."""
     from tqdm.auto import tqdm
 
-    bar = tqdm(total=cfg.steps, initial=state.step, desc="train", unit="step", disable=rank != 0 or not cfg.progress,
-               dynamic_ncols=True, mininterval=2.0)
+    from booster.train.data import validation_items
 
+    ctx = ctx or WorkerContext()
+    run, state = _build_run(cfg, ctx), TrainState()
+    if ctx.restore_dir:
+        _restore(run, ctx, state)
+    val_items = None
+    if cfg.validation_store and ctx.rank == 0:
+        val_items = validation_items(cfg.validation_store, cfg.val_samples, cfg.val_crop)
+    window = MetricWindow(cfg)
+    _set_train_mode(run.model, cfg.freeze_bn)
+    bar = tqdm(total=cfg.steps, initial=state.step, desc="train", unit="step",
+               disable=ctx.rank != 0 or not cfg.progress, dynamic_ncols=True, mininterval=2.0)
     while state.step < cfg.steps:
         step = state.step + 1
-        _maybe_inject_fault(cfg, step, rank)
-        optimizer.zero_grad(set_to_none=True)
-        sums: dict[str, float] = {}
-        for micro in range(cfg.grad_accum):
-            with record_function("data"):
-                batch = _to_device(stream.next(), device)
-            with _autocast(cfg, device), record_function("model"):
-                outputs = model(batch["left"], batch["right"], iters=cfg.iters)
-            with record_function("loss"):
-                outputs = {k: ([t.float() for t in v] if isinstance(v, (list, tuple)) else
-                               v.float() if torch.is_tensor(v) else v) for k, v in outputs.items()}
-                loss, terms = total_loss(outputs, batch, cfg.loss)
-            (loss / cfg.grad_accum).backward()
-            for k in ("total", "sequence", "init", "dssi", "epe"):
-                sums[k] = sums.get(k, 0.0) + float(terms[k]) / cfg.grad_accum
-            window_src += _source_sums(terms, batch, n_sources)
-        if distributed:
-            _average_gradients(params, world)
-        with record_function("optimizer"):
-            grad_norm = float(torch.nn.utils.clip_grad_norm_(params, cfg.grad_clip))
-            if not math.isfinite(sums["total"]) or not math.isfinite(grad_norm):
-                raise FloatingPointError(f"non-finite loss {sums['total']} / grad norm {grad_norm} at step {step}")
-            optimizer.step()
-            scheduler.step()
+        _maybe_inject_fault(cfg, step, ctx.rank)
+        metrics, src = _train_step(run, cfg, step)
         state.step = step
-
-        metrics = {f"loss/{k}": v for k, v in sums.items()}
-        metrics["grad_norm"] = grad_norm
-        metrics["lr"] = float(optimizer.param_groups[0]["lr"])
-        for k, v in metrics.items():
-            window[k] = window.get(k, 0.0) + v
-        window_steps += 1
+        window.add(metrics, src)
         if ctx.on_step is not None:
             ctx.on_step(step, metrics)
         bar.update(1)
-        bar.set_postfix(loss=f"{sums['total']:.3f}", epe=f"{sums['epe']:.2f}", refresh=False)
-
+        bar.set_postfix(loss=f"{metrics['loss/total']:.3f}", epe=f"{metrics['loss/epe']:.2f}", refresh=False)
         last = step == cfg.steps
         if step % cfg.mlflow.log_every == 0 or last:
-            src = window_src.clone()
-            if distributed:
-                dist.all_reduce(src)
-            dt = time.perf_counter() - t_window
-            logged = {k: v / window_steps for k, v in window.items()}
-            logged["samples_per_s"] = window_steps * cfg.batch_size / max(dt, 1e-9)
-            for i, name in enumerate(source_names):
-                if src[1, i] > 0:
-                    logged[f"loss/source/{name}"] = float(src[0, i] / src[1, i])
-                    logged[f"share/source/{name}"] = float(src[1, i] / src[1].sum())
+            logged = window.flush(run.distributed)
             if val_items is not None and (step % cfg.val_every == 0 or last):
-                logged.update(validate(model, val_items, cfg, device))
-            if rank == 0:
+                logged.update(validate(run.model, val_items, cfg, run.device))
+            if ctx.rank == 0:
                 state.history.append({"step": step, **logged})
                 if ctx.log_metrics is not None:
                     ctx.log_metrics(logged, step)
-            window, window_src, window_steps, t_window = {}, torch.zeros_like(window_src), 0, time.perf_counter()
-
         if step % cfg.checkpoint_every == 0 or last:
-            _checkpoint(cfg, ctx, model, optimizer, scheduler, stream, state, extra, ckpt_root, config_json,
-                        distributed, metrics)
+            _checkpoint(run, ctx, state, metrics)
     bar.close()
     return state
 
 
-def _checkpoint(cfg, ctx, model, optimizer, scheduler, stream, state, extra, ckpt_root, config_json,
-                distributed, metrics) -> None:
+def _checkpoint(run: _Run, ctx: WorkerContext, state: TrainState, metrics: dict[str, float]) -> None:
     """Rank 0 writes the checkpoint (with every rank's sampler position); every rank reports."""
-    samplers = [stream.state_dict()]
-    if distributed:
+    samplers = [run.stream.state_dict()]
+    if run.distributed:
         gathered: list[Any] = [None] * ctx.world_size
-        dist.all_gather_object(gathered, stream.state_dict())
+        dist.all_gather_object(gathered, run.stream.state_dict())
         samplers = gathered
     path = None
     if ctx.rank == 0:
-        path = str(ckpt_root / f"checkpoint_{state.step:08d}")
-        save_training_checkpoint(
-            path, model, optimizer, scheduler, state.step, samplers[0], config_json,
-            extra={**extra, "samplers": samplers},
-        )
+        path = str(run.ckpt_root / f"checkpoint_{state.step:08d}")
+        save_training_checkpoint(path, run.model, run.optimizer, run.scheduler, state.step, samplers[0],
+                                 run.config_json, extra={**run.extra, "samplers": samplers})
     if ctx.report is not None:
         ctx.report({"step": state.step, "resumed_from": state.resumed_from,
                     **{k: float(v) for k, v in metrics.items()}}, path)
