@@ -62,13 +62,14 @@ def main() -> None:
     lefts, rights = _pairs(args.pairs, args.height, args.width)
     rows: list[tuple[str, int, float]] = []
     for b in (1, args.batch):
-        rows.append(("torch fp32", b, _rate(lambda l, r: predict_batch(model, l, r, device=args.device),
+        rows.append(("torch fp32", b, _rate(lambda left, right: predict_batch(model, left, right, device=args.device),
                                             lefts, rights, b, "torch fp32")))
     try:
         hd = str(half_dtype(args.device)).replace("torch.", "")
         for b in (1, args.batch):
             rows.append((f"torch {hd} (--half)", b, _rate(
-                lambda l, r: predict_batch(model, l, r, device=args.device, half=True), lefts, rights, b, hd)))
+                lambda left, right: predict_batch(model, left, right, device=args.device, half=True),
+                lefts, rights, b, hd)))
     except UserError as err:
         print(f"half: skipped ({err})")
     export_s = None

@@ -104,9 +104,10 @@ def main() -> None:
             prof = profile(activities=[ProfilerActivity.CPU],
                            schedule=schedule(wait=0, warmup=args.warmup - 1, active=1, repeat=args.repeat,
                                              skip_first=1),
-                           on_trace_ready=lambda p_: runs.append((stamps[-1] - stamps[-2], attribute(p_.events()))))
+                           on_trace_ready=lambda p_, runs=runs, stamps=stamps: runs.append(
+                               (stamps[-1] - stamps[-2], attribute(p_.events()))))
 
-            def on_step(step, metrics):
+            def on_step(step, metrics, stamps=stamps, prof=prof):
                 stamps.append(time.perf_counter())
                 prof.step()
 
@@ -127,7 +128,7 @@ def main() -> None:
             print(f"\n{name} ({args.step} step): {args.crop[0]}x{args.crop[1]}, batch {args.batch}, "
                   f"{cfg.iters} GRU iters, {args.threads} threads; profiled step {wall:.0f} ms "
                   f"(load avg {os.getloadavg()[0]:.1f})")
-            print(f"| part | forward ms | backward ms | share % |\n|---|---|---|---|")
+            print("| part | forward ms | backward ms | share % |\n|---|---|---|---|")
             rows = {}
             for k, (fs, bs) in groups.items():
                 rows[k] = (statistics.median(fs), statistics.median(bs))

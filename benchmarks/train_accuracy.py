@@ -83,7 +83,7 @@ def main() -> None:
             cfg = cfg.model_copy(update={"lr": args.lr, "num_workers": 1})
             models = {}
 
-            def model_fn(c):
+            def model_fn(c, models=models):
                 from booster.models import build_model
 
                 models["m"] = build_model(c.model.name, c.model.config)

@@ -92,7 +92,7 @@ def main() -> int:
     results = {}
     for _ in range(args.repeats):
         for b in backends:
-            t, results[b] = timeit(lambda: forward_warp(img, disp, backend=b), 1)
+            t, results[b] = timeit(lambda b=b: forward_warp(img, disp, backend=b), 1)
             times[b].append(t)
         t, (col_right, col_holes) = timeit(lambda: column_loop(img, disp), 1)
         times["column"].append(t)

@@ -47,7 +47,7 @@ def pytest_sessionfinish(session, exitstatus):
 
         if ray.is_initialized():
             ray.shutdown()
-    except Exception:
+    except Exception:  # noqa: BLE001 - best-effort cleanup at session end
         pass
 
 

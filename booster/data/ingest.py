@@ -19,10 +19,10 @@ from booster.config import Config
 from booster.data.manifest import Manifest
 from booster.data.procedural import ProceduralConfig, render_scene
 from booster.data.sample import StereoSample
-from booster.runtime.seeds import stable_seed
 from booster.data.store_writer import StoreWriter
 from booster.errors import DataError, UserError
 from booster.io.limits import pixel_limit
+from booster.runtime.seeds import stable_seed
 
 PROCEDURAL = "procedural"
 
@@ -102,7 +102,7 @@ def ingest_items(items: Iterable[tuple[str, Callable[[], StereoSample]]], out: s
                 if min(h, w) < min_side:
                     raise DataError(f"too small: {h}x{w} px, need at least {min_side} px on each side (min_side)")
                 writer.add(sample)  # validates: shapes, dtypes, left/right and disparity sizes
-            except Exception as err:  # a bad sample must not stop the ingest; the reason is kept
+            except Exception as err:  # noqa: BLE001 - a bad sample must not stop the ingest; the reason is kept
                 msg = str(err).strip().splitlines()
                 reason = msg[0] if msg else ""
                 if not isinstance(err, (DataError, ValueError, OSError)):

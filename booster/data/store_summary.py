@@ -96,7 +96,7 @@ def contact_sheet(store: StereoStore, n: int = 4, tile_height: int = 160) -> np.
         scale = tile_height / s.shape[0]
         size = (max(1, int(round(s.shape[1] * scale))), tile_height)
 
-        def fit(img, interp=cv2.INTER_AREA):
+        def fit(img, interp=cv2.INTER_AREA, size=size):
             return cv2.resize(img, size, interpolation=interp)
 
         tiles = [fit(s.left), fit(s.right)]

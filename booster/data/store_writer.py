@@ -11,8 +11,16 @@ from pathlib import Path
 import pyarrow as pa
 import pyarrow.parquet as pq
 
-from booster.data.manifest import (MANIFEST_NAME, Manifest, Reject, ShardInfo, fsync_dir, read_manifest,
-                                   sha256_file, write_manifest)
+from booster.data.manifest import (
+    MANIFEST_NAME,
+    Manifest,
+    Reject,
+    ShardInfo,
+    fsync_dir,
+    read_manifest,
+    sha256_file,
+    write_manifest,
+)
 from booster.data.sample import StereoSample
 from booster.data.schema import COMPRESSION, SCHEMA, SCHEMA_VERSION, check_row, encode_sample
 from booster.errors import DataError
@@ -210,5 +218,5 @@ class StoreWriter:
             self._closed = True
             try:
                 self.flush()
-            except Exception:  # do not mask the original error (e.g. a full disk fails twice)
+            except Exception:  # noqa: BLE001 - do not mask the original error (e.g. a full disk fails twice)
                 pass

@@ -13,10 +13,9 @@ from pathlib import Path
 from typing import Any
 
 from booster.data.sample import StereoSample
-from booster.io.disparity import clean_disparity
 from booster.errors import DataError
-
 from booster.evaluate.protocols import Protocol
+from booster.io.disparity import clean_disparity
 
 
 class PairLoader:

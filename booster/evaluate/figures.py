@@ -101,7 +101,7 @@ def write_figures(result: Any, loader, predictor, pred_dir: str | Path | None) -
 
     out = Path(result.out_dir)
     paths: list[Path] = []
-    rows, labels = [], []
+    rows = []
     table = result.per_image.set_index("id")
     for label, pid in pick_best_median_worst(result.per_image):
         sample = loader.load(pid)

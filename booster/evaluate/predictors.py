@@ -69,10 +69,10 @@ def _torch_device(device: str | None) -> str:
 def _run_model(model, left: np.ndarray, right: np.ndarray, iters: int | None, device: str) -> np.ndarray:
     import torch
 
-    l = torch.from_numpy(np.ascontiguousarray(left)).permute(2, 0, 1)[None].float().to(device)  # (1,3,H,W)
-    r = torch.from_numpy(np.ascontiguousarray(right)).permute(2, 0, 1)[None].float().to(device)
+    left_t = torch.from_numpy(np.ascontiguousarray(left)).permute(2, 0, 1)[None].float().to(device)  # (1,3,H,W)
+    right_t = torch.from_numpy(np.ascontiguousarray(right)).permute(2, 0, 1)[None].float().to(device)
     with torch.inference_mode():
-        out = model(l, r, iters=iters) if iters is not None else model(l, r)
+        out = model(left_t, right_t, iters=iters) if iters is not None else model(left_t, right_t)
     disp = out["disp"] if isinstance(out, dict) else out  # (1,1,H,W)
     return disp[0, 0].float().cpu().numpy().astype(np.float32)  # (H, W)
 
@@ -112,7 +112,7 @@ def read_train_run_id(ckpt_dir: str | Path) -> str | None:
             import torch
 
             st = torch.load(state, map_location="cpu", weights_only=True)
-        except Exception:  # unreadable training state: no link, the evaluation still runs
+        except Exception:  # noqa: BLE001 - unreadable training state: no link, the evaluation still runs
             return None
         if isinstance(st, dict):
             return _run_id_in([st, st.get("extra")])
@@ -234,10 +234,10 @@ class SGBMPredictor(Predictor):
             speckleWindowSize=c.speckle_window_size, speckleRange=c.speckle_range,
             preFilterCap=c.pre_filter_cap, mode=getattr(cv2, _SGBM_MODES[c.mode]))
         if c.gray:
-            l, r = cv2.cvtColor(left, cv2.COLOR_RGB2GRAY), cv2.cvtColor(right, cv2.COLOR_RGB2GRAY)
+            left_in, right_in = cv2.cvtColor(left, cv2.COLOR_RGB2GRAY), cv2.cvtColor(right, cv2.COLOR_RGB2GRAY)
         else:
-            l, r = np.ascontiguousarray(left), np.ascontiguousarray(right)
-        raw = matcher.compute(l, r)  # (H, W) int16, disparity * 16; invalid = (min_disparity - 1) * 16
+            left_in, right_in = np.ascontiguousarray(left), np.ascontiguousarray(right)
+        raw = matcher.compute(left_in, right_in)  # (H, W) int16, disparity * 16; invalid = (min_disparity - 1) * 16
         invalid = raw < c.min_disparity * 16
         disp = raw.astype(np.float32) / 16.0
         if c.invalid_fill == "nearest":

@@ -16,7 +16,6 @@ from pydantic import Field
 from booster.config import Config
 from booster.data.sample import StereoSample
 from booster.errors import ConfigError, DataError
-
 from booster.evaluate.metrics import eval_mask
 
 OptionValue = Union[str, int, float, bool]

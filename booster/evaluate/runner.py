@@ -19,7 +19,6 @@ import numpy as np
 
 from booster.data.sample import StereoSample
 from booster.errors import UserError
-
 from booster.evaluate.config import EvalConfig
 from booster.evaluate.datasets import PairLoader, loader_for
 from booster.evaluate.metrics import AGGREGATIONS, error_histogram, image_stats

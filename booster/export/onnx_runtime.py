@@ -33,7 +33,7 @@ class OnnxPredictor:
         try:
             self.session = ort.InferenceSession(str(p), sess_options=opts,
                                                 providers=providers or ["CPUExecutionProvider"])
-        except Exception as err:  # onnxruntime raises its own Fail/InvalidGraph types
+        except Exception as err:  # noqa: BLE001 - onnxruntime raises its own Fail/InvalidGraph types
             raise DataError(f"{p}: onnxruntime cannot load it ({str(err).splitlines()[0][:200]})") from None
         names = tuple(i.name for i in self.session.get_inputs())
         if names != INPUT_NAMES or self.session.get_outputs()[0].name != OUTPUT_NAME:

@@ -7,8 +7,8 @@ with more pixels than :func:`max_pixels` (see :mod:`booster.io.limits`).
 
 from booster.io.disparity import DISPARITY_EXTENSIONS, read_disparity
 from booster.io.exr import read_exr, write_exr
-from booster.io.limits import DEFAULT_MAX_PIXELS, max_pixels, pixel_limit
 from booster.io.images import read_image, read_image_raw, to_rgb8, write_image
+from booster.io.limits import DEFAULT_MAX_PIXELS, max_pixels, pixel_limit
 from booster.io.pfm import decode_pfm, encode_pfm, read_pfm, write_pfm
 from booster.io.png16 import encode_disparity_uint16, read_disparity_png, write_disparity_png
 

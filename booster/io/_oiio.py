@@ -28,7 +28,7 @@ def _last_error(obj: Any = None) -> str:
     if obj is not None:
         try:
             msg = obj.geterror()
-        except Exception:  # pragma: no cover - binding without geterror
+        except Exception:  # noqa: BLE001  # pragma: no cover - binding without geterror
             msg = ""
     if not msg:
         msg = oiio.geterror()

@@ -74,7 +74,7 @@ def load_weights_into(model, directory: str | Path, map_location: str | torch.de
     d = Path(directory)
     try:
         state = load_file(str(d / WEIGHTS), device=str(map_location))
-    except Exception as err:  # SafetensorError, OSError: a damaged or non-safetensors file
+    except Exception as err:  # noqa: BLE001 - SafetensorError, OSError: a damaged or non-safetensors file
         raise DataError(f"{d / WEIGHTS}: not a readable safetensors file ({type(err).__name__}: {err}); "
                         "weights are only ever read as safetensors") from None
     diff = describe_mismatch(model.state_dict(), state)

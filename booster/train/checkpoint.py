@@ -103,7 +103,7 @@ def read_state(directory: str | Path) -> dict[str, Any]:
         raise DataError(f"{directory}: not a training checkpoint (no {STATE_FILE}); pass a checkpoint directory")
     try:
         state = torch.load(path, map_location="cpu", weights_only=True)
-    except Exception as err:  # UnpicklingError for anything beyond tensors and plain containers
+    except Exception as err:  # noqa: BLE001 - UnpicklingError for anything beyond tensors and plain containers
         first = str(err).strip().splitlines()[0] if str(err).strip() else ""
         raise DataError(f"{path}: refused to load training state ({type(err).__name__}: {first[:160]}); "
                         "state files may hold only tensors and plain Python data") from None

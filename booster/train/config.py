@@ -16,8 +16,7 @@ from pydantic import Field, model_validator
 
 from booster.config import Config
 from booster.data.augment import AugmentConfig
-from booster.losses import (DEFAULT_DSSI_BETA, DEFAULT_DSSI_QUANTILE, DEFAULT_DSSI_UNITS, DEFAULT_GAMMA,
-                            DEFAULT_MAX_DISP)
+from booster.losses import DEFAULT_DSSI_BETA, DEFAULT_DSSI_QUANTILE, DEFAULT_DSSI_UNITS, DEFAULT_GAMMA, DEFAULT_MAX_DISP
 
 
 class ModelSpec(Config):
@@ -109,7 +108,6 @@ class TrainConfig(Config):
     @model_validator(mode="after")
     def _check(self) -> "TrainConfig":
         from booster.data.mixing import validate_ratios
-
         from booster.errors import ConfigError
 
         try:

@@ -22,8 +22,8 @@ import numpy as np
 import torch
 
 from booster.data.augment import StereoAugment, center_crop
-from booster.errors import DataError
 from booster.data.mixing import MixedDataset, MixedSampler
+from booster.errors import DataError
 
 
 def check_stores(cfg) -> None:

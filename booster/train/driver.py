@@ -140,7 +140,6 @@ def run_training(
     from ray.train.torch import TorchConfig, TorchTrainer
 
     from booster.runtime.ray_session import ensure_ray
-
     from booster.train import tracking as ttrack
 
     run_id = uri = None

@@ -111,7 +111,6 @@ def _arm_order(sub) -> list[str]:
 
 def group_tables(df) -> dict[str, Any]:
     """Per group: rows = arms, columns = (benchmark, metric) values and deltas."""
-    import pandas as pd
 
     out = {}
     for group, sub in df.groupby("group", sort=False):

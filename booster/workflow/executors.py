@@ -112,7 +112,7 @@ class RayExecutor:
             sub = self._refs.pop(ref)
             try:
                 outcome = self._ray.get(ref)
-            except Exception as err:  # worker died (OOM, node lost): reported like a stage failure
+            except Exception as err:  # noqa: BLE001 - worker died (OOM, node lost): reported like a stage failure
                 outcome = {"ok": False, "error": f"{type(err).__name__}: {err}",
                            "log": f"{sub.payload.out_dir}/stage.log"}
             out.append((sub.stage.id, outcome))

@@ -85,6 +85,7 @@ def test_bad_samples_become_rejects(tmp_path):
 def test_ingest_real_source_with_broken_files(tmp_path, capsys):
     """KITTI 2015 layout with one corrupt left image and one right image of another size."""
     import cv2
+
     from booster.io import write_disparity_png
 
     base = tmp_path / "kitti" / "training"

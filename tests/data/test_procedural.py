@@ -8,10 +8,10 @@ import numpy as np
 import pytest
 from scipy import ndimage
 
+from booster.config import parse_config
 from booster.data.procedural import ProceduralConfig, render_scene, scene_layers, single_view_image
 from booster.data.procedural.shapes import ConvexPolygon, Ellipse, Plane, Segment
 from booster.errors import ConfigError
-from booster.config import parse_config
 
 CFG = ProceduralConfig(height=96, width=192, max_disp=24.0)
 

@@ -7,6 +7,7 @@ import pytest
 def tiny_checkpoint(tmp_path_factory):
     """A tiny random BooSTer model saved with save_checkpoint (built once per session)."""
     import torch
+
     from booster.models import build_model, save_checkpoint
 
     torch.manual_seed(0)

@@ -9,7 +9,6 @@ from booster.evaluate.datasets import InMemoryLoader
 from booster.evaluate.padding import crop_back, pad_image, pads_for
 from booster.evaluate.predictors import SGBMPredictor, fill_invalid_nearest_left
 from booster.evaluate.runner import eval_key, evaluate_model
-
 from tests.evaluate.helpers import MEMORY_PROTOCOL
 
 
@@ -60,9 +59,8 @@ def test_sgbm_search_range_comes_from_protocol():
 def test_checkpoint_predictor_through_runner(tiny_checkpoint, tmp_path):
     import torch
 
-    from booster.models import save_checkpoint
-
     from booster.evaluate.predictors import CheckpointPredictor
+    from booster.models import save_checkpoint
 
     ck, model = tiny_checkpoint
     pred = CheckpointPredictor(ck, iters=1)
@@ -74,9 +72,9 @@ def test_checkpoint_predictor_through_runner(tiny_checkpoint, tmp_path):
     assert r.identity["weights_sha256"] == pred.weights_sha256
     # the prediction is the model's own forward on the pair
     with torch.no_grad():
-        l = torch.from_numpy(samples[0].left).permute(2, 0, 1)[None].float()
-        rr = torch.from_numpy(samples[0].right).permute(2, 0, 1)[None].float()
-        direct = model.eval()(l, rr, iters=1)["disp"][0, 0].numpy()
+        left_t = torch.from_numpy(samples[0].left).permute(2, 0, 1)[None].float()
+        right_t = torch.from_numpy(samples[0].right).permute(2, 0, 1)[None].float()
+        direct = model.eval()(left_t, right_t, iters=1)["disp"][0, 0].numpy()
     assert np.allclose(pred.predict(samples[0].left, samples[0].right), direct, atol=1e-4)
     # other weights or other iterations -> other reuse key
     ids = [s.id for s in samples]

@@ -11,7 +11,6 @@ from booster.evaluate.predictors import OraclePredictor
 from booster.evaluate.protocols import get_protocol
 from booster.evaluate.report import summary_table, to_markdown, to_text, write_reports
 from booster.evaluate.runner import evaluate_model
-
 from tests.evaluate.helpers import MEMORY_PROTOCOL, three_samples
 
 LOCAL = EvalConfig(local=True, mlflow=False, figures=False)

@@ -9,7 +9,6 @@ from booster.evaluate.config import EvalConfig
 from booster.evaluate.datasets import InMemoryLoader
 from booster.evaluate.predictors import OraclePredictor
 from booster.evaluate.runner import evaluate_model
-
 from tests.evaluate.helpers import MEMORY_PROTOCOL, three_samples
 
 N0, N1 = 48 * 64, 32 * 64  # valid pixels of pair-00 and pair-01

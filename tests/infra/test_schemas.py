@@ -146,7 +146,9 @@ def _strict(schema: dict) -> dict:
 
 def _crd_validator(kind: str) -> jsonschema.Draft7Validator:
     path = SCHEMAS / f"kuberay-{KUBERAY_VERSION}-ray.io_{kind.lower()}s.yaml"
-    crd = yaml.load(path.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+    text = path.read_text()
+    # libyaml's safe loader where the build has it (the CRDs are large), else the pure-Python one
+    crd = yaml.load(text, Loader=yaml.CSafeLoader) if hasattr(yaml, "CSafeLoader") else yaml.safe_load(text)
     assert crd["spec"]["names"]["kind"] == kind
     (version,) = [v for v in crd["spec"]["versions"] if v["name"] == "v1"]
     return jsonschema.Draft7Validator(_strict(version["schema"]["openAPIV3Schema"]))

@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from tests.infra.local_cluster import TwoNodeCluster, MlflowServer
+from tests.infra.local_cluster import MlflowServer, TwoNodeCluster
 
 ROOT = Path(__file__).resolve().parents[2]
 pytestmark = [pytest.mark.slow, pytest.mark.ray]

@@ -43,7 +43,7 @@ def test_graph_sees_sizes_padded_to_multiples_of_32(tmp_path):
     seen = []
     ort = OnnxPredictor(_graph(tmp_path / "g.onnx"))
     run = ort.run_padded
-    ort.run_padded = lambda l, r: seen.append(l) or run(l, r)
+    ort.run_padded = lambda left, right: seen.append(left) or run(left, right)
     img = np.zeros((1, 65, 90, 3), np.uint8)
     img[:, -1] = 200  # the last row and column are replicated into the padding (bottom/right)
     img[:, :, -1] = 100

@@ -78,22 +78,22 @@ def eth3d_tree(root: Path, scenes: list[str], gt_in_scene_dir: bool = False) -> 
     """two_view_training/<scene>/im0.png, im1.png (gray) + two_view_training_gt/<scene>/disp0GT.pfm, mask0nocc.png."""
     truth = {}
     for k, s in enumerate(scenes):
-        l, r = gray(k), gray(100 + k)
+        left, right = gray(k), gray(100 + k)
         d = sparse_disp(k, density=0.7)
         d_file = d.copy()
         d_file[d == 0] = np.inf  # ETH3D marks no-GT pixels with inf
         mask = np.where(d > 0, 255, 0).astype(np.uint8)
         mask[:, :3] = 0  # occluded strip
         scene = root / "two_view_training" / s
-        put_image(scene / "im0.png", l)
-        put_image(scene / "im1.png", r)
+        put_image(scene / "im0.png", left)
+        put_image(scene / "im1.png", right)
         (scene / "calib.txt").write_text("cam0=[1 0 0; 0 1 0; 0 0 1]\n")
         gt = scene if gt_in_scene_dir else root / "two_view_training_gt" / s
         put_pfm(gt / "disp0GT.pfm", d_file)
         put_image(gt / "mask0nocc.png", mask)
-        put_image(root / "two_view_test" / f"test_{s}" / "im0.png", l)
-        put_image(root / "two_view_test" / f"test_{s}" / "im1.png", r)
-        truth[s] = {"left": l, "right": r, "disp": d, "mask": mask}
+        put_image(root / "two_view_test" / f"test_{s}" / "im0.png", left)
+        put_image(root / "two_view_test" / f"test_{s}" / "im1.png", right)
+        truth[s] = {"left": left, "right": right, "disp": d, "mask": mask}
     return truth
 
 
@@ -101,18 +101,18 @@ def middlebury_tree(root: Path, res: str, scenes: list[str]) -> dict[str, dict[s
     """MiddEval3/training<res>/<scene>/im0.png, im1.png, disp0GT.pfm (inf = unknown), mask0nocc.png (255/128/0)."""
     truth = {}
     for k, s in enumerate(scenes):
-        l, r = rgb(10 + k), rgb(200 + k)
+        left, right = rgb(10 + k), rgb(200 + k)
         d = sparse_disp(50 + k, density=0.9)
         d_file = d.copy()
         d_file[d == 0] = np.inf
         mask = np.where(d > 0, 255, 0).astype(np.uint8)
         mask[:2, :] = np.where(d[:2, :] > 0, 128, 0)  # occluded rows
         sd = root / "MiddEval3" / f"training{res}" / s
-        put_image(sd / "im0.png", l)
-        put_image(sd / "im1.png", r)
+        put_image(sd / "im0.png", left)
+        put_image(sd / "im1.png", right)
         put_pfm(sd / "disp0GT.pfm", d_file)
         put_image(sd / "mask0nocc.png", mask)
-        truth[s] = {"left": l, "right": r, "disp": d, "mask": mask}
+        truth[s] = {"left": left, "right": right, "disp": d, "mask": mask}
     return truth
 
 
@@ -123,12 +123,12 @@ def drivingstereo_train_tree(root: Path, seqs: dict[str, int]) -> dict[str, dict
     for seq, n in seqs.items():
         for t in range(n):
             name = f"{seq}_{seq}-{t:03d}"
-            l, r = smooth(300 + k), smooth(400 + k)  # stored as JPEG
+            left, right = smooth(300 + k), smooth(400 + k)  # stored as JPEG
             d = sparse_disp(500 + k, scale=256.0, density=0.3)
-            put_image(root / "train-left-image" / seq / f"{name}.jpg", l)
-            put_image(root / "train-right-image" / seq / f"{name}.jpg", r)
+            put_image(root / "train-left-image" / seq / f"{name}.jpg", left)
+            put_image(root / "train-right-image" / seq / f"{name}.jpg", right)
             put_png_disp(root / "train-disparity-map" / seq / f"{name}.png", d, 256.0)
-            truth[f"{seq}/{name}"] = {"left": l, "right": r, "disp": d}
+            truth[f"{seq}/{name}"] = {"left": left, "right": right, "disp": d}
             k += 1
     return truth
 

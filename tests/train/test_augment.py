@@ -114,11 +114,11 @@ def test_dense_resize_scales_values_by_sx():
 def test_color_jitter_symmetric_and_asymmetric():
     img = np.random.default_rng(0).integers(0, 255, (32, 48, 3), dtype=np.uint8)
     sym = AugmentConfig(crop_size=(32, 48), asymmetric_prob=0.0)
-    l, r = color_jitter(img, img.copy(), sym, np.random.default_rng(1))
-    assert np.array_equal(l, r) and not np.array_equal(l, img)
+    left, right = color_jitter(img, img.copy(), sym, np.random.default_rng(1))
+    assert np.array_equal(left, right) and not np.array_equal(left, img)
     asym = AugmentConfig(crop_size=(32, 48), asymmetric_prob=1.0)
-    l, r = color_jitter(img, img.copy(), asym, np.random.default_rng(1))
-    assert not np.array_equal(l, r)
+    left, right = color_jitter(img, img.copy(), asym, np.random.default_rng(1))
+    assert not np.array_equal(left, right)
 
 
 def test_erase_touches_right_only_and_yjitter_off_by_default():

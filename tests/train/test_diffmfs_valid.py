@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import cv2
 import numpy as np
-import torch
 
 from booster.data.augment import resize_disparity, scale_sample
 from booster.data.sample import StereoSample

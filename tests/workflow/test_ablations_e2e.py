@@ -116,7 +116,7 @@ def test_tiny_ablations_cache_change_and_kill(tmp_path, mlflow_uri, ray_session,
     assert ran == DOWNSTREAM_OF_GEN_SD - {"gen_sd"}  # gen_sd finished before the kill: served from cache
     assert s4.stages["gen_sd"].status == "cached"
     # every output exactly once: one DONE per stage dir, the regenerated store has each id once
-    for k, st in wf3.stages.items():
+    for st in wf3.stages.values():
         assert read_done(stage_dir(wf3.output_root, st.kind, st.key))["key"] == st.key
     ids = _store_ids(gen_dir / "store")
     assert len(ids) == len(set(ids)) == 4

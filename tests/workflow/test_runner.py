@@ -97,7 +97,7 @@ def test_a_stage_another_runner_holds_fails_clearly_and_reruns_as_cache_hit(tmp_
     assert s2.ok and {k: r.status for k, r in s2.stages.items()} == {"a": "ran", "b": "cached", "total": "ran",
                                                                      "only_a": "ran"}
     # the runner let go of every lock it took: each can be taken again at once
-    for sid, st in wf.stages.items():
+    for st in wf.stages.values():
         fd = os.open(lock_path(stage_dir(wf.output_root, st.kind, st.key)), os.O_RDWR)
         try:
             fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)

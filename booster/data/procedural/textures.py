@@ -35,7 +35,7 @@ def photo_pool() -> tuple[np.ndarray, ...]:
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
                 img = np.asarray(fn())
-        except Exception:  # a photo that needs a download (pooch) in this scikit-image version
+        except Exception:  # noqa: BLE001 - a photo that needs a download (pooch) in this scikit-image version
             continue
         if img.dtype != np.uint8 or img.ndim not in (2, 3):
             continue

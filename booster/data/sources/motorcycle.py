@@ -11,9 +11,9 @@ from typing import Any
 import numpy as np
 
 from booster.data.sample import StereoSample
-from booster.io.disparity import clean_disparity
 from booster.data.sources.base import PairRecord, Source, check_same_size
 from booster.errors import DataError
+from booster.io.disparity import clean_disparity
 
 
 class Motorcycle(Source):
