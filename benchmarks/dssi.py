@@ -156,7 +156,8 @@ def predict(model, batch: dict[str, torch.Tensor], iters: int = 6, chunk: int = 
 def dense_scores(pred: torch.Tensor, gt: torch.Tensor) -> dict[str, float]:
     """Over every pixel of every scene (procedural ground truth is dense): EPE px, > 1 px and > 3 px rates %."""
     err = (pred - gt).abs()
-    return {"epe": float(err.mean()), "d1": 100 * float((err > 1).float().mean()), "d3": 100 * float((err > 3).float().mean())}
+    return {"epe": float(err.mean()), "d1": 100 * float((err > 1).float().mean()),
+            "d3": 100 * float((err > 3).float().mean())}
 
 
 def run_ablation(arms: list[Arm], seeds: list[int], steps: int, n_train: int = 24, n_test: int = 8,
@@ -198,7 +199,8 @@ def run_ablation(arms: list[Arm], seeds: list[int], steps: int, n_train: int = 2
 
 
 # ------------------------------------------------------------------------------------------ main
-def ratio_table(models: dict[str, torch.nn.Module | None], batch: dict[str, torch.Tensor], betas: list[float]) -> list[dict]:
+def ratio_table(models: dict[str, torch.nn.Module | None], batch: dict[str, torch.Tensor],
+                betas: list[float]) -> list[dict]:
     """Gradient ratios for each prediction source x units x beta."""
     preds = {name: (noisy_gt(batch["gt"], 1.0, 0) if m is None else predict(m, batch)) for name, m in models.items()}
     return [{"prediction": name, "units": u, "beta": b, "ratio": grad_ratio(p, batch, u, b)}

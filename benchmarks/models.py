@@ -147,8 +147,9 @@ def main() -> None:
                 print(out.stderr[-2000:], file=sys.stderr)
                 raise SystemExit(f"training {key} failed")
             r = json.loads(out.stdout.strip().splitlines()[-1])
-            print(f"  {key:12s} params {r['params'] / 1e6:.2f}M, train_iters {r['iters']}: {r['step_s']:.2f} s/step wall "
-                  f"(median) = {r['samples_per_s']:.2f} samples/s; {r['step_cpu_s']:.2f} CPU-s/step = "
+            print(f"  {key:12s} params {r['params'] / 1e6:.2f}M, train_iters {r['iters']}: "
+                  f"{r['step_s']:.2f} s/step wall (median) = {r['samples_per_s']:.2f} samples/s; "
+                  f"{r['step_cpu_s']:.2f} CPU-s/step = "
                   f"{r['samples_per_s_cpu_bound']:.2f} samples/s if the {a.threads} threads had their cores; "
                   f"peak RSS {r['peak_rss_mib']:.0f} MiB", flush=True)
     print(f"OMP_WAIT_POLICY={env['OMP_WAIT_POLICY']}, {a.threads} threads")
@@ -170,10 +171,11 @@ def main() -> None:
             print(f"{key:15s} {h}x{w}: forward {r['forward_s']:.2f} s wall, {r['cpu_s']:.2f} CPU-s "
                   f"(iters={a.iters}; {r['per_iter_cpu_s']:.2f} CPU-s/iter), "
                   f"peak RSS {r['peak_rss_mib']:.0f} MiB (after build {r['rss_after_build_mib']:.0f}), "
-                  f"params {r['params'] / 1e6:.2f}M" + (f", DINOv2 alone {r['dino_cpu_s']:.2f} CPU-s" if "dino_cpu_s" in r else "")
+                  f"params {r['params'] / 1e6:.2f}M"
+                  + (f", DINOv2 alone {r['dino_cpu_s']:.2f} CPU-s" if "dino_cpu_s" in r else "")
                   + f"  [{time.time() - t0:.0f} s wall]", flush=True)
-    print("\n| model | size | params (M) | trainable (M) | encoder (M) | refinement (M) | forward wall s | forward CPU-s "
-          "| CPU-s/iter | peak RSS MiB | DINOv2 CPU-s |")
+    print("\n| model | size | params (M) | trainable (M) | encoder (M) | refinement (M) | forward wall s "
+          "| forward CPU-s | CPU-s/iter | peak RSS MiB | DINOv2 CPU-s |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         print(f"| {r['model']} | {r['h']}x{r['w']} | {r['params'] / 1e6:.2f} | {r['trainable'] / 1e6:.2f} | "
@@ -187,11 +189,13 @@ def main() -> None:
         if b is None or r is b:
             continue
         print(f"  {r['model']:15s} {r['h']}x{r['w']}: params x{r['params'] / b['params']:.2f}, "
-              f"forward wall x{r['forward_s'] / b['forward_s']:.2f}, CPU x{r['cpu_s'] / b['cpu_s']:.2f}, peak RSS x{r['peak_rss_mib'] / b['peak_rss_mib']:.2f}")
+              f"forward wall x{r['forward_s'] / b['forward_s']:.2f}, CPU x{r['cpu_s'] / b['cpu_s']:.2f}, "
+              f"peak RSS x{r['peak_rss_mib'] / b['peak_rss_mib']:.2f}")
     print(f"load average at end: {os.getloadavg()}")
     if base:
         b = next(iter(base.values()))
-        print(f"  stereobase params {b['params'] / 1e6:.2f}M vs OpenStereo's reported ~15.6M: x{b['params'] / 15.6e6:.3f}")
+        print(f"  stereobase params {b['params'] / 1e6:.2f}M vs OpenStereo's reported ~15.6M: "
+              f"x{b['params'] / 15.6e6:.3f}")
 
 
 if __name__ == "__main__":

@@ -24,8 +24,8 @@ import time
 from collections import defaultdict
 from pathlib import Path
 
-PART_ORDER = ["data", "encoder", "stems", "cost_volume", "hourglass", "context", "lookup_build", "gru_lookup", "gru_iter",
-              "upsample_iter", "upsample_init", "model", "loss", "optimizer", "other"]
+PART_ORDER = ["data", "encoder", "stems", "cost_volume", "hourglass", "context", "lookup_build", "gru_lookup",
+              "gru_iter", "upsample_iter", "upsample_init", "model", "loss", "optimizer", "other"]
 
 
 def attribute(events) -> dict[str, list[float]]:

@@ -137,7 +137,8 @@ def main() -> None:
               f"per-item min of {args.repeats} passes")
         print(f"  render {args.n / t_render:7.1f} samples/s | write store {args.n / t_store_write:7.1f} samples/s "
               f"| write PNG/PFM files {args.n / t_file_write:7.1f} samples/s")
-        print(f"  bytes on disk: store {dir_bytes(work / 'store') / 1e6:.1f} MB, files {dir_bytes(work / 'files') / 1e6:.1f} MB")
+        print(f"  bytes on disk: store {dir_bytes(work / 'store') / 1e6:.1f} MB, "
+              f"files {dir_bytes(work / 'files') / 1e6:.1f} MB")
         for order_name, r in results.items():
             for j, clock in enumerate(("wall", "cpu")):
                 print(f"  {order_name:10s} read ({clock:4s}): store {r['store'][j]:7.1f} samples/s | files "

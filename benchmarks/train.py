@@ -4,8 +4,8 @@ config (:data:`STEPS`) and measured in the same run, interleaved and repeated, f
 ``booster`` at a 128x256 crop, batch 2, 2 torch threads; and the data loader alone (store read +
 decode + augmentation + collation, in loader worker processes).
 
-The printed speed-up is reference/<step> for every other step (best of the repeats, and per repeat). The loader must be at
-least 3x faster than the fast step, so it never starves the model.
+The printed speed-up is reference/<step> for every other step (best of the repeats, and per repeat). The loader must
+be at least 3x faster than the fast step, so it never starves the model.
 
     OMP_WAIT_POLICY=PASSIVE PYTHONPATH=$PWD .venv/bin/python benchmarks/train.py
     PYTHONPATH=$PWD .venv/bin/python benchmarks/train.py --size tiny --steps 2 --repeat 1
@@ -122,14 +122,16 @@ def main() -> None:
         print(f"store: 24 procedural scenes {args.image[0]}x{args.image[1]} ({time.perf_counter() - t:.1f} s), "
               f"load average {os.getloadavg()[0]:.1f}", flush=True)
         print(f"crop {args.crop[0]}x{args.crop[1]}, batch {args.batch}, '{args.size}' presets, {args.threads} torch "
-              f"threads, {os.cpu_count()} CPUs; steps: " + "; ".join(f"{k} = {v}" for k, v in STEPS.items()), flush=True)
+              f"threads, {os.cpu_count()} CPUs; steps: " + "; ".join(f"{k} = {v}" for k, v in STEPS.items()),
+              flush=True)
 
         def config(model: str, step: str, workers: int = 0):
             return make_config(store, model, step, crop=args.crop, batch=args.batch, steps=args.steps + 2,
                                out=tmp / "out", size=args.size, loader_workers=workers, threads=args.threads)
 
         loader_sps = bench_loader(config("stereobase", "fast", args.loader_workers), args.loader_batches)
-        print(f"data loader ({args.loader_workers} workers, full augmentation): {loader_sps:8.2f} samples/s", flush=True)
+        print(f"data loader ({args.loader_workers} workers, full augmentation): {loader_sps:8.2f} samples/s",
+              flush=True)
         for model in args.models.split(","):
             secs: dict[str, list[float]] = {k: [] for k in STEPS}
             cpus: dict[str, list[float]] = {k: [] for k in STEPS}
@@ -147,8 +149,9 @@ def main() -> None:
                 best, best_cpu = min(secs[step]), min(cpus[step])
                 ratio = loader_sps * best / args.batch
                 verdict = "OK (>= 3x)" if ratio >= 3 else "TOO SLOW (< 3x)"
-                print(f"train step {model:10s} ({n / 1e6:.2f} M params): reference {ref:.3f} s/step ({ref_cpu:.3f} CPU-s), "
-                      f"{step} {best:.3f} s/step ({best_cpu:.3f} CPU-s), best of {args.repeat} -> speed-up "
+                print(f"train step {model:10s} ({n / 1e6:.2f} M params): reference {ref:.3f} s/step "
+                      f"({ref_cpu:.3f} CPU-s), {step} {best:.3f} s/step ({best_cpu:.3f} CPU-s), "
+                      f"best of {args.repeat} -> speed-up "
                       f"{ref / best:.2f}x wall, {ref_cpu / best_cpu:.2f}x CPU; per-repeat wall "
                       + ", ".join(f"{a / b:.2f}x" for a, b in zip(secs["reference"], secs[step]))
                       + f"; loader/step = {ratio:.1f}x {verdict}", flush=True)

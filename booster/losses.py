@@ -3,8 +3,8 @@
 Paper, "Learning from Sparse Images":
 
 * ``L_sparse`` — L1 between prediction and ground truth on the valid pixels only (the sample's
-  ``valid`` mask and ``0 <= gt < max_disp``; without a mask ``0 < gt < max_disp``). Dense synthetic/generated ground truth is the
-  same loss with (almost) every pixel valid. As in IGEV / StereoBase it is applied to every GRU
+  ``valid`` mask and ``0 <= gt < max_disp``; without a mask ``0 < gt < max_disp``). Dense synthetic/generated
+  ground truth is the same loss with (almost) every pixel valid. As in IGEV / StereoBase it is applied to every GRU
   prediction ``i = 0..N-1`` with weight ``gamma ** (N - i - 1)`` (the last prediction has weight 1),
   plus a smooth-L1 term on the initial disparity ``init_disp``.
 * ``L_DSSI`` — per image, the closed-form least-squares ``(a, b)`` minimising
@@ -288,7 +288,8 @@ def dssi_flags(batch: Mapping[str, Any], device: torch.device | str = "cpu") -> 
     return flag
 
 
-def total_loss(outputs: Mapping[str, Any], batch: Mapping[str, Any], cfg: Any = None) -> tuple[torch.Tensor, dict[str, Any]]:
+def total_loss(outputs: Mapping[str, Any], batch: Mapping[str, Any],
+               cfg: Any = None) -> tuple[torch.Tensor, dict[str, Any]]:
     """``(loss, terms)``: loss = batch mean of ``sequence + init + beta * dssi_flag * dssi`` (scalar, grad).
 
     ``terms`` (all detached): scalars ``sequence``, ``init``, ``dssi`` (mean over the flagged samples),

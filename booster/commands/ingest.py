@@ -26,7 +26,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--resume", action="store_true",
                    help="continue a store in --out written with the same settings (keeps complete shards)")
     p.add_argument("--option", action="append", default=[], metavar="KEY=VALUE",
-                   help="a source option, e.g. --option frames=cleanpass, --option resolution=F (repeatable; see the source's docs)")
+                   help="a source option, e.g. --option frames=cleanpass, --option resolution=F "
+                        "(repeatable; see the source's docs)")
     g = p.add_argument_group("procedural scenes")
     g.add_argument("--height", type=int, default=256, help="image height in pixels (default 256)")
     g.add_argument("--width", type=int, default=512, help="image width in pixels (default 512)")

@@ -33,7 +33,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", required=True, help="output folder (created)")
     p.add_argument("--iters", type=int, default=None,
                    help="refinement iterations (default: the model's test_iters; an ONNX graph has its own)")
-    p.add_argument("--device", default="cpu", help="torch device (default cpu); with --onnx, cuda picks onnxruntime's CUDA provider")
+    p.add_argument("--device", default="cpu",
+                   help="torch device (default cpu); with --onnx, cuda picks onnxruntime's CUDA provider")
     p.add_argument("--half", action="store_true",
                    help="reduced precision: float16 autocast on CUDA, bfloat16 on a CPU that supports it")
     p.add_argument("--batch-size", type=int, default=4, help="pairs of the same size predicted together (default 4)")

@@ -22,12 +22,14 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--runtime-env", default=None, metavar="FILE",
                    help=f"runtime env YAML (default {DEFAULT_RUNTIME_ENV} if present in the current directory)")
     p.add_argument("--working-dir", default=None, help="directory to ship (overrides the runtime env's working_dir)")
-    p.add_argument("--tracking-uri", default=None, help="MLflow tracking URI for the job (default $MLFLOW_TRACKING_URI)")
+    p.add_argument("--tracking-uri", default=None,
+                   help="MLflow tracking URI for the job (default $MLFLOW_TRACKING_URI)")
     p.add_argument("--env", dest="forward", action="append", default=[], metavar="NAME",
                    help="also forward this shell variable to the job (repeatable)")
     p.add_argument("--submission-id", default=None, help="job id (default: Ray picks one)")
     p.add_argument("--no-wait", action="store_true", help="return after submitting instead of following the logs")
-    p.add_argument("entrypoint", nargs=argparse.REMAINDER, help="-- then the job's command, e.g. booster workflow run demo ...")
+    p.add_argument("entrypoint", nargs=argparse.REMAINDER,
+                   help="-- then the job's command, e.g. booster workflow run demo ...")
 
 
 def _ray_executable() -> str:

@@ -26,7 +26,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     r = sub.add_parser("run", help="run the workflow")
     _common(r)
     r.add_argument("--local", action="store_true", help="run stages one by one in this process, without Ray")
-    r.add_argument("--tracking-uri", default=None, help="MLflow tracking URI (default $MLFLOW_TRACKING_URI or runs/mlflow.db)")
+    r.add_argument("--tracking-uri", default=None,
+                   help="MLflow tracking URI (default $MLFLOW_TRACKING_URI or runs/mlflow.db)")
     r.add_argument("--no-tracking", action="store_true", help="do not log to MLflow")
     r.add_argument("--address", default=None, help="Ray cluster address (default $RAY_ADDRESS, else a local cluster)")
     s = sub.add_parser("status", help="per stage: done / cached / stale / partial / pending")
@@ -53,13 +54,15 @@ def run(args: argparse.Namespace) -> int:
 
             print(json.dumps(plan_document(wf, entries), indent=2))
             return 0
-        print(f"workflow {wf.name}: {sum(e.action in ('run', 'resume') for e in entries)} of {len(entries)} stages would run")
+        print(f"workflow {wf.name}: {sum(e.action in ('run', 'resume') for e in entries)} of {len(entries)} "
+              "stages would run")
         print(format_plan(entries, verbose=True))
         return 0
 
     from booster.workflow.runner import run_workflow
 
-    summary = run_workflow(wf, local=args.local, tracking_uri=args.tracking_uri, track=not args.no_tracking, ray_address=args.address)
+    summary = run_workflow(wf, local=args.local, tracking_uri=args.tracking_uri, track=not args.no_tracking,
+                           ray_address=args.address)
     print()
     print(summary.table())
     if summary.tracking_uri:

@@ -88,7 +88,8 @@ def read_manifest(store_dir: str | Path) -> Manifest:
     if not store_dir.is_dir():
         raise DataError(f"store directory not found: {store_dir} (expected a directory made by `booster ingest`)")
     if not path.is_file():
-        raise DataError(f"not a booster store: {path} is missing (create one with `booster ingest ... --out {store_dir}`)")
+        raise DataError(f"not a booster store: {path} is missing "
+                        f"(create one with `booster ingest ... --out {store_dir}`)")
     try:
         manifest = Manifest.model_validate(json.loads(path.read_text()))
     except (json.JSONDecodeError, ValidationError, UnicodeDecodeError) as err:

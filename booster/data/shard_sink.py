@@ -169,7 +169,8 @@ class ManifestAssembler:
                 ok = False
             if not ok:
                 what = "size or sha256" if self.verify else "size"
-                warnings.warn(f"resume: {info.name} is missing or not of its recorded {what}; its samples will be redone",
+                warnings.warn(f"resume: {info.name} is missing or not of its recorded {what}; "
+                              "its samples will be redone",
                               stacklevel=3)
                 continue
             kept.append(info)

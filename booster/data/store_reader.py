@@ -121,7 +121,8 @@ class StereoStore:
             except (OSError, pa.ArrowException, DataError) as err:
                 raise self._corrupt(shard, err) from None
             md = f.metadata
-            self._rg_offsets[shard] = np.cumsum([0] + [md.row_group(i).num_rows for i in range(md.num_row_groups)]).tolist()
+            rows = [md.row_group(i).num_rows for i in range(md.num_row_groups)]
+            self._rg_offsets[shard] = np.cumsum([0] + rows).tolist()
             self._files[shard] = f
         return f
 

@@ -78,7 +78,8 @@ class StoreWriter:
         self.out_dir.mkdir(parents=True, exist_ok=True)
         existing = (self.out_dir / MANIFEST_NAME).exists() or any(self._shard_files())
         if existing and not resume:
-            raise DataError(f"{self.out_dir} already holds a store; resume it (resume=True / --resume) or pick an empty directory")
+            raise DataError(f"{self.out_dir} already holds a store; "
+                            "resume it (resume=True / --resume) or pick an empty directory")
         self.manifest = Manifest(config_hash=config_hash)
         self._stored_ids: set[str] = set()
         self._sources: Counter = Counter()
@@ -113,7 +114,8 @@ class StoreWriter:
                     ids, sources = _read_ids_sources(path)
                 else:  # renamed (so complete) but the manifest update did not happen: adopt it
                     ids, sources = _read_ids_sources(path)
-                    if pq.read_schema(path).remove_metadata() != SCHEMA.remove_metadata() or self._stored_ids & set(ids):
+                    foreign = pq.read_schema(path).remove_metadata() != SCHEMA.remove_metadata()
+                    if foreign or self._stored_ids & set(ids):
                         raise DataError("foreign or overlapping shard")
                     info = ShardInfo(name=path.name, rows=len(ids), sha256=sha256_file(path),
                                      size_bytes=path.stat().st_size)

@@ -37,7 +37,8 @@ class OnnxPredictor:
             raise DataError(f"{p}: onnxruntime cannot load it ({str(err).splitlines()[0][:200]})") from None
         names = tuple(i.name for i in self.session.get_inputs())
         if names != INPUT_NAMES or self.session.get_outputs()[0].name != OUTPUT_NAME:
-            raise DataError(f"{p}: not a booster stereo graph (inputs {names}, expected {INPUT_NAMES} -> {OUTPUT_NAME})")
+            raise DataError(f"{p}: not a booster stereo graph "
+                            f"(inputs {names}, expected {INPUT_NAMES} -> {OUTPUT_NAME})")
         self.path = p
         self.metadata = dict(self.session.get_modelmeta().custom_metadata_map)
         shape = self.session.get_inputs()[0].shape  # [B, 3, H, W]; ints where static, names where dynamic
@@ -53,7 +54,8 @@ class OnnxPredictor:
     def predict_batch(self, lefts: np.ndarray, rights: np.ndarray) -> np.ndarray:
         """uint8 RGB (B, H, W, 3) x2 -> disparity (B, H, W) float32 px of the left views."""
         if lefts.shape != rights.shape or lefts.ndim != 4 or lefts.shape[-1] != 3:
-            raise DataError(f"expected left/right batches (B, H, W, 3) of one shape, got {lefts.shape} and {rights.shape}")
+            raise DataError("expected left/right batches (B, H, W, 3) of one shape, "
+                            f"got {lefts.shape} and {rights.shape}")
         b, h, w, _ = lefts.shape
         try:
             size = padded_size(h, w)

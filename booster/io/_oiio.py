@@ -91,7 +91,8 @@ def write_native(path: str | Path, pixels: np.ndarray, attributes: dict[str, Any
     if arr.ndim == 2:
         arr = arr[:, :, None]  # (H, W) -> (H, W, 1): OIIO writes garbage for 2-D arrays
     if arr.ndim != 3 or arr.shape[2] not in (1, 2, 3, 4):
-        raise DataError(f"{p}: cannot write an array of shape {np.shape(pixels)}; expected (H, W) or (H, W, C) with C in 1..4")
+        raise DataError(f"{p}: cannot write an array of shape {np.shape(pixels)}; "
+                        "expected (H, W) or (H, W, C) with C in 1..4")
     if arr.dtype not in _OIIO_TYPES:
         raise DataError(f"{p}: cannot write dtype {arr.dtype}; expected one of uint8, uint16, float16, float32")
     oiio = _oiio()

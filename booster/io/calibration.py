@@ -59,7 +59,8 @@ def make_calibration(values: dict[str, Any], source: str) -> StereoCalibration:
         if e["type"] == "missing":
             raise ConfigError(f"{source}: field '{loc}' is required but missing") from None
         if e["type"] == "extra_forbidden":
-            raise ConfigError(f"{source}: unknown field '{loc}' (expected fx, fy, cx, cy, baseline [m], doffs)") from None
+            raise ConfigError(f"{source}: unknown field '{loc}' "
+                              "(expected fx, fy, cx, cy, baseline [m], doffs)") from None
         raise ConfigError(f"{source}: field '{loc}': {e['msg']} (got {e.get('input')!r})") from None
 
 
@@ -99,7 +100,8 @@ def parse_middlebury(text: str, source: str = "calib.txt") -> StereoCalibration:
         doffs = _numbers(kv["cam1"], source, "cam1", 9)[2] - k0[2]
     else:
         doffs = 0.0
-    return make_calibration(dict(fx=k0[0], fy=k0[4], cx=k0[2], cy=k0[5], baseline=baseline_mm / 1000.0, doffs=doffs), source)
+    return make_calibration(dict(fx=k0[0], fy=k0[4], cx=k0[2], cy=k0[5], baseline=baseline_mm / 1000.0, doffs=doffs),
+                            source)
 
 
 def parse_kitti(text: str, source: str = "calib_cam_to_cam.txt") -> StereoCalibration:
@@ -160,7 +162,8 @@ def read_calibration(path: str | Path) -> StereoCalibration:
         data = yaml.safe_load(text)
     except yaml.YAMLError as err:
         first = str(err).splitlines()[0] if str(err) else type(err).__name__
-        raise ConfigError(f"{source}: not a Middlebury calib.txt, KITTI calibration, JSON or YAML file ({first})") from None
+        raise ConfigError(f"{source}: not a Middlebury calib.txt, KITTI calibration, "
+                          f"JSON or YAML file ({first})") from None
     if not isinstance(data, dict):
         raise ConfigError(f"{source}: not a Middlebury calib.txt (cam0=...), KITTI calibration (P_rect_02:/P2:) "
                           "or a JSON/YAML mapping with fx, fy, cx, cy, baseline [m]")

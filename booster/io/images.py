@@ -75,7 +75,8 @@ def write_image(path: str | Path, arr: np.ndarray) -> Path:
     p = Path(path)
     a = np.asarray(arr)
     if a.dtype not in (np.uint8, np.uint16):
-        raise DataError(f"{p}: write_image takes uint8 or uint16 pixels, got {a.dtype} (use write_exr/write_pfm for floats)")
+        raise DataError(f"{p}: write_image takes uint8 or uint16 pixels, got {a.dtype} "
+                        "(use write_exr/write_pfm for floats)")
     if a.ndim not in (2, 3) or (a.ndim == 3 and a.shape[2] not in (1, 3, 4)):
         raise DataError(f"{p}: write_image takes (H, W), (H, W, 1), (H, W, 3) or (H, W, 4), got {a.shape}")
     if a.dtype == np.uint16 and p.suffix.lower() not in _SIXTEEN_BIT_OK:

@@ -64,7 +64,8 @@ def decode_pfm(data: bytes, path: str | Path = "<bytes>") -> np.ndarray:
     need = count * 4
     have = len(data) - offset
     if have < need:
-        raise DataError(f"{p}: truncated PFM: header says {width}x{height}x{channels} floats ({need} bytes), file has {have} data bytes")
+        raise DataError(f"{p}: truncated PFM: header says {width}x{height}x{channels} floats ({need} bytes), "
+                        f"file has {have} data bytes")
     arr = np.frombuffer(data, dtype=dtype, count=count, offset=offset)
     shape = (height, width) if channels == 1 else (height, width, 3)
     # (H, W[, 3]) stored bottom-up -> flip to top row first, native float32

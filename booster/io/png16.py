@@ -37,7 +37,8 @@ def encode_disparity_uint16(disp: np.ndarray, scale: float = 256.0) -> np.ndarra
     v = np.zeros(d.shape, dtype=np.float64)
     v[ok] = np.round(d[ok] * scale)
     if ok.any() and v[ok].max() > 65535:
-        raise ValueError(f"disparity {d[ok].max():.3f} px does not fit a 16-bit PNG at scale {scale:g} (max {65535 / scale:.2f} px)")
+        raise ValueError(f"disparity {d[ok].max():.3f} px does not fit a 16-bit PNG "
+                         f"at scale {scale:g} (max {65535 / scale:.2f} px)")
     v[ok] = np.maximum(v[ok], 1)  # a tiny positive disparity must not turn into the invalid marker
     return v.astype(np.uint16)
 

@@ -65,8 +65,10 @@ class RefinementConfig(Config):
 
 
 class VGG19Config(Config):
-    width_mult: float = Field(1.0, gt=0, description="channel multiplier; 1.0 = torchvision layout (needed for weights)")
-    weights: str | None = Field(None, description="torchvision vgg19 state dict (.pth or .safetensors) to load strictly")
+    width_mult: float = Field(1.0, gt=0,
+                              description="channel multiplier; 1.0 = torchvision layout (needed for weights)")
+    weights: str | None = Field(None,
+                                description="torchvision vgg19 state dict (.pth or .safetensors) to load strictly")
     freeze: bool = False
 
 

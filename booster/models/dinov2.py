@@ -68,7 +68,8 @@ def build_vit(cfg: DinoConfig, hf_config: dict[str, Any] | None = None) -> nn.Mo
             hf = AutoConfig.from_pretrained(cfg.path)
         except (OSError, ValueError) as err:
             raise ConfigError(f"cannot load DINOv2 from '{cfg.path}': {str(err).splitlines()[0]} "
-                              "(give a local dir written by save_pretrained, or a hub id with network access)") from None
+                              "(give a local dir written by save_pretrained, or a hub id with network access)"
+                              ) from None
         cls, _ = _classes(hf.model_type, cfg.kind)
         if hf.model_type == "dinov2_with_registers" and hf.patch_size != 14:
             raise ConfigError(f"{cfg.path}: Dinov2WithRegisters with patch_size {hf.patch_size}; DINOv2 weights use 14")

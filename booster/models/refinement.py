@@ -52,8 +52,8 @@ class StereoBaseRefinement(nn.Module):
         self.update = MultiLevelUpdate(cfg.hidden_dim, lookup_channels, cfg.motion_dim, cfg.disp_head_dim,
                                        cfg.mask_channels, fused_gates=cfg.kernels == "fast")
         self.up_gru = UpsampleWeights(cfg.mask_channels, s2, norm="batch")
-        self.init_feat = nn.Sequential(ConvNormAct(c4, cfg.spx_channels), ConvNormAct(cfg.spx_channels, cfg.spx_channels,
-                                                                                      activation="relu"))
+        self.init_feat = nn.Sequential(ConvNormAct(c4, cfg.spx_channels),
+                                       ConvNormAct(cfg.spx_channels, cfg.spx_channels, activation="relu"))
         self.up_init = UpsampleWeights(cfg.spx_channels, s2, norm="instance")
 
     def forward(self, left: torch.Tensor, right: torch.Tensor, feats_l: list[torch.Tensor],

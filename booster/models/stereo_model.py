@@ -52,7 +52,8 @@ class StereoModel(nn.Module):
 
     def _check(self, left: torch.Tensor, right: torch.Tensor) -> None:
         if left.dim() != 4 or left.shape[1] != 3 or left.shape != right.shape:
-            raise ValueError(f"expected left/right of the same shape (B,3,H,W), got {tuple(left.shape)} and {tuple(right.shape)}")
+            raise ValueError("expected left/right of the same shape (B,3,H,W), "
+                             f"got {tuple(left.shape)} and {tuple(right.shape)}")
         h, w = left.shape[-2:]
         if h < MIN_SIDE or w < MIN_SIDE:
             raise ValueError(f"images must be at least {MIN_SIDE}x{MIN_SIDE}, got {h}x{w}")

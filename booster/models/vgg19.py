@@ -63,13 +63,15 @@ def load_vgg19_weights(model: VGG19Features, source: str | Path | dict[str, torc
     ignored; their names are returned. Any other key is an error.
     """
     if model.width_mult != 1.0:
-        raise ConfigError(f"VGG19 weights need width_mult=1.0 (got {model.width_mult}); drop vgg.weights or the multiplier")
+        raise ConfigError(f"VGG19 weights need width_mult=1.0 (got {model.width_mult}); "
+                          "drop vgg.weights or the multiplier")
     if isinstance(source, dict):
         state = source
     else:
         path = Path(source)
         if not path.is_file():
-            raise DataError(f"VGG19 weights not found: {path} (expected torchvision's vgg19-dcbb9e9d.pth or a .safetensors)")
+            raise DataError(f"VGG19 weights not found: {path} "
+                            "(expected torchvision's vgg19-dcbb9e9d.pth or a .safetensors)")
         if path.suffix == ".safetensors":
             from safetensors.torch import load_file
 

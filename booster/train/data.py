@@ -90,9 +90,11 @@ class BatchStream:
         )
         self.batch = cfg.micro_batch
         if len(self.sampler) < self.batch:
-            raise ValueError(f"an epoch gives each worker {len(self.sampler)} samples, fewer than its batch {self.batch}")
+            raise ValueError(f"an epoch gives each worker {len(self.sampler)} samples, "
+                             f"fewer than its batch {self.batch}")
         self.dataset = _StoreDataset(self.stores, item_fn=_DrawItem(
-            StereoAugment(cfg.augment), [s.dssi for s in cfg.stores], [cfg.store_name(i) for i in range(len(cfg.stores))]))
+            StereoAugment(cfg.augment), [s.dssi for s in cfg.stores],
+            [cfg.store_name(i) for i in range(len(cfg.stores))]))
         self.loader = torch.utils.data.DataLoader(
             self.dataset, batch_size=self.batch, sampler=self.sampler, drop_last=True,
             num_workers=cfg.num_workers, persistent_workers=cfg.num_workers > 0,

@@ -108,7 +108,8 @@ def reopen_run(run_dir: str | Path, overrides: list[str] | None = None) -> tuple
     return cfg, run_id, uri
 
 
-def create_run(cfg: TrainConfig, run_dir: str | Path, config_path: str | None, resume_hint: str) -> tuple[str | None, str | None]:
+def create_run(cfg: TrainConfig, run_dir: str | Path, config_path: str | None,
+               resume_hint: str) -> tuple[str | None, str | None]:
     """Make a new run directory with its run file (config, MLflow run id, tracking URI) and start the
     MLflow run when tracking is on. An existing run is refused, naming how to continue it."""
     from booster.train import tracking as ttrack

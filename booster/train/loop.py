@@ -140,7 +140,8 @@ def _source_sums(terms: dict[str, Any], batch: dict[str, Any], n_sources: int) -
 
 
 @torch.no_grad()
-def validate(model: torch.nn.Module, items: list[dict[str, Any]], cfg: TrainConfig, device: torch.device) -> dict[str, float]:
+def validate(model: torch.nn.Module, items: list[dict[str, Any]], cfg: TrainConfig,
+             device: torch.device) -> dict[str, float]:
     """EPE and >3px rate over the valid pixels of ``items`` (single-sample items)."""
     from booster.losses import gt_mask
 
@@ -216,7 +217,8 @@ def _build_run(cfg: TrainConfig, ctx: WorkerContext) -> _Run:
     return _Run(model=model, optimizer=optimizer, scheduler=scheduler,
                 params=[p for p in model.parameters() if p.requires_grad],
                 stream=BatchStream(cfg, ctx.rank, ctx.world_size, stores=ctx.stores), device=ctx.device,
-                distributed=distributed, ckpt_root=Path(ctx.checkpoint_root or tempfile.mkdtemp(prefix="booster-ckpt-")),
+                distributed=distributed,
+                ckpt_root=Path(ctx.checkpoint_root or tempfile.mkdtemp(prefix="booster-ckpt-")),
                 config_json=cfg.model_dump_json(indent=2),
                 extra={"mlflow_run_id": ctx.train_run_id} if ctx.train_run_id else {})
 

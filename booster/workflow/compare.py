@@ -72,7 +72,8 @@ def collect_records(client, experiment: str, workflow_run_id: str | None = None)
                 continue
             bench, metric = name.split("/", 1)
             records.append(
-                Record(tags.get(T.TAG_GROUP, "results"), arm, tags.get(T.TAG_BASELINE), bench, metric, float(value), src.info.run_id)
+                Record(tags.get(T.TAG_GROUP, "results"), arm, tags.get(T.TAG_BASELINE), bench, metric, float(value),
+                       src.info.run_id)
             )
     if not records:
         raise UserError(
@@ -164,7 +165,9 @@ def bar_charts(df, out_dir: Path) -> list[Path]:
     for bench, sub in df.groupby("benchmark"):
         rank = {m: i for i, m in enumerate(DEFAULT_METRICS)}
         metrics = sorted(dict.fromkeys(sub["metric"]), key=lambda m: (rank.get(m, len(rank)), m))
-        fig, axes = plt.subplots(1, len(metrics), figsize=(max(4.0, 1.0 + 0.55 * sub["arm"].nunique()) * len(metrics) ** 0.5 + 2.5 * len(metrics), 3.8), squeeze=False)
+        panel_w = max(4.0, 1.0 + 0.55 * sub["arm"].nunique())  # inches
+        fig, axes = plt.subplots(1, len(metrics), figsize=(panel_w * len(metrics) ** 0.5 + 2.5 * len(metrics), 3.8),
+                                 squeeze=False)
         for ax, metric in zip(axes[0], metrics):
             m = sub[sub["metric"] == metric]
             labels, vals, colors = [], [], []

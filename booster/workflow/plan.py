@@ -70,7 +70,8 @@ def make_plan(wf: Workflow) -> list[PlanEntry]:
             )
             entries.append(PlanEntry(s.id, s.kind, s.key, "partial", how, why, str(d)))
         elif prev and prev.get("key") != s.key:
-            entries.append(PlanEntry(s.id, s.kind, s.key, "stale", "run", diff_parts(prev.get("parts", {}), s.key_parts), str(d)))
+            why = diff_parts(prev.get("parts", {}), s.key_parts)
+            entries.append(PlanEntry(s.id, s.kind, s.key, "stale", "run", why, str(d)))
         else:
             entries.append(PlanEntry(s.id, s.kind, s.key, "pending", "run", "no output yet", str(d)))
     return entries

@@ -18,8 +18,8 @@ can run, found by following imports (``booster.workflow.code_version``); comment
 count. ``code`` names extra modules for code a stage reaches without importing it.
 
 A stage whose config is not the config its work runs with (a train stage builds a TrainConfig from its
-inputs) registers ``effective(cfg, inputs, input_kinds) -> Config``: what ``booster workflow plan --json`` shows and what
-the cache key hashes (its ``result_dump``, execution-only fields left out).
+inputs) registers ``effective(cfg, inputs, input_kinds) -> Config``: what ``booster workflow plan --json`` shows and
+what the cache key hashes (its ``result_dump``, execution-only fields left out).
 """
 
 from __future__ import annotations

@@ -30,7 +30,8 @@ def job_runtime_env(runtime_env_file: str | Path | None, env: Mapping[str, str],
     if runtime_env_file is not None:
         path = Path(runtime_env_file)
         if not path.is_file():
-            raise UserError(f"runtime env file not found: {path} (pass --runtime-env FILE, e.g. infra/ray/runtime_env.yaml)")
+            raise UserError(f"runtime env file not found: {path} "
+                            "(pass --runtime-env FILE, e.g. infra/ray/runtime_env.yaml)")
         base = strict_yaml.load(path.read_text()) or {}
     uri = tracking_uri or env.get(TRACKING_ENV)
     if not uri:

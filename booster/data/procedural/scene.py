@@ -107,7 +107,8 @@ def sample_layers(rng: np.random.Generator, cfg: ProceduralConfig) -> list[Layer
     b = rng.uniform(-1, 1) * (bg_hi - cfg.min_disp) / (2 * xs)
     c = rng.uniform(0, 1) * (bg_hi - cfg.min_disp) / (2 * ys)  # bottom nearer, like a scene receding upward
     corners = [b * x + c * y for x in (0, xs) for y in (0, ys)]
-    a = cfg.min_disp - min(corners) + rng.uniform(0, 1) * max(0.0, (bg_hi - cfg.min_disp) - (max(corners) - min(corners)))
+    a = cfg.min_disp - min(corners) + rng.uniform(0, 1) * max(0.0, (bg_hi - cfg.min_disp)
+                                                             - (max(corners) - min(corners)))
     layers_spec: list[tuple[str, Shape, Plane]] = [("background", Everywhere(), Plane(float(a), float(b), float(c)))]
 
     n = int(rng.integers(cfg.min_objects, cfg.max_objects + 1))

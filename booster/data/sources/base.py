@@ -40,7 +40,8 @@ class PairRecord:
         return cls(**d)
 
     def files(self) -> dict[str, str]:
-        return {k: v for k, v in (("left", self.left), ("right", self.right), ("disp", self.disp), ("nonocc", self.nonocc)) if v}
+        named = (("left", self.left), ("right", self.right), ("disp", self.disp), ("nonocc", self.nonocc))
+        return {k: v for k, v in named if v}
 
 
 class NoOptions(Config):

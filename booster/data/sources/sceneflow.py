@@ -97,7 +97,8 @@ class SceneFlow(Source):
             if not any(r.meta["subset"] == subset for r in records):
                 raise DataError(f"no SceneFlow frames found: expected {frames}/.../left/*.png")
         if not records:
-            raise DataError(f"no SceneFlow pairs under {root} for split '{cfg.split}': only FlyingThings3D has a TEST split")
+            raise DataError(f"no SceneFlow pairs under {root} for split '{cfg.split}': "
+                            "only FlyingThings3D has a TEST split")
         return records
 
     def load(self, record: PairRecord) -> StereoSample:

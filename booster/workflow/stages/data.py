@@ -1,5 +1,6 @@
 """Data stages: procedural scenes and dataset sources into stereo stores, and the sparse "real" source
-(``sparse_real``: LiDAR-like thinning and mono pseudo-labels). Each writes its store to ``<out_dir>/store`` and resumes a cut-off store in place."""
+(``sparse_real``: LiDAR-like thinning and mono pseudo-labels). Each writes its store to ``<out_dir>/store`` and
+resumes a cut-off store in place."""
 
 from __future__ import annotations
 
@@ -38,7 +39,8 @@ def ingest_procedural(cfg: ProceduralIngestConfig, inputs, ctx):
     """Procedural stereo scenes (exact disparity, occlusion, mono) -> store."""
     from booster.data.ingest import ingest
 
-    icfg = IngestConfig(source="procedural", n=cfg.n, seed=cfg.seed, procedural=cfg.procedural, shard_size=cfg.shard_size)
+    icfg = IngestConfig(source="procedural", n=cfg.n, seed=cfg.seed, procedural=cfg.procedural,
+                        shard_size=cfg.shard_size)
     manifest = ingest(icfg, ctx.out_dir / STORE, resume=ctx.resume, progress=True)
     return _store_result(manifest, ctx)
 
@@ -57,7 +59,8 @@ class SparseRealConfig(Config):
     pseudo-label (the source's own, Depth Anything's through ``booster pseudo-label``'s code, or none)."""
 
     mono: Literal["given", "depth_anything", "none"] = Field(
-        "given", description="mono label: keep the source's (given depth), Depth Anything on the left image, or drop it")
+        "given",
+        description="mono label: keep the source's (given depth), Depth Anything on the left image, or drop it")
     depth: PseudoLabelConfig = Field(
         default_factory=PseudoLabelConfig,
         description="mono: depth_anything -> booster.generate.pseudo_label settings (model, workers, GPUs)")
@@ -75,8 +78,9 @@ def sparse_real_sample(sample, cfg: SparseRealConfig, mono: np.ndarray | None):
     if cfg.sparsify is not None and disp is not None:
         disp, valid = sparsify(disp, sample.valid_mask(), cfg.sparsify, cfg.seed, sample.id)
         nonocc = None
-    prov = {**sample.provenance, "pseudo_label": {"mono": cfg.mono, "sparsify": cfg.sparsify.model_dump() if cfg.sparsify else None,
-                                                  "from_source": sample.source}}
+    prov = {**sample.provenance,
+            "pseudo_label": {"mono": cfg.mono, "sparsify": cfg.sparsify.model_dump() if cfg.sparsify else None,
+                             "from_source": sample.source}}
     return dataclasses.replace(sample, source=cfg.source_name, disp=disp, valid=valid, nonocc=nonocc, mono=mono,
                                provenance=prov)
 
@@ -90,7 +94,8 @@ def sparse_real(cfg: SparseRealConfig, inputs, ctx):
 
     src = StereoStore(inputs["data"].dataset_path or inputs["data"].path / STORE)
     out = ctx.out_dir / STORE
-    swap_started = any((ctx.out_dir / f"{STORE}{suffix}").exists() for suffix in (".pseudo-label.partial", ".pseudo-label.old"))
+    swap_started = any((ctx.out_dir / f"{STORE}{suffix}").exists()
+                       for suffix in (".pseudo-label.partial", ".pseudo-label.old"))
     if not (_labelled(ctx.out_dir) or swap_started):
         # pass 1: copy the pairs (thinned if asked), mono kept (given) or dropped; resumable by sample id
         with StoreWriter(out, cfg.config_hash(), shard_size=cfg.shard_size, resume=ctx.resume) as w:

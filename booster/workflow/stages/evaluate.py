@@ -17,8 +17,10 @@ from booster.workflow.registry import Resources, stage
 
 
 class EvaluateStageConfig(Config):
-    predictor: Literal["checkpoint", "sgbm"] = Field("checkpoint", description="'checkpoint' needs the checkpoint input")
-    benchmarks: list[str] = Field(default_factory=lambda: ["kitti2012", "kitti2015", "eth3d", "middlebury"], min_length=1)
+    predictor: Literal["checkpoint", "sgbm"] = Field("checkpoint",
+                                                     description="'checkpoint' needs the checkpoint input")
+    benchmarks: list[str] = Field(default_factory=lambda: ["kitti2012", "kitti2015", "eth3d", "middlebury"],
+                                  min_length=1)
     benchmark_options: dict[str, dict[str, Any]] = Field(
         default_factory=dict, description="per benchmark: source option overrides (e.g. procedural count/height/width)")
     root: str | None = Field(None, description="directory holding the benchmark datasets")

@@ -47,10 +47,12 @@ def numbers(cfg: NumbersConfig, inputs, ctx):
     files = sorted(items.glob("*.json"), key=lambda p: int(p.stem))
     shards = [{"name": p.name, "rows": 1, "sha256": hashlib.sha256(p.read_bytes()).hexdigest()} for p in files]
     (ctx.out_dir / "manifest.json").write_text(
-        json.dumps({"schema_version": 1, "config_hash": cfg.config_hash(), "shards": shards, "rejected": [], "source_counts": {"toy": len(files)}})
+        json.dumps({"schema_version": 1, "config_hash": cfg.config_hash(), "shards": shards, "rejected": [],
+                    "source_counts": {"toy": len(files)}})
     )
     values = [json.loads(p.read_text())["value"] for p in files]
-    return {"dataset": ".", "count": len(values), "sum": sum(values), "metrics": {"count": len(values), "sum": sum(values)}}
+    return {"dataset": ".", "count": len(values), "sum": sum(values),
+            "metrics": {"count": len(values), "sum": sum(values)}}
 
 
 @stage("toy_sum", config=SumConfig, inputs=("values",), version="1", resources=Resources(cpu=0.25))

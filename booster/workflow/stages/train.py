@@ -23,7 +23,8 @@ DSSI_KINDS = ("sparse_real",)
 
 
 class TrainStageConfig(Config):
-    train: dict[str, Any] = Field(default_factory=dict, description="booster.train.TrainConfig fields (not stores/output_dir/name)")
+    train: dict[str, Any] = Field(default_factory=dict,
+                                  description="booster.train.TrainConfig fields (not stores/output_dir/name)")
     ratios: dict[str, float] = Field(default_factory=dict, description="sampling ratio per input stage id (default 1)")
     dssi: dict[str, bool] = Field(
         default_factory=dict, description="DSSI on/off per input stage id; default: on for the output of a "
@@ -126,6 +127,7 @@ def train(cfg: TrainStageConfig, inputs, ctx):
         raise RuntimeError("training finished without a checkpoint")
     ckpt = Path(result.checkpoint_dir).resolve()
     rel = ckpt.relative_to(ctx.out_dir.resolve()) if ckpt.is_relative_to(ctx.out_dir.resolve()) else ckpt
-    metrics = {k: float(v) for k, v in (result.metrics or {}).items() if isinstance(v, (int, float)) and not isinstance(v, bool)}
+    metrics = {k: float(v) for k, v in (result.metrics or {}).items()
+               if isinstance(v, (int, float)) and not isinstance(v, bool)}
     return {"checkpoint": str(rel), "train_run_id": result.mlflow_run_id, "model": tcfg.model.name,
             "metrics": {f"train/{k}": v for k, v in metrics.items()}}
