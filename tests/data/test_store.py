@@ -160,7 +160,8 @@ def test_crash_then_resume_loses_and_duplicates_nothing(tmp_path, mode):
     script = tmp_path / "crash.py"
     script.write_text(CRASH_SCRIPT.format(repo=str(REPO)))
     env = dict(os.environ, OMP_NUM_THREADS="1")
-    r = subprocess.run([sys.executable, str(script), str(out), mode], env=env, capture_output=True, text=True, timeout=120)
+    r = subprocess.run([sys.executable, str(script), str(out), mode], env=env, capture_output=True, text=True,
+                       timeout=120)
     assert r.returncode == 3, r.stderr
     files = sorted(p.name for p in out.iterdir())
     m = read_manifest(out)

@@ -94,7 +94,8 @@ class TwoNodeCluster:
     second: subprocess.Popen | None = None
 
     def ray(self, *args: str, timeout: float = 120, **kw) -> subprocess.CompletedProcess:
-        return subprocess.run([str(BIN / "ray"), *args], env=self.env, capture_output=True, text=True, timeout=timeout, **kw)
+        return subprocess.run([str(BIN / "ray"), *args], env=self.env, capture_output=True, text=True, timeout=timeout,
+                              **kw)
 
     def start(self, base_env: dict[str, str] | None = None, timeout: float = 180) -> "TwoNodeCluster":
         home = self.root / "home"

@@ -44,7 +44,8 @@ def _kuberay_groups(spec: dict) -> dict[str, dict[str, float]]:
 
 
 def _launcher_groups(cfg: dict) -> dict[str, dict[str, float]]:
-    return {n: {**t["resources"], "_max": t["max_workers"]} for n, t in cfg["available_node_types"].items() if n != cfg["head_node_type"]}
+    return {n: {**t["resources"], "_max": t["max_workers"]} for n, t in cfg["available_node_types"].items()
+            if n != cfg["head_node_type"]}
 
 
 def _cluster_variants():
@@ -90,12 +91,14 @@ def test_dockerfile_installs_the_package_and_its_runtime_dependencies():
     and the package is installed from the copied source."""
     dockerfile = (INFRA / "docker" / "Dockerfile").read_text()
     assert "COPY --chown=ray:users pyproject.toml README.md ./" in dockerfile
-    assert re.search(r'pip install --no-cache-dir -c constraints/tested.txt "\.\[[a-z,]+\]" ', dockerfile)  # pyproject's
+    # pyproject's
+    assert re.search(r'pip install --no-cache-dir -c constraints/tested.txt "\.\[[a-z,]+\]" ', dockerfile)
     import torch
 
     tested_torch = torch.__version__.split("+")[0]  # the CUDA build of the torch the tests run
     assert f'"torch=={tested_torch}"' in dockerfile and "whl/cpu" not in dockerfile
-    assert "COPY --chown=ray:users booster ./booster" in dockerfile and "pip install --no-cache-dir --no-deps ." in dockerfile
+    assert "COPY --chown=ray:users booster ./booster" in dockerfile
+    assert "pip install --no-cache-dir --no-deps ." in dockerfile
     assert dockerfile.index("pyproject.toml README.md") < dockerfile.index("COPY --chown=ray:users booster ")
     ignored = (ROOT / ".dockerignore").read_text().split()
     assert {".venv", "runs", ".git"} <= set(ignored)
@@ -126,7 +129,8 @@ def test_stage_resource_requests_are_provided(wf_path):
             if s.kind == "train" and cfg.train.get("use_gpu"):
                 workers = cfg.train.get("workers", 1)
                 gpus = sum(r.get("GPU", 0) * r["_max"] for g, r in groups.items() if g == "gpu-train")
-                assert gpus >= workers, f"{wf_path.name}: {s.id} wants {workers} GPU workers; {name} gpu-train has {gpus}"
+                assert gpus >= workers, (f"{wf_path.name}: {s.id} wants {workers} GPU workers; "
+                                         f"{name} gpu-train has {gpus}")
                 if "gpu_train" in s.resources.custom:
                     assert groups["gpu-train"].get("GPU", 0) >= 1
             if s.kind == "generate_diffmfs" and (cfg.generate.gpus_per_worker or 0) > 0:
@@ -167,7 +171,8 @@ def test_entrypoints_are_booster_subcommands():
 def test_runtime_env_ships_code_not_dependencies():
     env = _load("ray/runtime_env.yaml")
     assert env["working_dir"] == "."
-    assert not {"pip", "conda", "uv"} & set(env), "dependencies belong in the image (runtime_env pip copies the env per job)"
+    assert not {"pip", "conda", "uv"} & set(env), \
+        "dependencies belong in the image (runtime_env pip copies the env per job)"
     assert {".venv", "runs", ".git"} <= set(env["excludes"])
     assert all(isinstance(v, str) for v in env["env_vars"].values())
     job_env = yaml.safe_load(_load("kuberay/rayjob.yaml")["spec"]["runtimeEnvYAML"])
@@ -184,7 +189,8 @@ def test_no_secrets_and_loopback_by_default():
             assert str(port).startswith("127.0.0.1:"), f"{svc_name} publishes {port} beyond localhost"
         for k, v in (svc.get("environment") or {}).items():
             if SECRETISH.search(k):
-                assert re.fullmatch(r"\$\{[A-Z_]+(:\?[^}]*)?\}", str(v)), f"{svc_name}.{k} must be a ${{VAR}} reference, not a value"
+                assert re.fullmatch(r"\$\{[A-Z_]+(:\?[^}]*)?\}", str(v)), \
+                    f"{svc_name}.{k} must be a ${{VAR}} reference, not a value"
     assert "--app-name basic-auth" in " ".join(compose["services"]["mlflow"]["command"])
     example = (INFRA / "mlflow" / "mlflow.env.example").read_text()
     assert all(("change-me" in line or "generate" in line or not SECRETISH.search(line.split("=")[0]))

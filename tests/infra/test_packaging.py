@@ -95,8 +95,8 @@ def test_tested_versions_are_installed_and_inside_the_bounds():
 
 
 def _build_wheel(out: Path) -> Path:
-    run = subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation", "-w", str(out), str(ROOT)],
-                         capture_output=True, text=True, timeout=300)
+    run = subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation", "-w", str(out),
+                          str(ROOT)], capture_output=True, text=True, timeout=300)
     assert run.returncode == 0, run.stdout[-2000:] + run.stderr[-2000:]
     (wheel,) = out.glob("booster-*.whl")
     return wheel
@@ -125,7 +125,8 @@ def test_pip_install_then_demo_quick_from_another_directory(wheel, tmp_path):
     vpy = venv / "bin" / "python"
     site = subprocess.run([str(vpy), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
                           capture_output=True, text=True, check=True).stdout.strip()
-    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "MLFLOW_TRACKING_URI") and not k.startswith("RAY_")}
+    env = {k: v for k, v in os.environ.items()
+           if k not in ("PYTHONPATH", "MLFLOW_TRACKING_URI") and not k.startswith("RAY_")}
     inst = subprocess.run([sys.executable, "-m", "pip", "--python", str(vpy), "install", "--no-deps", str(wheel)],
                           capture_output=True, text=True, timeout=300, env=env)
     assert inst.returncode == 0, inst.stdout[-2000:] + inst.stderr[-2000:]

@@ -46,7 +46,8 @@ def test_ray_job_submit_runs_a_workflow(tmp_path):
     env.update(HOME=str(home), PATH=f"{BIN}:{env.get('PATH', '')}", RAY_USAGE_STATS_ENABLED="0",
                MLFLOW_TRACKING_URI=uri, MLFLOW_DISABLE_TELEMETRY="true", PYTHONUNBUFFERED="1")
     # token auth is on by default: make this cluster's token (under the temp HOME) before starting it
-    subprocess.run([str(BIN / "ray"), "get-auth-token", "--generate"], env=env, check=True, capture_output=True, timeout=60)
+    subprocess.run([str(BIN / "ray"), "get-auth-token", "--generate"], env=env, check=True, capture_output=True,
+                   timeout=60)
     # every fixed default port (dashboard agent 52365, client server 10001, ...) may be held by another Ray
     # on this machine: a collision leaves the job server with "No available agent", so pick free ones
     gcs, dash = _free_port(), _free_port()

@@ -2,11 +2,13 @@
 
 | manifest | validated against |
 |---|---|
-| `ray/cluster.yaml` | the installed Ray's launcher schema, through `validate_config(prepare_config(...))` (what `ray up` runs first) |
+| `ray/cluster.yaml` | the installed Ray's launcher schema, `validate_config(prepare_config(...))` (`ray up` runs it) |
 | `ray/runtime_env.yaml`, the RayJob's `runtimeEnvYAML` | `ray.runtime_env.RuntimeEnv` |
-| `kuberay/raycluster.yaml`, `kuberay/rayjob.yaml` | the KubeRay CRDs' `openAPIV3Schema` (vendored, pinned release), unknown fields rejected as `kubectl apply --validate=strict` does |
+| `kuberay/raycluster.yaml`, `kuberay/rayjob.yaml` | the KubeRay CRDs' `openAPIV3Schema` (vendored, pinned release) |
 | `mlflow/docker-compose.yaml` | the compose specification's JSON schema (vendored, pinned commit) |
 | every YAML under `infra/` and the packaged workflows | a loader that refuses duplicate keys |
+
+The CRD check rejects unknown fields, as `kubectl apply --validate=strict` does.
 """
 
 from __future__ import annotations
@@ -69,7 +71,8 @@ def test_launcher_validation_rejects_what_it_should():
     from ray.autoscaler._private.util import prepare_config, validate_config
 
     text = (INFRA / "ray/cluster.yaml").read_text()
-    broken = text.replace("head_setup_commands: []", "head_# mount the shared filesystem (see README):\nsetup_commands: []")
+    broken = text.replace("head_setup_commands: []",
+                          "head_# mount the shared filesystem (see README):\nsetup_commands: []")
     with pytest.raises(strict_yaml.DuplicateKeyError):
         strict_yaml.load(broken)
     cfg = _infra("ray/cluster.yaml")
@@ -102,7 +105,8 @@ def test_shared_filesystem_is_mounted_outside_the_container():
     cfg = _infra("ray/cluster.yaml")
     init = " ".join(cfg["initialization_commands"])
     assert "mount" in init and "/mnt/shared" in init
-    assert not any("mount" in c for k in ("setup_commands", "head_setup_commands", "worker_setup_commands") for c in cfg[k])
+    setup_keys = ("setup_commands", "head_setup_commands", "worker_setup_commands")
+    assert not any("mount" in c for k in setup_keys for c in cfg[k])
     assert "-v /mnt/shared:/mnt/shared" in cfg["docker"]["run_options"]
 
 
@@ -194,7 +198,8 @@ def test_kuberay_token_auth_gpu_groups_and_pinned_images(name):
         tolerates_gpu = any(t.get("key") == "nvidia.com/gpu" and t.get("effect") == "NoSchedule"
                             for t in pod.get("tolerations", []))
         assert tolerates_gpu == (gpus > 0), f"{g['groupName']}: GPU pods need the nvidia.com/gpu toleration"
-    images = [c["image"] for g in [spec["headGroupSpec"], *spec["workerGroupSpecs"]] for c in g["template"]["spec"]["containers"]]
+    images = [c["image"] for g in [spec["headGroupSpec"], *spec["workerGroupSpecs"]]
+              for c in g["template"]["spec"]["containers"]]
     assert all(":" in i and not i.endswith(":latest") for i in images), images
 
 

@@ -45,9 +45,11 @@ def _node_of_stage_tasks(gcs: str, dashboard: str, env: dict) -> dict[str, str]:
         f"ray.init(address='{gcs}', log_to_driver=False)\n"
         "from ray.util.state import list_tasks\n"
         "second = {n['NodeID'] for n in ray.nodes() if n['Resources'].get('second_node')}\n"
-        f"tasks = list_tasks(address='{dashboard}', filters=[('func_or_class_name', '=', 'execute_stage')], limit=1000, detail=True)\n"
+        f"tasks = list_tasks(address='{dashboard}', filters=[('func_or_class_name', '=', 'execute_stage')], "
+        "limit=1000, detail=True)\n"
         "print(json.dumps(sorted({('second' if t.node_id in second else 'head') for t in tasks})))\n")
-    run = subprocess.run([sys.executable, "-c", code], env={**env, "RAY_ADDRESS": gcs}, capture_output=True, text=True, timeout=120)
+    run = subprocess.run([sys.executable, "-c", code], env={**env, "RAY_ADDRESS": gcs}, capture_output=True, text=True,
+                         timeout=120)
     return {"nodes": run.stdout.strip().splitlines()[-1] if run.stdout.strip() else run.stderr[-1000:]}
 
 
@@ -91,12 +93,15 @@ def test_submitted_demo_keeps_its_tracking_on_two_nodes(tmp_path):
         assert "second" in placed["nodes"] and "head" in placed["nodes"], placed
 
         # refusals: the same cluster, a SQLite URI / a relative output_dir -> exit 2 before writing
-        bad = subprocess.run(_booster("workflow", "run", "smoke", "--set", "scale=tiny", "--set", f"output_dir={shared}"),
-                             cwd=tmp_path, env={**env, "RAY_ADDRESS": cl.gcs, "MLFLOW_TRACKING_URI": f"sqlite:///{tmp_path}/x.db"},
+        bad = subprocess.run(_booster("workflow", "run", "smoke", "--set", "scale=tiny",
+                                      "--set", f"output_dir={shared}"),
+                             cwd=tmp_path,
+                             env={**env, "RAY_ADDRESS": cl.gcs, "MLFLOW_TRACKING_URI": f"sqlite:///{tmp_path}/x.db"},
                              capture_output=True, text=True, timeout=300)
         assert bad.returncode == 2 and "SQLite file" in bad.stderr, bad.stderr[-2000:]
         rel = subprocess.run(_booster("workflow", "run", "smoke", "--set", "scale=tiny"),
-                             cwd=tmp_path, env={**env, "RAY_ADDRESS": cl.gcs}, capture_output=True, text=True, timeout=300)
+                             cwd=tmp_path, env={**env, "RAY_ADDRESS": cl.gcs}, capture_output=True, text=True,
+                             timeout=300)
         assert rel.returncode == 2 and "output_dir 'runs/workflows' is relative" in rel.stderr, rel.stderr[-2000:]
         assert not (tmp_path / "x.db").exists() and not (tmp_path / "runs").exists()
 
@@ -106,7 +111,8 @@ def test_submitted_demo_keeps_its_tracking_on_two_nodes(tmp_path):
         runs = client.search_runs([exp.experiment_id], "", max_results=200)
         parents = [r for r in runs if T.PARENT_RUN_TAG not in r.data.tags and r.data.tags.get(T.TAG_WORKFLOW) == "demo"]
         assert len(parents) == 1 and parents[0].info.status == "FINISHED"
-        kids = {r.data.tags.get(T.TAG_STAGE_ID): r for r in runs if r.data.tags.get(T.PARENT_RUN_TAG) == parents[0].info.run_id}
+        kids = {r.data.tags.get(T.TAG_STAGE_ID): r for r in runs
+                if r.data.tags.get(T.PARENT_RUN_TAG) == parents[0].info.run_id}
         assert {"synthetic", "diffmfs", "real", "train", "eval_booster", "eval_sgbm"} <= set(kids), sorted(kids)
         assert all(r.info.status == "FINISHED" for r in kids.values())
         assert kids["train"].info.artifact_uri.startswith("mlflow-artifacts:"), kids["train"].info.artifact_uri
@@ -127,7 +133,8 @@ def test_submitted_demo_keeps_its_tracking_on_two_nodes(tmp_path):
         assert all(r.data.tags.get(T.TAG_GIT_COMMIT) for r in [parents[0], *kids.values()])
 
         # booster compare reads the table back over HTTP
-        cmp_out = subprocess.run(_booster("compare", "booster-demo", "--tracking-uri", server.uri, "--out", str(tmp_path / "report")),
+        cmp_out = subprocess.run(_booster("compare", "booster-demo", "--tracking-uri", server.uri,
+                                          "--out", str(tmp_path / "report")),
                                  cwd=tmp_path, env=env, capture_output=True, text=True, timeout=300)
         print(cmp_out.stdout[-3000:])
         assert cmp_out.returncode == 0, cmp_out.stderr[-3000:]
@@ -175,7 +182,8 @@ def test_generate_survives_losing_the_second_nodes_raylet(tmp_path):
         first_log = (tmp_path / "killed.log").read_text()
         outcome = "finished through Ray's retries" if rc == 0 else f"exited {rc}; rerun of the same command"
         if rc != 0:
-            rerun = subprocess.run(_booster(*base, "--out", str(out)), env=env, capture_output=True, text=True, timeout=600)
+            rerun = subprocess.run(_booster(*base, "--out", str(out)), env=env, capture_output=True, text=True,
+                                   timeout=600)
             assert rerun.returncode == 0, rerun.stdout[-2000:] + rerun.stderr[-3000:]
         print(f"raylet {killed} killed; the job {outcome}\n{first_log[-1500:]}")
         ref = subprocess.run(_booster(*base, "--out", str(tmp_path / "reference")), env=env,

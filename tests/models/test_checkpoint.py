@@ -56,7 +56,8 @@ def test_missing_and_unexpected_keys_are_listed(tmp_path):
     state.pop("refinement.classifier.weight")
     state["extra.weight"] = torch.zeros(2)
     save_file(state, str(f))
-    with pytest.raises(DataError, match=r"missing in checkpoint \(1\): refinement.classifier.weight[\s\S]*unexpected in checkpoint \(1\): extra.weight"):
+    with pytest.raises(DataError, match=r"missing in checkpoint \(1\): refinement.classifier.weight[\s\S]*"
+                                        r"unexpected in checkpoint \(1\): extra.weight"):
         load_checkpoint(tmp_path / "ck")
 
 

@@ -13,7 +13,8 @@ from booster.models import build_model
 def random_dot_pair(gen: torch.Generator, h: int = 64, w: int = 128):
     """left[x] = right[x - d]: background disparity in [2, 12], a 24x28 rectangle 4-8 px nearer."""
     def texture(hh, ww):  # smooth enough to survive the 1/4 resolution of the cost volume
-        return F.interpolate(torch.rand(1, 3, hh // 2, ww // 2, generator=gen), scale_factor=2, mode="bilinear")[0] * 255
+        coarse = torch.rand(1, 3, hh // 2, ww // 2, generator=gen)  # (1,3,H/2,W/2) in [0, 1)
+        return F.interpolate(coarse, scale_factor=2, mode="bilinear")[0] * 255
 
     bg = int(torch.randint(2, 13, (1,), generator=gen))
     fg = bg + int(torch.randint(4, 9, (1,), generator=gen))

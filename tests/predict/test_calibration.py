@@ -10,8 +10,12 @@ from booster.io.calibration import read_calibration
 from tests.predict import motorcycle as moto
 
 # KITTI raw 2011_09_26 calib_cam_to_cam.txt rectified projections of cams 2 and 3 (published values).
-KITTI_P2 = "7.215377e+02 0.000000e+00 6.095593e+02 4.485728e+01 0.000000e+00 7.215377e+02 1.728540e+02 2.163791e-01 0.000000e+00 0.000000e+00 1.000000e+00 2.745884e-03"
-KITTI_P3 = "7.215377e+02 0.000000e+00 6.095593e+02 -3.395242e+02 0.000000e+00 7.215377e+02 1.728540e+02 2.199936e+00 0.000000e+00 0.000000e+00 1.000000e+00 2.729905e-03"
+KITTI_P2 = ("7.215377e+02 0.000000e+00 6.095593e+02 4.485728e+01 "
+            "0.000000e+00 7.215377e+02 1.728540e+02 2.163791e-01 "
+            "0.000000e+00 0.000000e+00 1.000000e+00 2.745884e-03")
+KITTI_P3 = ("7.215377e+02 0.000000e+00 6.095593e+02 -3.395242e+02 "
+            "0.000000e+00 7.215377e+02 1.728540e+02 2.199936e+00 "
+            "0.000000e+00 0.000000e+00 1.000000e+00 2.729905e-03")
 
 
 def test_middlebury_calib_txt_gives_mm_baseline_in_metres(tmp_path):

@@ -55,7 +55,8 @@ def test_backprojection_puts_pixels_on_their_rays():
     img[3, 0] = (200, 100, 50)
     cal = StereoCalibration(fx=100, fy=50, cx=2, cy=1, baseline=0.1)
     pts, col = backproject(z, cal, img)
-    np.testing.assert_allclose(pts, [[(3 - 2) * 2 / 100, 0.0, 2.0], [(0 - 2) * 4 / 100, (3 - 1) * 4 / 50, 4.0]], rtol=1e-6)
+    np.testing.assert_allclose(pts, [[(3 - 2) * 2 / 100, 0.0, 2.0], [(0 - 2) * 4 / 100, (3 - 1) * 4 / 50, 4.0]],
+                               rtol=1e-6)
     assert col.tolist() == [[10, 20, 30], [200, 100, 50]]
 
 
@@ -73,6 +74,7 @@ def test_ply_header_vertex_count_and_payload(tmp_path):
         "property float x", "property float y", "property float z",
         "property uchar red", "property uchar green", "property uchar blue"]
     assert len(data) - end == 37 * (3 * 4 + 3)  # nothing else after the vertices
-    rec = np.frombuffer(data[end:], dtype=[("x", "<f4"), ("y", "<f4"), ("z", "<f4"), ("r", "u1"), ("g", "u1"), ("b", "u1")])
+    rec = np.frombuffer(data[end:],
+                        dtype=[("x", "<f4"), ("y", "<f4"), ("z", "<f4"), ("r", "u1"), ("g", "u1"), ("b", "u1")])
     np.testing.assert_array_equal(np.stack([rec["x"], rec["y"], rec["z"]], 1), pts)
     np.testing.assert_array_equal(np.stack([rec["r"], rec["g"], rec["b"]], 1), col)

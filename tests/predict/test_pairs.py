@@ -14,7 +14,8 @@ def _touch(d, *names):
 
 
 def _as_tuples(scan):
-    return [(p.name, p.left.relative_to(p.left.parents[1]).as_posix(), p.right.relative_to(p.right.parents[1]).as_posix())
+    return [(p.name, p.left.relative_to(p.left.parents[1]).as_posix(),
+             p.right.relative_to(p.right.parents[1]).as_posix())
             for p in scan.pairs]
 
 
@@ -65,7 +66,8 @@ def test_middlebury_eth3d_scene_folders(tmp_path):
 
 
 def test_kitti_image_2_image_3(tmp_path):
-    _touch(tmp_path, "image_2/000000_10.png", "image_2/000000_11.png", "image_3/000000_10.png", "disp_occ_0/000000_10.png")
+    _touch(tmp_path, "image_2/000000_10.png", "image_2/000000_11.png", "image_3/000000_10.png",
+           "disp_occ_0/000000_10.png")
     assert detect_layout(tmp_path) == "kitti"
     scan = find_pairs(tmp_path)
     assert _as_tuples(scan) == [("000000_10", "image_2/000000_10.png", "image_3/000000_10.png")]

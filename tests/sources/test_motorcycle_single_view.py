@@ -58,7 +58,8 @@ def test_registry_and_record_round_trip():
     with pytest.raises(DataError, match="kitti2015"):
         get_source("kitti2016")
     assert get_source("KITTI2015").name == "kitti2015"
-    r = PairRecord(id="x/1", source="kitti2015", left="/a.png", right="/b.png", disp="/d.png", meta={"disp_scale": 256.0})
+    r = PairRecord(id="x/1", source="kitti2015", left="/a.png", right="/b.png", disp="/d.png",
+                   meta={"disp_scale": 256.0})
     assert PairRecord.from_dict(r.to_dict()) == r
     with pytest.raises(DataError, match="root is required"):
         get_source("kitti2015").list(None)

@@ -36,7 +36,8 @@ def _terms(cfg) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
 
 def test_flagged_off_store_adds_no_dssi_term_flagged_on_does(stores, tmp_path):
     dense, sparse, _ = stores
-    cfg = tiny_config([{"path": str(dense), "ratio": 1, "dssi": False}, {"path": str(sparse), "ratio": 1, "dssi": True}],
+    cfg = tiny_config([{"path": str(dense), "ratio": 1, "dssi": False},
+                       {"path": str(sparse), "ratio": 1, "dssi": True}],
                       tmp_path, batch_size=8, augment={"crop_size": (64, 128), "spatial_prob": 0.0})
     store, flag, dssi = _terms(cfg)
     assert set(store.tolist()) == {0, 1}  # both sources in the batch
@@ -48,7 +49,8 @@ def test_flagged_off_store_adds_no_dssi_term_flagged_on_does(stores, tmp_path):
 def test_flags_swap_with_the_config(stores, tmp_path):
     """Same data, flags the other way round: the term follows the flag, not which store has mono."""
     dense, sparse, _ = stores
-    cfg = tiny_config([{"path": str(dense), "ratio": 1, "dssi": True}, {"path": str(sparse), "ratio": 1, "dssi": False}],
+    cfg = tiny_config([{"path": str(dense), "ratio": 1, "dssi": True},
+                       {"path": str(sparse), "ratio": 1, "dssi": False}],
                       tmp_path, batch_size=8, augment={"crop_size": (64, 128), "spatial_prob": 0.0})
     store, _, dssi = _terms(cfg)
     assert (dssi[store == 0] > 1e-3).all() and (dssi[store == 1] == 0).all()
@@ -98,7 +100,8 @@ def test_paper_workflows_apply_dssi_to_the_sparse_real_source_only(sets):
     from pathlib import Path
 
     root = Path(__file__).resolve().parents[2] / "booster" / "workflows"
-    assert _effective(root / "zero_shot.yaml", sets)["train"] == {"sceneflow": False, "generate": False, "drivingstereo": True}
+    assert _effective(root / "zero_shot.yaml", sets)["train"] == {"sceneflow": False, "generate": False,
+                                                                  "drivingstereo": True}
     assert _effective(root / "demo.yaml", sets)["train"] == {"synthetic": False, "diffmfs": False, "real": True}
     abl = _effective(root / "ablations.yaml", sets)
     assert abl["train_sf_mono_ds"] == abl["train_stereobase"] == {"sf": False, "gen_ea_sd": False, "ds": True}

@@ -36,7 +36,8 @@ DOWNSTREAM_OF_GEN_SD = {"gen_sd", "train_inpaint_sd", "eval_inpaint_sd"}
 
 def _children(client, parent):
     exp = client.get_run(parent).info.experiment_id
-    return {r.data.tags[T.TAG_STAGE_ID]: r for r in client.search_runs([exp], f"tags.`mlflow.parentRunId` = '{parent}'", max_results=500)}
+    runs = client.search_runs([exp], f"tags.`mlflow.parentRunId` = '{parent}'", max_results=500)
+    return {r.data.tags[T.TAG_STAGE_ID]: r for r in runs}
 
 
 def _store_ids(path: Path) -> list[str]:
@@ -67,7 +68,8 @@ def test_tiny_ablations_cache_change_and_kill(tmp_path, mlflow_uri, ray_session,
     kids1 = _children(client, s1.workflow_run_id)
     assert set(kids1) == set(wf.stages)
     # lineage: the training of the full mixture names the runs of its three data stages
-    assert set(kids1["train_sf_mono_ds"].data.tags[T.TAG_INPUT_RUNS].split(",")) == {kids1[x].info.run_id for x in ("sf", "gen_ea_sd", "ds")}
+    assert set(kids1["train_sf_mono_ds"].data.tags[T.TAG_INPUT_RUNS].split(",")) == {
+        kids1[x].info.run_id for x in ("sf", "gen_ea_sd", "ds")}
     assert kids1["eval_ours"].data.tags[T.TAG_CACHED_FROM] == kids1["eval_sf_mono_ds"].info.run_id
     # the training run logged by booster.train is a child of its stage run
     train_runs = client.search_runs([client.get_run(s1.workflow_run_id).info.experiment_id],
@@ -97,8 +99,10 @@ def test_tiny_ablations_cache_change_and_kill(tmp_path, mlflow_uri, ray_session,
     gen_dir = stage_dir(wf3.output_root, "generate_diffmfs", wf3.stages["gen_sd"].key)
     env = {**os.environ, "MLFLOW_TRACKING_URI": mlflow_uri, "HOME": str(tmp_path)}
     env.pop("RAY_ADDRESS", None)
-    cmd = [sys.executable, "-m", "booster.cli", "workflow", "run", str(WORKFLOW)] + [a for s in sets + [CHANGE] for a in ("--set", s)]
-    proc = subprocess.Popen(cmd, env=env, cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, start_new_session=True)
+    cmd = [sys.executable, "-m", "booster.cli", "workflow", "run", str(WORKFLOW)] + [
+        a for s in sets + [CHANGE] for a in ("--set", s)]
+    proc = subprocess.Popen(cmd, env=env, cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            start_new_session=True)
     try:
         deadline = time.time() + 300
         while read_done(gen_dir) is None:

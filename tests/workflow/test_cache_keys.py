@@ -137,7 +137,8 @@ def test_plan_json_shows_the_train_stage_effective_config():
     assert {n: s["ratio"] for n, s in stores.items()} == {"sceneflow": 5.0, "generate": 6.0, "drivingstereo": 1.0}
     assert all(isinstance(s["dssi"], bool) for s in stores.values())
     # defaults filled: the paper's optimiser recipe and the resolved model config with pretrained encoders
-    assert (cfg["weight_decay"], cfg["grad_clip"], cfg["batch_size"], cfg["steps"], cfg["workers"]) == (0.05, 0.1, 8, 600000, 4)
+    recipe = (cfg["weight_decay"], cfg["grad_clip"], cfg["batch_size"], cfg["steps"], cfg["workers"])
+    assert recipe == (0.05, 0.1, 8, 600000, 4)
     hybrid = cfg["model"]["config"]["hybrid"]
     assert hybrid["dino"]["path"] == "facebook/dinov2-small" and hybrid["vgg"]["weights"].endswith("vgg19-dcbb9e9d.pth")
     assert cfg["model"]["config"]["refinement"]["hidden_dim"] == 128

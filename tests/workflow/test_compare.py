@@ -26,11 +26,13 @@ def _eval_stage(client, parent, sid, arm, group, baseline, metrics, cached_from=
 def store(mlflow_uri):
     client = MlflowClient(mlflow_uri)
     old = T.start_workflow_run(client, "abl-exp", "abl", file="w.yaml", params={})
-    orig = _eval_stage(client, old, "eval_sf", "SF", "mixture", "SF", {"kitti/epe": 2.0, "kitti/bad_2": 20.0, "eth3d/epe": 1.0})
+    orig = _eval_stage(client, old, "eval_sf", "SF", "mixture", "SF",
+                       {"kitti/epe": 2.0, "kitti/bad_2": 20.0, "eth3d/epe": 1.0})
     T.finish_run(client, old)
     new = T.start_workflow_run(client, "abl-exp", "abl", file="w.yaml", params={})
     _eval_stage(client, new, "eval_sf", "SF", "mixture", "SF", None, cached_from=orig)  # served from cache
-    _eval_stage(client, new, "eval_mono", "SF+MONO", "mixture", "SF", {"kitti/epe": 1.5, "kitti/bad_2": 14.0, "eth3d/epe": 1.25})
+    _eval_stage(client, new, "eval_mono", "SF+MONO", "mixture", "SF",
+                {"kitti/epe": 1.5, "kitti/bad_2": 14.0, "eth3d/epe": 1.25})
     _eval_stage(client, new, "eval_none", "none", "inpainting", "none", {"kitti/epe": 3.0})
     _eval_stage(client, new, "eval_sd", "SD", "inpainting", "none", {"kitti/epe": 2.5})
     T.finish_run(client, new)

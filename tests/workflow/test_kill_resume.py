@@ -22,7 +22,8 @@ from tests.workflow.helpers import toy_doc, write_doc
 
 def _env(tmp_path: Path, uri: str) -> dict[str, str]:
     env = dict(os.environ)
-    env.update(MLFLOW_TRACKING_URI=uri, RAY_USAGE_STATS_ENABLED="0", MLFLOW_DISABLE_TELEMETRY="true", HOME=str(tmp_path / "home"))
+    env.update(MLFLOW_TRACKING_URI=uri, RAY_USAGE_STATS_ENABLED="0", MLFLOW_DISABLE_TELEMETRY="true",
+               HOME=str(tmp_path / "home"))
     env.pop("RAY_ADDRESS", None)
     (tmp_path / "home").mkdir(exist_ok=True)
     return env
@@ -62,10 +63,12 @@ def test_killed_runner_resumes_without_loss_or_duplicates(tmp_path):
     written_before = len(list((b_dir / "items").glob("*.json")))
     assert 2 <= written_before < 8
 
-    out = subprocess.run(_cli("workflow", "plan", str(p)), env=_env(tmp_path, uri), cwd=tmp_path, capture_output=True, text=True, timeout=60)
+    out = subprocess.run(_cli("workflow", "plan", str(p)), env=_env(tmp_path, uri), cwd=tmp_path, capture_output=True,
+                         text=True, timeout=60)
     assert "partial" in out.stdout and "resume" in out.stdout, out.stdout + out.stderr
 
-    rerun = subprocess.run(_cli("workflow", "run", str(p)), env=_env(tmp_path, uri), cwd=tmp_path, capture_output=True, text=True, timeout=180)
+    rerun = subprocess.run(_cli("workflow", "run", str(p)), env=_env(tmp_path, uri), cwd=tmp_path, capture_output=True,
+                           text=True, timeout=180)
     assert rerun.returncode == 0, rerun.stdout + rerun.stderr
     assert "= a cached" in rerun.stdout and "b resumed" in rerun.stdout
 

@@ -36,7 +36,8 @@ def test_local_run_then_cache_then_exact_recompute(tmp_path):
     assert plan["total"].state == "stale" and "input 'values' changed" in plan["total"].reason
     assert plan["a"].action == "skip" and plan["only_a"].action == "skip"
     s3 = run_workflow(wf3, local=True, track=False, echo=lambda m: None)
-    assert {k: r.status for k, r in s3.stages.items()} == {"a": "cached", "b": "ran", "total": "ran", "only_a": "cached"}
+    assert {k: r.status for k, r in s3.stages.items()} == {"a": "cached", "b": "ran", "total": "ran",
+                                                           "only_a": "cached"}
     assert _total(s3) == 2.0 * (3 + 200 + 201 + 202)
 
 

@@ -48,10 +48,12 @@ def _doc(tmp_path, stages):
     "stages, expect",
     [
         ({"t": {"kind": "train", "inputs": {"data": []}, "config": {"train": {"lr": -1}}}}, "lr"),
-        ({"t": {"kind": "train", "inputs": {"data": []}, "config": {"train": {"output_dir": "/x"}}}}, "set by the workflow"),
+        ({"t": {"kind": "train", "inputs": {"data": []}, "config": {"train": {"output_dir": "/x"}}}},
+         "set by the workflow"),
         ({"e": {"kind": "evaluate", "config": {"benchmarks": ["kitti2099"]}}}, "unknown benchmark 'kitti2099'"),
         ({"g": {"kind": "generate_diffmfs", "config": {"procedural": 4}}}, "generate.depth: given"),
-        ({"g": {"kind": "generate_diffmfs", "config": {"procedural": 4, "images": "/x", "generate": {"depth": "given"}}}}, "exactly one"),
+        ({"g": {"kind": "generate_diffmfs",
+                "config": {"procedural": 4, "images": "/x", "generate": {"depth": "given"}}}}, "exactly one"),
         ({"p": {"kind": "sparse_real", "config": {"sparsify": {"density": 2}}}}, "density"),
     ],
 )
@@ -69,7 +71,8 @@ def test_data_stages_in_process(tmp_path):
     doc = _doc(tmp_path, {
         "raw": {"kind": "ingest_source", "config": {"source": "procedural", "n": 3, "shard_size": 2,
                                                      "procedural": {"height": 64, "width": 128, "max_disp": 12.0}}},
-        "real": {"kind": "sparse_real", "inputs": {"data": "raw"}, "config": {"sparsify": {"density": 0.05}, "source_name": "sparse_real"}},
+        "real": {"kind": "sparse_real", "inputs": {"data": "raw"},
+                 "config": {"sparsify": {"density": 0.05}, "source_name": "sparse_real"}},
     })
     s = run_workflow(load_workflow(write_doc(tmp_path, doc)), local=True, track=False, echo=lambda m: None)
     assert s.ok, [f.error for f in s.failures()]
@@ -97,9 +100,11 @@ def test_sparse_real_with_depth_anything_leaves_the_input_store_alone(tmp_path, 
 
     da = save_tiny_depth_anything(tmp_path / "tiny-da")
     doc = _doc(tmp_path, {
-        "raw": {"kind": "ingest_source", "config": {"source": "procedural", "n": 2, "procedural": {"height": 64, "width": 128}}},
+        "raw": {"kind": "ingest_source",
+                "config": {"source": "procedural", "n": 2, "procedural": {"height": 64, "width": 128}}},
         "ds": {"kind": "sparse_real", "inputs": {"data": "raw"},
-               "config": {"mono": "depth_anything", "depth": {"model": str(da), "short_side": 28, "cpus_per_worker": 0.25},
+               "config": {"mono": "depth_anything",
+                          "depth": {"model": str(da), "short_side": 28, "cpus_per_worker": 0.25},
                           "sparsify": {"density": 0.1}}},
     })
     s = run_workflow(load_workflow(write_doc(tmp_path, doc)), track=False, echo=lambda m: None)
