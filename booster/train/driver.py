@@ -45,7 +45,7 @@ def train_loop(config: dict[str, Any]) -> None:
     import torch
 
     from booster.train.loop import WorkerContext, train_worker
-    from booster.train.tracking import MetricSink
+    from booster.tracking.training import MetricSink
 
     cfg = TrainConfig.model_validate(config["config"])
     rctx = ray.train.get_context()
@@ -111,7 +111,7 @@ def reopen_run(run_dir: str | Path, overrides: list[str] | None = None) -> tuple
 def create_run(cfg: TrainConfig, run_dir: str | Path, config_path: str | None, resume_hint: str) -> tuple[str | None, str | None]:
     """Make a new run directory with its run file (config, MLflow run id, tracking URI) and start the
     MLflow run when tracking is on. An existing run is refused, naming how to continue it."""
-    from booster.train import tracking as ttrack
+    from booster.tracking import training as ttrack
 
     run_file = storage.join(str(run_dir), RUN_FILE)
     if storage.exists(run_file):
@@ -141,7 +141,7 @@ def run_training(
 
     from booster.runtime.ray_session import ensure_ray
 
-    from booster.train import tracking as ttrack
+    from booster.tracking import training as ttrack
 
     run_id = uri = None
     if resume is not None:

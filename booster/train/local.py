@@ -30,7 +30,7 @@ def latest_checkpoint(run_dir: Path) -> Path | None:
 
 def run_local(cfg: TrainConfig | None, config_path: str | None = None, resume: str | Path | None = None,
               overrides: list[str] | None = None) -> TrainResult:
-    from booster.train import tracking as ttrack
+    from booster.tracking import training as ttrack
     from booster.train.loop import WorkerContext, train_worker
 
     restore = None

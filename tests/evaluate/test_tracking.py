@@ -9,8 +9,7 @@ from booster.evaluate.config import EvalConfig
 from booster.evaluate.datasets import InMemoryLoader
 from booster.evaluate.predictors import OraclePredictor, read_train_run_id
 from booster.evaluate.runner import evaluate_model
-from booster.evaluate.tracking import TAG_EVAL_KEY
-from booster.tracking import TAG_BENCHMARK, TAG_STAGE, TAG_TRAIN_RUN
+from booster.tracking import TAG_BENCHMARK, TAG_EVAL_KEY, TAG_STAGE, TAG_TRAIN_RUN
 
 from tests.evaluate.helpers import MEMORY_PROTOCOL, three_samples
 

@@ -16,8 +16,9 @@ from booster.evaluate.config import EvalConfig
 from booster.evaluate.datasets import InMemoryLoader
 from booster.evaluate.predictors import OraclePredictor
 from booster.evaluate.runner import evaluate_model
-from booster.evaluate.tracking import link_to_stage_run
-from booster.train.tracking import log_final_model
+from booster.tracking import client as tracking_client
+from booster.tracking.evaluation import link_to_stage_run
+from booster.tracking.training import log_final_model
 
 from tests.evaluate.helpers import MEMORY_PROTOCOL, three_samples
 
@@ -38,7 +39,7 @@ def test_evaluation_experiment_keeps_artifacts_beside_the_store(mlflow_uri, tmp_
 def test_runs_carry_the_git_commit(mlflow_uri, monkeypatch):
     head = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "HEAD"], capture_output=True, text=True).stdout.strip()
     monkeypatch.delenv(T.GIT_COMMIT_ENV, raising=False)
-    T._checkout_commit.cache_clear()
+    tracking_client._checkout_commit.cache_clear()
     assert T.git_commit()[0] == head  # this checkout
     monkeypatch.setenv(T.GIT_COMMIT_ENV, "abc123-dirty")  # what `booster submit` hands a job
     assert T.git_commit() == ("abc123", True)

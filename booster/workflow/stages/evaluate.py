@@ -55,7 +55,7 @@ def evaluate(cfg: EvaluateStageConfig, inputs, ctx):
         predictor = SGBMPredictor(cfg.eval.sgbm)
     ecfg = cfg.eval if ctx.tracking_uri else cfg.eval.model_copy(update={"mlflow": False})
     if ctx.tracking_uri and ctx.run_id:  # runs without a training run (SGBM) join the workflow's experiment
-        from booster.evaluate.tracking import stage_experiment
+        from booster.tracking.evaluation import stage_experiment
 
         ecfg = ecfg.model_copy(update={"experiment": stage_experiment(ctx.tracking_uri, ctx.run_id)})
     metrics: dict[str, float] = {}
@@ -70,7 +70,7 @@ def evaluate(cfg: EvaluateStageConfig, inputs, ctx):
         per_bench[r.benchmark] = {"run_id": r.run_id, "reused": r.reused, "pairs": len(r.per_image),
                                   "summary": {m: (None if math.isnan(v) else v) for m, v in summ.items()}}
         if r.run_id and ctx.run_id and not r.reused:
-            from booster.evaluate.tracking import link_to_stage_run
+            from booster.tracking.evaluation import link_to_stage_run
 
             link_to_stage_run(ctx.tracking_uri, r.run_id, ctx.run_id)
         ctx.log(f"{r.benchmark}: " + ", ".join(f"{m}={v:.3f}" for m, v in summ.items() if not math.isnan(v)))

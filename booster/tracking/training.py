@@ -1,4 +1,4 @@
-"""MLflow for training runs (driver side + the rank-0 metric sink), on top of :mod:`booster.tracking`.
+"""MLflow for training runs (driver side + the rank-0 metric sink).
 
 The driver creates the run before the workers start (so a restarted worker group, or ``--resume``,
 keeps logging into the same run), and logs:
@@ -13,6 +13,11 @@ keeps logging into the same run), and logs:
   files as a LoggedModel (see :func:`log_final_model`).
 
 Rank 0 logs metrics through :class:`MetricSink` (an ``MlflowClient`` bound to the run id).
+
+The training config is duck-typed (no import of ``booster.train``): ``cfg.mlflow`` (``tracking_uri``,
+``experiment``, ``run_name``, ``parent_run_id``), ``cfg.model.name``, ``cfg.stores[*].path``,
+``cfg.validation_store``, and the methods ``config_hash()``, ``run_name()``, ``store_name(i)``,
+``model_dump(mode=)``, ``to_yaml(path)`` of a TrainConfig.
 """
 
 from __future__ import annotations
@@ -21,26 +26,41 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
-from booster import tracking
-from booster.train.config import TrainConfig
+from booster.tracking.client import (
+    experiment_id,
+    finish_run,
+    get_client,
+    log_metrics,
+    log_params,
+    resolve_tracking_uri,
+    source_tags,
+)
+from booster.tracking.lineage import log_dataset
+from booster.tracking.tags import (
+    PARENT_RUN_TAG,
+    TAG_CHECKPOINT,
+    TAG_CONFIG_HASH,
+    TAG_LOGGED_MODEL,
+    TAG_MODEL,
+    TAG_MODEL_FORMAT,
+    TAG_STAGE,
+)
+
+STAGE = "train"  # the booster.stage of a training run
+MODEL_FILES = ("model.safetensors", "model.json")
 
 
-def start_training_run(cfg: TrainConfig, config_path: str | None = None) -> tuple[str, str]:
-    """Create the MLflow run of a training; return ``(run_id, tracking_uri)``."""
-    client = tracking.get_client(cfg.mlflow.tracking_uri)
-    uri = tracking.resolve_tracking_uri(cfg.mlflow.tracking_uri)
-    exp_id = tracking.experiment_id(client, cfg.mlflow.experiment)
-    tags = {
-        **tracking.source_tags(),
-        tracking.TAG_STAGE: "train",
-        tracking.TAG_CONFIG_HASH: cfg.config_hash(),
-        tracking.TAG_MODEL: cfg.model.name,
-    }
+def start_training_run(cfg, config_path: str | None = None) -> tuple[str, str]:
+    """Create the MLflow run of a training (``cfg``: a TrainConfig); return ``(run_id, tracking_uri)``."""
+    client = get_client(cfg.mlflow.tracking_uri)
+    uri = resolve_tracking_uri(cfg.mlflow.tracking_uri)
+    exp_id = experiment_id(client, cfg.mlflow.experiment)
+    tags = {**source_tags(), TAG_STAGE: STAGE, TAG_CONFIG_HASH: cfg.config_hash(), TAG_MODEL: cfg.model.name}
     if cfg.mlflow.parent_run_id:
-        tags[tracking.PARENT_RUN_TAG] = cfg.mlflow.parent_run_id
+        tags[PARENT_RUN_TAG] = cfg.mlflow.parent_run_id
     run = client.create_run(exp_id, run_name=cfg.mlflow.run_name or cfg.run_name(), tags=tags)
     run_id = run.info.run_id
-    tracking.log_params(client, run_id, cfg.model_dump(mode="json"))
+    log_params(client, run_id, cfg.model_dump(mode="json"))
     with tempfile.TemporaryDirectory() as tmp:
         p = Path(tmp) / "train.yaml"
         cfg.to_yaml(p)
@@ -48,14 +68,10 @@ def start_training_run(cfg: TrainConfig, config_path: str | None = None) -> tupl
     if config_path:
         client.log_artifact(run_id, str(config_path), artifact_path="config/original")
     for i, s in enumerate(cfg.stores):
-        tracking.log_dataset(client, run_id, s.path, cfg.store_name(i), context="train")
+        log_dataset(client, run_id, s.path, cfg.store_name(i), context="train")
     if cfg.validation_store:
-        tracking.log_dataset(client, run_id, cfg.validation_store, Path(cfg.validation_store).name, "validation")
+        log_dataset(client, run_id, cfg.validation_store, Path(cfg.validation_store).name, "validation")
     return run_id, uri
-
-
-MODEL_FILES = ("model.safetensors", "model.json")
-TAG_LOGGED_MODEL = "booster.logged_model_id"
 
 
 def log_final_model(run_id: str, uri: str, checkpoint_dir: str | Path, metrics: dict[str, Any]) -> str:
@@ -70,19 +86,19 @@ def log_final_model(run_id: str, uri: str, checkpoint_dir: str | Path, metrics: 
 
     from mlflow.entities import LoggedModelOutput
 
-    client = tracking.get_client(uri)
+    client = get_client(uri)
     d = Path(checkpoint_dir)
     for name in MODEL_FILES:
         client.log_artifact(run_id, str(d / name), artifact_path="model")
     step = int(metrics.get("step", 0))
     numeric = {f"final/{k}": float(v) for k, v in metrics.items() if isinstance(v, (int, float))}
     if numeric:
-        tracking.log_metrics(client, run_id, numeric, step=step)
-    client.set_tag(run_id, "booster.checkpoint", str(d))
+        log_metrics(client, run_id, numeric, step=step)
+    client.set_tag(run_id, TAG_CHECKPOINT, str(d))
     run = client.get_run(run_id)
     model = client.create_logged_model(
-        run.info.experiment_id, name=run.data.tags.get(tracking.TAG_MODEL) or "booster", source_run_id=run_id,
-        tags={**tracking.source_tags(), "booster.format": "safetensors"}, model_type="booster-stereo")
+        run.info.experiment_id, name=run.data.tags.get(TAG_MODEL) or "booster", source_run_id=run_id,
+        tags={**source_tags(), TAG_MODEL_FORMAT: "safetensors"}, model_type="booster-stereo")
     with tempfile.TemporaryDirectory() as tmp:
         for name in MODEL_FILES:
             shutil.copy2(d / name, Path(tmp) / name)
@@ -94,7 +110,7 @@ def log_final_model(run_id: str, uri: str, checkpoint_dir: str | Path, metrics: 
 
 
 def finish(run_id: str, uri: str, status: str = "FINISHED") -> None:
-    tracking.finish_run(tracking.get_client(uri), run_id, status)
+    finish_run(get_client(uri), run_id, status)
 
 
 class MetricSink:
@@ -107,5 +123,5 @@ class MetricSink:
 
     def __call__(self, metrics: dict[str, float], step: int) -> None:
         if self._client is None:
-            self._client = tracking.get_client(self.uri)
-        tracking.log_metrics(self._client, self.run_id, metrics, step=step)
+            self._client = get_client(self.uri)
+        log_metrics(self._client, self.run_id, metrics, step=step)

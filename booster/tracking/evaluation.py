@@ -1,0 +1,118 @@
+"""MLflow for evaluation runs: find an earlier identical one, fetch its files, log a new one linked to
+its training run, and attach it to the workflow stage run that made it.
+
+Linking (the choice made here): an evaluation of a checkpoint carries ``booster.train_run_id`` = the
+training run id read from the checkpoint and ``booster.input_runs`` = the same id. When that training run
+is in the same tracking store, the evaluation run is also made its **child**: it is created in the
+training run's experiment with ``mlflow.parentRunId`` (the tag MLflow's UI nests by; the run need not be
+active). Runs with no training run (SGBM, tests) go to the ``experiment`` given.
+
+This module knows nothing of EvalResult: ``booster.evaluate.tracking`` turns a result into tags, params,
+metrics and a directory of files, and back.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from booster.tracking.client import (
+    experiment_id,
+    get_client,
+    log_metrics,
+    log_params,
+    run_experiment_id,
+    source_tags,
+)
+from booster.tracking.tags import (
+    PARENT_RUN_TAG,
+    TAG_EVAL_KEY,
+    TAG_INPUT_RUNS,
+    TAG_STAGE,
+    TAG_TRAIN_RUN,
+    TAG_WORKFLOW_STAGE_RUN,
+)
+
+STAGE = "evaluate"  # the booster.stage of an evaluation run
+
+
+def find_evaluation(eval_key: str, tracking_uri: str | None = None):
+    """The newest FINISHED evaluation run tagged ``booster.eval_key = eval_key`` in any active experiment,
+    or None."""
+    client = get_client(tracking_uri)
+    exp_ids: list[str] = []
+    token = None
+    while True:
+        page = client.search_experiments(page_token=token)
+        exp_ids += [e.experiment_id for e in page]
+        token = page.token
+        if not token:
+            break
+    if not exp_ids:
+        return None
+    runs = client.search_runs(
+        exp_ids, f"tags.`{TAG_EVAL_KEY}` = '{eval_key}' and attributes.status = 'FINISHED'",
+        max_results=1, order_by=["attributes.start_time DESC"])
+    return runs[0] if runs else None
+
+
+def download_artifacts(run_id: str, path: str, dst: str | Path, tracking_uri: str | None = None) -> Path:
+    """Artifact ``path`` (a file or a directory) of ``run_id`` downloaded under ``dst``; its local path."""
+    return Path(get_client(tracking_uri).download_artifacts(run_id, path, str(dst)))
+
+
+def list_artifacts(run_id: str, path: str | None = None, tracking_uri: str | None = None) -> list[str]:
+    """Paths of the artifacts directly under ``path`` of ``run_id``."""
+    return [f.path for f in get_client(tracking_uri).list_artifacts(run_id, path)]
+
+
+def log_evaluation_run(
+    *,
+    run_name: str,
+    tags: dict[str, str],
+    params: dict,
+    metrics: dict[str, float],
+    artifact_dir: str | Path,
+    train_run_id: str | None = None,
+    experiment: str = "booster-evaluate",
+    tracking_uri: str | None = None,
+) -> str:
+    """A new FINISHED evaluation run (``booster.stage=evaluate``, the git tags and MLflow's user/source
+    tags, then ``tags``) holding ``params`` (flattened), ``metrics`` at step 0 and the files under
+    ``artifact_dir`` at the artifact root; linked to ``train_run_id`` as described in the module
+    docstring. FAILED, and the error raised, when logging fails part way. Returns the run id."""
+    from mlflow.tracking.context.registry import resolve_tags
+
+    client = get_client(tracking_uri)
+    train_exp = run_experiment_id(client, train_run_id)
+    exp_id = train_exp if train_exp is not None else experiment_id(client, experiment)
+    all_tags = {**source_tags(), TAG_STAGE: STAGE, **tags}
+    if train_run_id:
+        all_tags[TAG_TRAIN_RUN] = train_run_id
+        all_tags[TAG_INPUT_RUNS] = train_run_id
+        if train_exp is not None:
+            all_tags[PARENT_RUN_TAG] = train_run_id
+    run_id = client.create_run(exp_id, run_name=run_name, tags=resolve_tags(all_tags)).info.run_id
+    try:
+        log_params(client, run_id, params)
+        log_metrics(client, run_id, metrics)
+        client.log_artifacts(run_id, str(artifact_dir))
+    except BaseException:
+        client.set_terminated(run_id, status="FAILED")
+        raise
+    client.set_terminated(run_id, status="FINISHED")
+    return run_id
+
+
+def stage_experiment(tracking_uri: str | None, stage_run_id: str) -> str:
+    """The experiment name of a workflow stage run (where its evaluation runs without a training run go)."""
+    client = get_client(tracking_uri)
+    return client.get_experiment(client.get_run(stage_run_id).info.experiment_id).name
+
+
+def link_to_stage_run(tracking_uri: str | None, eval_run_id: str, stage_run_id: str) -> None:
+    """Tag an evaluation run with the workflow stage run that made it; an evaluation with no parent (an
+    SGBM baseline: no training run) becomes the stage run's child, so it sits inside its workflow run."""
+    client = get_client(tracking_uri)
+    client.set_tag(eval_run_id, TAG_WORKFLOW_STAGE_RUN, stage_run_id)
+    if PARENT_RUN_TAG not in client.get_run(eval_run_id).data.tags:
+        client.set_tag(eval_run_id, PARENT_RUN_TAG, stage_run_id)
