@@ -17,6 +17,7 @@ from booster.tracking.client import (DEFAULT_TRACKING_DIR, configure_mlflow, def
                                      run_experiment_id, source_tags)
 from booster.tracking.lineage import WorkflowTracker, create_stage_run, dataset_entity, log_dataset, start_workflow_run
 from booster.tracking.tags import *  # noqa: F403  every tag constant
+from booster.tracking import tags
 from booster.tracking.tags import GIT_COMMIT_ENV, PARENT_RUN_TAG
 
 __all__ = [
@@ -25,3 +26,4 @@ __all__ = [
     "get_client", "git_commit", "log_dataset", "log_metrics", "log_params", "resolve_tracking_uri",
     "run_experiment_id", "source_tags", "start_workflow_run",
 ]
+__all__ += [name for name in dir(tags) if name.startswith("TAG_")]
