@@ -26,6 +26,7 @@ from booster.tracking.tags import (
     PARENT_RUN_TAG,
     TAG_CACHE_HIT,
     TAG_CACHED_FROM,
+    TAG_CODE_VERSION,
     TAG_CONFIG_HASH,
     TAG_ERROR,
     TAG_INPUT_RUNS,
@@ -34,6 +35,7 @@ from booster.tracking.tags import (
     TAG_OUTPUT_KEY,
     TAG_RESUMED_FROM,
     TAG_STAGE_ID,
+    TAG_STAGE_INDEX,
     TAG_WORKFLOW,
     TAG_WORKFLOW_FILE,
 )
@@ -158,8 +160,8 @@ class WorkflowTracker:
             self.client, self.parent, workflow=self.wf.name, stage_id=s.id, kind=s.kind,
             config_hash=s.config.config_hash(), output_key=s.key, output_dir=out_dir, cache_hit=cache_hit,
             input_runs=input_runs, cached_from=cached_from, resumed_from=resumed_from,
-            extra_tags={**s.tags, "stage_index": str(list(self.wf.spec.stages).index(s.id)),
-                        "code_version": s.key_parts["code_version"]},
+            extra_tags={**s.tags, TAG_STAGE_INDEX: str(list(self.wf.spec.stages).index(s.id)),
+                        TAG_CODE_VERSION: s.key_parts["code_version"]},
             config=s.config.model_dump(mode="json"),
         )
 
