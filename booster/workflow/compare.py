@@ -60,7 +60,7 @@ def collect_records(client, experiment: str, workflow_run_id: str | None = None)
         order_by=["attributes.start_time ASC"],
     )
     records: list[Record] = []
-    kids = sorted(kids, key=lambda r: int(r.data.tags.get("booster.stage_index", 10**6)))
+    kids = sorted(kids, key=lambda r: int(r.data.tags.get(T.TAG_STAGE_INDEX, 10**6)))
     for r in kids:
         tags = r.data.tags
         src = r

@@ -33,9 +33,9 @@ class StageContext:
     def _client(self):
         if not (self.run_id and self.tracking_uri):
             return None
-        from mlflow import MlflowClient
+        from booster.tracking.client import get_client
 
-        return MlflowClient(self.tracking_uri)
+        return get_client(self.tracking_uri)
 
     def log_metrics(self, metrics: dict[str, float], step: int | None = None) -> None:
         client = self._client()

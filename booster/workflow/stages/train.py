@@ -79,10 +79,9 @@ def effective_train_config(cfg: TrainStageConfig, inputs: dict[str, list[str]],
 def _experiment_of(ctx) -> str | None:
     if not (ctx.run_id and ctx.tracking_uri):
         return None
-    from mlflow import MlflowClient
+    from booster.tracking.evaluation import stage_experiment
 
-    c = MlflowClient(ctx.tracking_uri)
-    return c.get_experiment(c.get_run(ctx.run_id).info.experiment_id).name
+    return stage_experiment(ctx.tracking_uri, ctx.run_id)
 
 
 @stage("train", config=TrainStageConfig, inputs=("data",), optional_inputs=("validation",), version="1",
