@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import hashlib
 import json
 import os
 from pathlib import Path
@@ -11,6 +10,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from booster.data.schema import SCHEMA_VERSION
 from booster.errors import DataError
+from booster.runtime.digest import digest_file
 
 MANIFEST_NAME = "manifest.json"
 
@@ -47,11 +47,8 @@ class Manifest(BaseModel):
 
 
 def sha256_file(path: str | Path, chunk: int = 1 << 22) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        while block := f.read(chunk):
-            h.update(block)
-    return h.hexdigest()
+    """sha256 hex of a file (a shard's checksum in the manifest)."""
+    return digest_file(path, chunk)
 
 
 def fsync_dir(path: str | Path) -> None:

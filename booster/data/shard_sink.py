@@ -24,7 +24,6 @@ manifest (a kill between rename and merge) is adopted after checking its schema 
 from __future__ import annotations
 
 import fcntl
-import hashlib
 import os
 import re
 import time
@@ -49,6 +48,7 @@ from booster.data.manifest import (
 )
 from booster.data.schema import COMPRESSION, SCHEMA, SCHEMA_VERSION
 from booster.errors import DataError
+from booster.runtime.digest import digest_bytes
 
 NAMED_SHARD_RE = re.compile(r"^shard-([0-9a-f]{8})-([0-9a-f]{16})\.parquet$")
 LOCK_NAME = ".manifest.lock"
@@ -58,7 +58,7 @@ STALE_TMP_S = 900.0  # a hidden temp file older than this belongs to a dead writ
 
 def named_shard(store_hash: str, ids) -> str:
     """``shard-<store8>-<ids16>.parquet``: a function of the store and of the set of ids in the shard."""
-    digest = hashlib.sha256("\n".join(sorted(map(str, ids))).encode()).hexdigest()[:16]
+    digest = digest_bytes("\n".join(sorted(map(str, ids))).encode(), 16)
     return f"shard-{store_hash[:8]}-{digest}.parquet"
 
 
@@ -82,7 +82,7 @@ def write_named_shard(out_dir: str | Path, rows: list[dict], store_hash: str,
                    use_dictionary=["source"], write_page_checksum=True,
                    write_statistics=["id", "source", "height", "width"])
     buf = sink.getvalue()  # pa.Buffer: the whole file
-    sha = hashlib.sha256(memoryview(buf)).hexdigest()
+    sha = digest_bytes(memoryview(buf))
     tmp = out_dir / f".{name}{TMP_MARK}{uuid.uuid4().hex[:12]}"
     with open(tmp, "wb") as f:
         f.write(memoryview(buf))

@@ -15,7 +15,6 @@ ready there by :meth:`Predictor.setup` (heavy loading happens there, once per ac
 from __future__ import annotations
 
 import copy
-import hashlib
 import json
 import math
 from dataclasses import replace
@@ -29,6 +28,7 @@ from booster.data.sample import StereoSample
 from booster.errors import UserError
 from booster.evaluate.config import SGBMConfig
 from booster.evaluate.padding import crop_back, pad_image, pads_for
+from booster.runtime.digest import digest_chunks
 
 
 class Predictor:
@@ -178,11 +178,10 @@ class ModulePredictor(Predictor):
         return _run_model(self.model, left, right, self.iters, self._device)
 
     def identity(self):
-        h = hashlib.sha256()
-        for k, v in sorted(self.model.state_dict().items()):
-            h.update(k.encode())
-            h.update(v.detach().cpu().contiguous().numpy().tobytes())
-        return {"kind": "module", "name": self.name, "weights_sha256": h.hexdigest(), "iters": self.iters}
+        state = sorted(self.model.state_dict().items())
+        weights = digest_chunks(b for k, v in state
+                                for b in (k.encode(), v.detach().cpu().contiguous().numpy().tobytes()))
+        return {"kind": "module", "name": self.name, "weights_sha256": weights, "iters": self.iters}
 
 
 _SGBM_MODES = {"sgbm": "STEREO_SGBM_MODE_SGBM", "hh": "STEREO_SGBM_MODE_HH",

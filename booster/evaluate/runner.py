@@ -9,7 +9,6 @@ in a plain loop in this process.
 
 from __future__ import annotations
 
-import hashlib
 import json
 import time
 from pathlib import Path
@@ -19,13 +18,13 @@ import numpy as np
 
 from booster.data.sample import StereoSample
 from booster.errors import UserError
-
 from booster.evaluate.config import EvalConfig
 from booster.evaluate.datasets import PairLoader, loader_for
 from booster.evaluate.metrics import AGGREGATIONS, error_histogram, image_stats
 from booster.evaluate.predictors import Predictor, predict_cropped
 from booster.evaluate.protocols import Protocol, get_protocol
 from booster.evaluate.result import EvalResult, safe_name, write_result_files
+from booster.runtime.digest import digest_bytes, digest_json
 
 
 def evaluate_pair(predictor: Predictor, sample: StereoSample, protocol: Protocol, cfg: EvalConfig
@@ -137,8 +136,8 @@ def eval_key(predictor: Predictor, protocol: Protocol, ids: list[str]) -> str:
     """What makes two evaluations identical: predictor identity (weights hash, iters, SGBM settings),
     protocol, and the exact pair list. sha256, 24 hex digits."""
     payload = {"predictor": predictor.identity(), "protocol": protocol.config_hash(),
-               "pairs": hashlib.sha256("\n".join(ids).encode()).hexdigest()}
-    return hashlib.sha256(json.dumps(payload, sort_keys=True, default=str).encode()).hexdigest()[:24]
+               "pairs": digest_bytes("\n".join(ids).encode())}
+    return digest_json(json.loads(json.dumps(payload, default=str)), 24)
 
 
 def summarize(rows: list[dict[str, Any]]) -> dict[str, dict[str, float]]:

@@ -9,7 +9,6 @@ rerunning finds ``.old`` + ``.partial`` (complete) and finishes the swap.
 
 from __future__ import annotations
 
-import hashlib
 import pickle
 import shutil
 from pathlib import Path
@@ -17,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from booster.generate.config import PseudoLabelConfig
+from booster.runtime.digest import digest_json
 
 PARTIAL, OLD = ".pseudo-label.partial", ".pseudo-label.old"
 
@@ -50,8 +50,8 @@ class PseudoLabelStage:
 
 def _new_hash(old_hash: str, cfg: PseudoLabelConfig) -> str:
     """What the rows depend on (not worker counts or devices), so a partial result resumes across them."""
-    payload = f"{old_hash}|pseudo-label|{cfg.model}|{cfg.short_side}|{cfg.overwrite}".encode()
-    return hashlib.sha256(payload).hexdigest()[:16]
+    return digest_json({"input": old_hash, "model": cfg.model, "short_side": cfg.short_side,
+                        "overwrite": cfg.overwrite}, 16, salt="pseudo-label")
 
 
 def _finish_swap(store: Path) -> bool:
@@ -76,12 +76,11 @@ def pseudo_label_store(store: str | Path, cfg: PseudoLabelConfig, progress: bool
     """
     import ray
     import ray.data
-
-    from booster.runtime.ray_session import data_context, ensure_ray
     from tqdm import tqdm
 
     from booster.data.store import StereoStore, StoreWriter, read_manifest, read_ray_dataset
     from booster.errors import DataError
+    from booster.runtime.ray_session import data_context, ensure_ray
 
     store = Path(store)
     if _finish_swap(store):

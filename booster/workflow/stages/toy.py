@@ -3,11 +3,11 @@
 
 from __future__ import annotations
 
-import hashlib
 import json
 import time
 
 from booster.config import Config
+from booster.runtime.digest import digest_bytes
 from booster.workflow.registry import Resources, stage
 
 
@@ -45,7 +45,7 @@ def numbers(cfg: NumbersConfig, inputs, ctx):
             raise RuntimeError(f"toy_numbers asked to fail (fail=true) after item {i}")
         time.sleep(cfg.sleep_s)
     files = sorted(items.glob("*.json"), key=lambda p: int(p.stem))
-    shards = [{"name": p.name, "rows": 1, "sha256": hashlib.sha256(p.read_bytes()).hexdigest()} for p in files]
+    shards = [{"name": p.name, "rows": 1, "sha256": digest_bytes(p.read_bytes())} for p in files]
     (ctx.out_dir / "manifest.json").write_text(
         json.dumps({"schema_version": 1, "config_hash": cfg.config_hash(), "shards": shards, "rejected": [], "source_counts": {"toy": len(files)}})
     )
