@@ -7,7 +7,8 @@ from booster.train.loop import _autocast
 
 
 def _cfg(amp: str) -> TrainConfig:
-    return TrainConfig.model_validate({"stores": [{"path": "/nonexistent"}], "amp": amp})
+    return TrainConfig.model_validate({"stores": [{"path": "/nonexistent"}], "amp": amp,
+                                       "model": {"config": {"size": "tiny"}}})
 
 
 def test_cpu_runs_bf16_only_when_asked():
