@@ -44,8 +44,8 @@ def train_loop(config: dict[str, Any]) -> None:
     import ray.train
     import torch
 
+    from booster.tracking.training import MetricSink
     from booster.train.loop import WorkerContext, train_worker
-    from booster.train.tracking import MetricSink
 
     cfg = TrainConfig.model_validate(config["config"])
     rctx = ray.train.get_context()
@@ -112,7 +112,7 @@ def create_run(cfg: TrainConfig, run_dir: str | Path, config_path: str | None,
                resume_hint: str) -> tuple[str | None, str | None]:
     """Make a new run directory with its run file (config, MLflow run id, tracking URI) and start the
     MLflow run when tracking is on. An existing run is refused, naming how to continue it."""
-    from booster.train import tracking as ttrack
+    from booster.tracking import training as ttrack
 
     run_file = storage.join(str(run_dir), RUN_FILE)
     if storage.exists(run_file):
@@ -141,7 +141,7 @@ def run_training(
     from ray.train.torch import TorchConfig, TorchTrainer
 
     from booster.runtime.ray_session import ensure_ray
-    from booster.train import tracking as ttrack
+    from booster.tracking import training as ttrack
 
     run_id = uri = None
     if resume is not None:
