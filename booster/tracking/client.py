@@ -73,7 +73,7 @@ def run_experiment_id(client, run_id: str | None) -> str | None:
         return None
     try:
         return client.get_run(run_id).info.experiment_id
-    except Exception:  # not in this store (e.g. a checkpoint trained elsewhere)
+    except Exception:  # noqa: BLE001 - not in this store (e.g. a checkpoint trained elsewhere): no link
         return None
 
 

@@ -96,8 +96,10 @@ def drive(scheduler: Scheduler, executor: Executor, echo: Callable[[str], None])
         finished = executor.wait(HEARTBEAT_S)
         if not finished:  # still running: show where each running stage is
             for sub in scheduler.running.values():
-                line = last_progress_line(stage_dir(scheduler.wf.output_root, sub.stage.kind, sub.stage.key) / "stage.log")
-                echo(f"{scheduler.stamp()} … {sub.stage.id} ({time.time() - sub.started:.0f} s){': ' + line if line else ''}")
+                log = stage_dir(scheduler.wf.output_root, sub.stage.kind, sub.stage.key) / "stage.log"
+                line = last_progress_line(log)
+                echo(f"{scheduler.stamp()} … {sub.stage.id} ({time.time() - sub.started:.0f} s)"
+                     f"{': ' + line if line else ''}")
         for sid, outcome in finished:
             scheduler.complete(scheduler.wf.stages[sid], outcome)
 

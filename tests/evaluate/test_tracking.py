@@ -10,7 +10,6 @@ from booster.evaluate.datasets import InMemoryLoader
 from booster.evaluate.predictors import OraclePredictor, read_train_run_id
 from booster.evaluate.runner import evaluate_model
 from booster.tracking import TAG_BENCHMARK, TAG_EVAL_KEY, TAG_STAGE, TAG_TRAIN_RUN
-
 from tests.evaluate.helpers import MEMORY_PROTOCOL, three_samples
 
 CFG = EvalConfig(local=True, mlflow=True, figures=True)

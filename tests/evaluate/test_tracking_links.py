@@ -19,7 +19,6 @@ from booster.evaluate.runner import evaluate_model
 from booster.tracking import client as tracking_client
 from booster.tracking.evaluation import link_to_stage_run
 from booster.tracking.training import log_final_model
-
 from tests.evaluate.helpers import MEMORY_PROTOCOL, three_samples
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -69,7 +68,8 @@ def test_final_model_is_a_logged_model_beside_the_checkpoint(mlflow_uri, tmp_pat
     assert {a.path for a in client.list_logged_model_artifacts(model_id)} == {"model.safetensors", "model.json"}
     got = client.get_run(run.info.run_id)
     assert [o.model_id for o in got.outputs.model_outputs] == [model_id]
-    assert {a.path for a in client.list_artifacts(run.info.run_id, "model")} == {"model/model.safetensors", "model/model.json"}
+    assert {a.path for a in client.list_artifacts(run.info.run_id, "model")} == {"model/model.safetensors",
+                                                                                 "model/model.json"}
     assert got.data.metrics["final/loss"] == 0.5
 
 

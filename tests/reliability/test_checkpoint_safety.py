@@ -14,7 +14,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 import torch
 
 REPO = Path(__file__).resolve().parents[2]
@@ -104,25 +103,28 @@ def test_training_state_pickle_is_refused(training_checkpoint, tmp_path):
 
 
 def test_model_weights_pickle_is_refused(training_checkpoint, tmp_path):
+    from booster.errors import DataError
     from booster.models import load_checkpoint
 
     d = _copy(training_checkpoint, tmp_path / "evil_weights")
     marker = tmp_path / "marker_weights"
     _plant(d / "model.safetensors", marker, wrap=lambda e: {"weight": e})
-    with pytest.raises(Exception):
+    with pytest.raises(DataError, match="not a readable safetensors file"):
         load_checkpoint(d)
     assert not marker.exists()
 
 
 def test_evaluate_checkpoint_predictor_refuses_pickles(training_checkpoint, tmp_path):
     import booster.evaluate.predictors as pred
+    from booster.errors import DataError
+
     d = _copy(training_checkpoint, tmp_path / "evil_eval")
     marker = tmp_path / "marker_eval"
     _plant(d / "state.pt", marker, wrap=lambda e: {"extra": {"mlflow_run_id": e}})
     assert pred.read_train_run_id(d) is None  # unreadable state: no link, and nothing executed
     _plant(d / "model.safetensors", marker, wrap=lambda e: {"weight": e})
     predictor = pred.CheckpointPredictor(d, device="cpu")  # lazy: weights load in setup()
-    with pytest.raises(Exception):
+    with pytest.raises(DataError, match="not a readable safetensors file"):
         predictor.setup()
     assert not marker.exists()
 
@@ -134,7 +136,8 @@ def test_training_worker_restore_refuses_a_planted_state(training_checkpoint, tm
     from tests.train.helpers import make_store, tiny_config
 
     store = make_store(tmp_path / "store", n=2, h=64, w=128)
-    cfg = tiny_config([{"path": str(store)}], tmp_path / "out", model={"name": "stereobase", "config": {"size": "tiny"}})
+    cfg = tiny_config([{"path": str(store)}], tmp_path / "out",
+                      model={"name": "stereobase", "config": {"size": "tiny"}})
     d = _copy(training_checkpoint, tmp_path / "evil_restore")
     marker = tmp_path / "marker_restore"
     _plant(d / "state.pt", marker)
@@ -183,7 +186,8 @@ def _calls(tree):
             f = node.func
             if isinstance(f, ast.Attribute) and isinstance(f.value, ast.Name):
                 yield f"{f.value.id}.{f.attr}", node
-            elif isinstance(f, ast.Attribute) and isinstance(f.value, ast.Attribute) and isinstance(f.value.value, ast.Name):
+            elif (isinstance(f, ast.Attribute) and isinstance(f.value, ast.Attribute)
+                  and isinstance(f.value.value, ast.Name)):
                 yield f"{f.value.value.id}.{f.value.attr}.{f.attr}", node
 
 

@@ -145,7 +145,8 @@ def test_generate_regenerates_a_corrupt_shard(ray_session, tmp_path):
     _flip(shard, shard.stat().st_size // 2, 4)
     assert StereoStore(tmp_path / "g").verify() == [name]
     # a plain rerun trusts the entry (same size) and reads nothing; --verify re-hashes and regenerates
-    assert fanout.run_generate(items, tmp_path / "g", cfg, desc, proc_shape=(48, 64), progress=False).shards == first.shards
+    rerun = fanout.run_generate(items, tmp_path / "g", cfg, desc, proc_shape=(48, 64), progress=False)
+    assert rerun.shards == first.shards
     assert StereoStore(tmp_path / "g").verify() == [name]  # still damaged: the rerun did not read it
     with pytest.warns(UserWarning, match=name):
         again = fanout.run_generate(items, tmp_path / "g", cfg, desc, proc_shape=(48, 64), progress=False, verify=True)

@@ -14,8 +14,17 @@ import numpy as np
 import pytest
 
 from booster.errors import DataError
-from tests.reliability.hostile_files import (HUGE, bomb_png_bytes, crafted_huge_png, jpeg_bytes, make_single_view_folder,
-                                             rgb, symlink_loop, truncate, write_png)
+from tests.reliability.hostile_files import (
+    HUGE,
+    bomb_png_bytes,
+    crafted_huge_png,
+    jpeg_bytes,
+    make_single_view_folder,
+    rgb,
+    symlink_loop,
+    truncate,
+    write_png,
+)
 
 
 def _maxrss_mb() -> float:
@@ -175,7 +184,8 @@ def test_ingest_kitti_tree_with_hostile_files(tmp_path, capsys):
     truth, exp, good = _kitti_tree(tmp_path / "kitti")
     out = tmp_path / "store"
     rss0 = _maxrss_mb()
-    rc = main(["ingest", "kitti2015", "--root", str(tmp_path / "kitti"), "--out", str(out), "--shard-size", "2", "--quiet"])
+    rc = main(["ingest", "kitti2015", "--root", str(tmp_path / "kitti"), "--out", str(out), "--shard-size", "2",
+               "--quiet"])
     assert rc == 0
     assert _maxrss_mb() - rss0 < 500  # the bombs were never decoded
     m = read_manifest(out)
@@ -194,7 +204,8 @@ def test_ingest_kitti_tree_with_hostile_files(tmp_path, capsys):
     assert f"{len(good)} samples" in printed and f"{len(exp)} rejected" in printed
     # rerun with --resume: nothing is redone, nothing already written changes, rejects are kept
     before = [(s.name, s.sha256) for s in m.shards]
-    assert main(["ingest", "kitti2015", "--root", str(tmp_path / "kitti"), "--out", str(out), "--resume", "--quiet"]) == 0
+    rc = main(["ingest", "kitti2015", "--root", str(tmp_path / "kitti"), "--out", str(out), "--resume", "--quiet"])
+    assert rc == 0
     m2 = read_manifest(out)
     assert [(s.name, s.sha256) for s in m2.shards] == before
     assert {r.id: r.reason for r in m2.rejected} == rejected

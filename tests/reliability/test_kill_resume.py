@@ -41,7 +41,7 @@ def _listed_rows(out: Path) -> int:
 
     try:
         return read_manifest(out).rows
-    except Exception:  # not written yet
+    except Exception:  # noqa: BLE001 - polling a store being written: unreadable means not written yet
         return 0
 
 
@@ -52,7 +52,8 @@ def _run_and_kill(script: Path, out: Path, at_rows: int) -> None:
     deadline = time.time() + 90
     while _listed_rows(out) < at_rows:
         if proc.poll() is not None:
-            pytest.fail(f"the ingest ended before the kill (rc {proc.returncode}): {proc.stderr.read().decode()[-500:]}")
+            pytest.fail(f"the ingest ended before the kill (rc {proc.returncode}): "
+                        f"{proc.stderr.read().decode()[-500:]}")
         if time.time() > deadline:
             proc.kill()
             pytest.fail("the ingest made no progress")
