@@ -18,7 +18,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", metavar="STORE", required=True, help="output store directory (created or resumed)")
     p.add_argument("--config", metavar="YAML", help="GenerateConfig YAML (fields: booster/generate/config.py; examples: booster/generate/presets/demo.yaml, paper.yaml)")
     p.add_argument("--set", metavar="KEY=VALUE", action="append", default=[],
-                   help="override a config field, e.g. --set inpaint=telea (repeatable)")
+                   help="override a config field, e.g. --set inpaint=telea or --set inpaint.sd.steps=10 (repeatable)")
     p.add_argument("--procedural-size", metavar="HxW", default="256x512", help="size of procedural images (default 256x512)")
     p.add_argument("--limit", type=int, default=None, help="only the first N inputs (sorted)")
     p.add_argument("--verify", action="store_true",
@@ -38,21 +38,23 @@ def _size(text: str) -> tuple[int, int]:
 
 
 def run(args: argparse.Namespace) -> int:
-    from booster.config import load_config
+    from booster.config import apply_overrides, parse_config, read_yaml
     from booster.errors import UserError
-    from booster.generate.config import GenerateConfig
+    from booster.generate.config import GenerateConfig, expand_shorthand
     from booster.generate.fanout import run_generate
     from booster.generate.inputs import select_items
 
     overrides = list(args.set)
     if args.procedural is not None:
-        overrides = ["depth=given"] + overrides
-    cfg = load_config(GenerateConfig, args.config, overrides)
+        overrides = ["depth.backend=given"] + overrides
+    # shorthand spelled out first: --set depth.workers=2 on `depth: given` must keep the backend
+    data = apply_overrides(expand_shorthand(read_yaml(args.config) if args.config else {}), overrides)
+    cfg = parse_config(GenerateConfig, data, args.config or "<defaults>")
     proc_shape = _size(args.procedural_size)
     if args.procedural is not None:
         if args.procedural < 1:
             raise UserError(f"--procedural {args.procedural}: give a positive number of images")
-        if cfg.depth != "given":
+        if cfg.depth.backend != "given":
             raise UserError("--procedural images come with their depth: use depth: given")
     items, desc = select_items(args.images, args.procedural, cfg.seed, args.limit, proc_shape)
     manifest = run_generate(items, args.out, cfg, desc, proc_shape=proc_shape, progress=not args.no_progress,

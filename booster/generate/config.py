@@ -1,12 +1,97 @@
-"""Configuration of the DiffMFS generator (``booster generate --config gen.yaml``)."""
+"""Configuration of the DiffMFS generator (``booster generate --config gen.yaml``).
+
+Three levels: :class:`GenerateConfig` (scaling, edge-aware module, inputs/outputs, Ray fan-out) holds a
+:class:`DepthConfig` (``depth:``, the mono-depth backend) and an :class:`InpaintConfig` (``inpaint:``,
+the hole filler) which holds an :class:`SDConfig` (``inpaint.sd:``, Stable Diffusion settings). A bare
+string is shorthand for the backend alone: ``depth: given`` == ``depth: {backend: given}``,
+``inpaint: telea`` == ``inpaint: {method: telea}``. The flat keys of earlier versions (``sd_model``,
+``depth_workers``, ...) are refused with an error naming their new place.
+"""
 
 from __future__ import annotations
 
-from typing import ClassVar, Literal
+from typing import Any, ClassVar, Literal
 
 from pydantic import Field, model_validator
 
 from booster.config import Config
+from booster.errors import ConfigError
+from booster.runtime.digest import digest_json
+
+#: old flat key -> where it lives now (the refusal message writes the new YAML)
+MOVED_KEYS: dict[str, str] = {
+    "depth_model": "depth: {model: ...}",
+    "depth_short_side": "depth: {short_side: ...}",
+    "depth_batch_size": "depth: {batch_size: ...}",
+    "depth_workers": "depth: {workers: ...}",
+    "inpaint_radius": "inpaint: {radius: ...}",
+    "inpaint_workers": "inpaint: {workers: ...}",
+    "sd_model": "inpaint: {sd: {model: ...}}",
+    "sd_steps": "inpaint: {sd: {steps: ...}}",
+    "sd_guidance": "inpaint: {sd: {guidance: ...}}",
+    "sd_prompt": "inpaint: {sd: {prompt: ...}}",
+    "sd_batch_size": "inpaint: {sd: {batch_size: ...}}",
+}
+
+
+def expand_shorthand(data: dict[str, Any]) -> dict[str, Any]:
+    """A copy of generator settings with ``depth: NAME`` / ``inpaint: NAME`` spelled out as mappings, so
+    that a dotted override (``depth.workers=2``) lands inside them instead of replacing the backend."""
+    out = dict(data)
+    for key, inner in (("depth", "backend"), ("inpaint", "method")):
+        if key in out:
+            out[key] = _shorthand(out[key], inner)
+    return out
+
+
+def _shorthand(data: Any, key: str) -> Any:
+    """A bare string stands for ``{key: string}``."""
+    return {key: data} if isinstance(data, str) else data
+
+
+class DepthConfig(Config):
+    """``depth:`` the mono-depth backend (``given``: the depth comes with the input)."""
+
+    EXECUTION_FIELDS: ClassVar[tuple[str, ...]] = ("batch_size", "workers")
+
+    backend: Literal["given", "depth_anything"] = "depth_anything"
+    model: str = Field("depth-anything/Depth-Anything-V2-Small-hf", description="hub id or local directory")
+    short_side: int = Field(518, ge=14, description="model input short side, px")
+    batch_size: int = Field(4, ge=1, description="images per forward pass")
+    workers: int = Field(1, ge=1, description="Depth Anything actors")
+
+    @model_validator(mode="before")
+    @classmethod
+    def _from_string(cls, data: Any) -> Any:
+        return _shorthand(data, "backend")
+
+
+class SDConfig(Config):
+    """``inpaint.sd:`` Stable Diffusion inpainting (used when ``inpaint.method`` is ``sd``)."""
+
+    EXECUTION_FIELDS: ClassVar[tuple[str, ...]] = ("batch_size",)
+
+    model: str = Field("stabilityai/stable-diffusion-2-inpainting", description="hub id or local directory")
+    steps: int = Field(25, ge=1, description="denoising steps")
+    guidance: float = Field(7.5, description="classifier-free guidance scale")
+    prompt: str = ""
+    batch_size: int = Field(4, ge=1, description="images per pipeline call")
+
+
+class InpaintConfig(Config):
+    """``inpaint:`` how the holes of the warped right view are filled."""
+
+    EXECUTION_FIELDS: ClassVar[tuple[str, ...]] = ("workers",)
+
+    method: Literal["none", "background", "telea", "ns", "sd"] = "sd"
+    radius: int = Field(3, ge=1, description="cv2.inpaint radius (telea, ns), px")
+    workers: int = Field(1, ge=1, description="inpainting actors")
+    sd: SDConfig = Field(default_factory=SDConfig)
+
+    @model_validator(mode="before")
+    @classmethod
+    def _from_string(cls, data: Any) -> Any:
+        return _shorthand(data, "method")
 
 
 class GenerateConfig(Config):
@@ -17,10 +102,7 @@ class GenerateConfig(Config):
     """
 
     # mono depth
-    depth: Literal["given", "depth_anything"] = "depth_anything"
-    depth_model: str = "depth-anything/Depth-Anything-V2-Small-hf"
-    depth_short_side: int = Field(518, ge=14)
-    depth_batch_size: int = Field(4, ge=1)
+    depth: DepthConfig = Field(default_factory=DepthConfig)
     # random scaling
     dmin: float = Field(0.02, ge=0.0)
     dmax: float = Field(0.15, gt=0.0)
@@ -31,13 +113,8 @@ class GenerateConfig(Config):
     ea_width: int = Field(3, ge=0, description="background pixels carried with the foreground per edge")
     zbuffer_eps: float = Field(0.5, ge=0.0, description="contributions within eps px of the z-buffer winner blend")
     # inpainting
-    inpaint: Literal["none", "background", "telea", "ns", "sd"] = "sd"
-    inpaint_radius: int = Field(3, ge=1)
-    sd_model: str = "stabilityai/stable-diffusion-2-inpainting"
-    sd_steps: int = Field(25, ge=1)
-    sd_guidance: float = 7.5
-    sd_prompt: str = ""
-    sd_batch_size: int = Field(4, ge=1)
+    inpaint: InpaintConfig = Field(default_factory=InpaintConfig)
+    # model device and precision (Depth Anything, SD)
     device: str = "auto"
     dtype: Literal["auto", "float32", "float16", "bfloat16"] = "auto"
     # reproducibility, inputs, output
@@ -51,8 +128,6 @@ class GenerateConfig(Config):
     store_mono: bool = Field(True, description="store the mono map (a third of a sample's bytes; for DiffMFS it "
                                                "equals disp / provenance.alpha, so false loses nothing)")
     # Ray fan-out
-    depth_workers: int = Field(1, ge=1)
-    inpaint_workers: int = Field(1, ge=1)
     cpus_per_worker: float = Field(0.5, gt=0.0)
     gpus_per_worker: float | None = Field(None, ge=0.0, description="None: 1 if the cluster has GPUs, else 0")
     batch_size: int = Field(4, ge=1, description="rows per Ray Data batch")
@@ -61,18 +136,23 @@ class GenerateConfig(Config):
     cpu_resource: str | None = Field(None, description="custom Ray resource of the nodes that run the CPU stages "
                                      "(read, warp, classical inpainting, writing; infra/ray/cluster.yaml: cpu_warp)")
 
-    EXECUTION_FIELDS: ClassVar[tuple[str, ...]] = ("depth_workers", "inpaint_workers", "cpus_per_worker", "gpus_per_worker", "batch_size",
-                        "depth_batch_size", "sd_batch_size", "accelerator_resource", "cpu_resource")
+    #: worker counts and batch sizes of depth/inpaint live (and are listed) in those sub-configs
+    EXECUTION_FIELDS: ClassVar[tuple[str, ...]] = ("cpus_per_worker", "gpus_per_worker", "batch_size",
+                                                   "accelerator_resource", "cpu_resource")
 
     def content_hash(self, length: int = 16) -> str:
-        """Hash of the fields that decide the samples (not worker counts or batch sizes): a store can be
-        resumed on a different cluster size and still match."""
-        import hashlib
-        import json
+        """Hash of the fields that decide the samples (:meth:`result_dump`: no worker counts or batch sizes
+        at any level): a store can be resumed on a different cluster size and still match."""
+        return digest_json(self.result_dump(), length, salt="GenerateConfig-content")
 
-        data = {k: v for k, v in self.model_dump(mode="json").items() if k not in self.EXECUTION_FIELDS}
-        payload = f"GenerateConfig-content:{json.dumps(data, sort_keys=True, separators=(',', ':'))}".encode()
-        return hashlib.sha256(payload).hexdigest()[:length]
+    @model_validator(mode="before")
+    @classmethod
+    def _refuse_moved_keys(cls, data: Any) -> Any:
+        if isinstance(data, dict):
+            moved = [k for k in MOVED_KEYS if k in data]
+            if moved:  # ConfigError, not ValueError: pydantic passes it through with its one line per key
+                raise ConfigError("\n".join(f"generate.{k} moved: write {MOVED_KEYS[k]}" for k in moved))
+        return data
 
     @model_validator(mode="after")
     def _check_range(self) -> "GenerateConfig":

@@ -53,7 +53,8 @@ def _gpus_per_worker(cfg: GenerateConfig) -> float:
     if cfg.gpus_per_worker is not None:
         return float(cfg.gpus_per_worker)
     total = float(ray.cluster_resources().get("GPU", 0))
-    need = (cfg.depth_workers if cfg.depth == "depth_anything" else 0) + (cfg.inpaint_workers if cfg.inpaint == "sd" else 0)
+    need = ((cfg.depth.workers if cfg.depth.backend == "depth_anything" else 0)
+            + (cfg.inpaint.workers if cfg.inpaint.method == "sd" else 0))
     if total <= 0 or need == 0:
         return 0.0
     return min(1.0, total / need)
@@ -66,10 +67,10 @@ def preflight_models(cfg: GenerateConfig) -> None:
     from booster.errors import ConfigError
 
     needed = []
-    if cfg.depth == "depth_anything":
-        needed.append(("depth_model", cfg.depth_model, "depth: given"))
-    if cfg.inpaint == "sd":
-        needed.append(("sd_model", cfg.sd_model, "inpaint: telea"))
+    if cfg.depth.backend == "depth_anything":
+        needed.append(("depth.model", cfg.depth.model, "depth: given"))
+    if cfg.inpaint.method == "sd":
+        needed.append(("inpaint.sd.model", cfg.inpaint.sd.model, "inpaint: telea"))
     offline = os.environ.get("HF_HUB_OFFLINE", "").lower() in ("1", "true", "yes")
     for field, model, alt in needed:
         p = Path(model).expanduser()
@@ -102,7 +103,7 @@ def placement(cfg: GenerateConfig, accelerator: bool) -> dict:
 def check_placement(cfg: GenerateConfig, resources: dict) -> list[str]:
     """Warnings for named resources that no node provides yet (an autoscaler may still add such nodes)."""
     needs = []
-    if cfg.depth == "depth_anything" or cfg.inpaint == "sd":
+    if cfg.depth.backend == "depth_anything" or cfg.inpaint.method == "sd":
         needs.append(("accelerator_resource", cfg.accelerator_resource))
     needs.append(("cpu_resource", cfg.cpu_resource))
     return [f"{field}: no node of this Ray cluster provides '{name}' yet; those stages wait until one does "
@@ -131,14 +132,14 @@ def build_dataset(todo: list[dict], cfg: GenerateConfig, donor_ref, out: str | P
     ds = ray.data.from_items(todo, override_num_blocks=max(1, min(len(todo), (len(todo) + bs - 1) // bs)))
     ds = ds.map_batches(read_batch_fn, batch_size=bs, num_cpus=light, fn_kwargs={"cfg_json": cj, "proc_shape": proc_shape},
                         **cpu_at)
-    if cfg.depth == "depth_anything":
-        ds = ds.map_batches(DepthStage, batch_size=bs, compute=ray.data.ActorPoolStrategy(size=cfg.depth_workers),
+    if cfg.depth.backend == "depth_anything":
+        ds = ds.map_batches(DepthStage, batch_size=bs, compute=ray.data.ActorPoolStrategy(size=cfg.depth.workers),
                             num_cpus=cfg.cpus_per_worker, num_gpus=gpus, fn_constructor_kwargs={"cfg_json": cj}, **acc_at)
     else:
         ds = ds.map_batches(given_depth_fn, batch_size=bs, num_cpus=light, fn_kwargs={"cfg_json": cj}, **cpu_at)
     ds = ds.map_batches(warp_batch_fn, batch_size=bs, num_cpus=cfg.cpus_per_worker, fn_kwargs={"cfg_json": cj}, **cpu_at)
-    sd = cfg.inpaint == "sd"
-    ds = ds.map_batches(InpaintStage, batch_size=bs, compute=ray.data.ActorPoolStrategy(size=cfg.inpaint_workers),
+    sd = cfg.inpaint.method == "sd"
+    ds = ds.map_batches(InpaintStage, batch_size=bs, compute=ray.data.ActorPoolStrategy(size=cfg.inpaint.workers),
                         num_cpus=cfg.cpus_per_worker, num_gpus=gpus if sd else 0.0,
                         fn_constructor_kwargs={"cfg_json": cj, "proc_shape": proc_shape, "donor_items": donor_ref},
                         **(acc_at if sd else cpu_at))
@@ -202,7 +203,7 @@ def run_generate(items: list[dict], out: str | Path, cfg: GenerateConfig, inputs
         # build_dataset sets the order and the progress bars; they are restored as found afterwards
         with data_context(preserve_order=False, enable_progress_bars=False):
             # the background fill's donors: every input, put in the object store once
-            donor_ref = ray.put(items) if cfg.inpaint == "background" else None
+            donor_ref = ray.put(items) if cfg.inpaint.method == "background" else None
             ds = build_dataset(todo, cfg, donor_ref, out, store_hash, proc_shape)
             bar = tqdm(total=len(todo), unit="img", desc="generate", disable=not progress, smoothing=0.1)
             t0, n, t_first, n_first, write_s = time.perf_counter(), 0, None, 0, 0.0

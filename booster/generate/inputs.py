@@ -141,7 +141,7 @@ def load_item(item: dict, cfg: GenerateConfig, proc_shape: tuple[int, int] = (25
     if min(h, w) < cfg.min_side:
         raise InputRejected(f"too small: {h}x{w} px, need at least {cfg.min_side} px on each side (min_side)")
     depth = None
-    if cfg.depth == "given":
+    if cfg.depth.backend == "given":
         dp = find_depth(path)
         if dp is None:
             raise InputRejected(f"depth: given, but no {' / '.join(DEPTH_SUFFIXES)} file beside the image")

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from booster.data.sample import StereoSample
+from booster.generate import backends
 from booster.generate.config import GenerateConfig
 from booster.generate.depth import normalize_given
 from booster.generate.edge_aware import warp_with_edges
@@ -68,11 +69,11 @@ def assemble(sample_id: str, image: np.ndarray, wp: Warped, right: np.ndarray, c
     disp = wp.disp.copy()
     # explicit mask: the farthest pixels have disparity exactly 0 (alpha * mono, mono = 0 there) and are valid
     # ground truth (a store reads 0 without a mask as invalid); with no inpainting the holes are not
-    valid = wp.nonocc.copy() if config.inpaint == "none" else np.ones(disp.shape, dtype=bool)
+    valid = wp.nonocc.copy() if config.inpaint.method == "none" else np.ones(disp.shape, dtype=bool)
     prov = {
         "generator": "diffmfs", "alpha": float(wp.alpha), "seed": int(config.seed), "unit": config.unit,
-        "dmin": config.dmin, "dmax": config.dmax, "depth": depth_name, "inpaint": config.inpaint,
-        "inpaint_model": config.sd_model if config.inpaint == "sd" else None,
+        "dmin": config.dmin, "dmax": config.dmax, "depth": depth_name, "inpaint": config.inpaint.method,
+        "inpaint_model": config.inpaint.sd.model if config.inpaint.method == "sd" else None,
         "ea": bool(config.ea), "tau": float(config.tau), "ea_width": int(config.ea_width),
         "hole_fraction": float(wp.holes_plain.mean()), "inpainted_fraction": float(wp.holes.mean()),
         "config_hash": config.content_hash(),
@@ -88,16 +89,12 @@ def assemble(sample_id: str, image: np.ndarray, wp: Warped, right: np.ndarray, c
 def generate_pair(image: np.ndarray, depth: np.ndarray, config: GenerateConfig, sample_id: str = "0",
                   inpainter=None, donor: np.ndarray | None = None, depth_name: str | None = None) -> Generated:
     """Like :func:`single_view_to_stereo` but also returns the intermediate masks (for pictures, tests)."""
-    from booster.generate.inpaint import build_inpainter
-
     wp = scale_and_warp(image, depth, config, sample_id)
     if inpainter is None:
-        inpainter = build_inpainter(config.inpaint, radius=config.inpaint_radius, model=config.sd_model,
-                                    steps=config.sd_steps, guidance=config.sd_guidance, prompt=config.sd_prompt,
-                                    batch_size=config.sd_batch_size, device=config.device, dtype=config.dtype)
+        inpainter = backends.inpainter(config)
     right = inpainter([wp.right], [wp.holes], [inpaint_seed(config, sample_id)],
                       [donor] if donor is not None else None)[0]
-    sample = assemble(sample_id, image, wp, right, config, depth_name or config.depth)
+    sample = assemble(sample_id, image, wp, right, config, depth_name or config.depth.backend)
     return Generated(sample, wp.right, wp.holes, wp.holes_plain, wp.edge)
 
 

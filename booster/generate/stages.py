@@ -27,6 +27,7 @@ import time
 import numpy as np
 
 from booster.data.schema import COLUMNS, encode_sample
+from booster.generate import backends
 from booster.generate.config import GenerateConfig
 from booster.generate.inputs import InputRejected, load_item
 from booster.generate.single_view import (
@@ -86,14 +87,7 @@ class DepthStage:
 
     def __init__(self, cfg_json: str):
         self.cfg = GenerateConfig.model_validate_json(cfg_json)
-        self.backend = None
-        if self.cfg.depth == "depth_anything":
-            from booster.generate.depth import build_depth_backend
-
-            self.backend = build_depth_backend("depth_anything", model=self.cfg.depth_model,
-                                               short_side=self.cfg.depth_short_side,
-                                               batch_size=self.cfg.depth_batch_size, device=self.cfg.device,
-                                               dtype=self.cfg.dtype if self.cfg.dtype != "auto" else "auto")
+        self.backend = backends.depth_backend(self.cfg)
 
     def __call__(self, batch: dict) -> dict:
         n = len(batch["id"])
@@ -116,7 +110,7 @@ class DepthStage:
                     errs[i] = f"depth failed: {_reason(m)}"
                     continue
                 depths[i] = np.asarray(m, np.float32)
-                provs[i] = json.dumps({**json.loads(provs[i]), "depth_model": self.cfg.depth_model}, sort_keys=True)
+                provs[i] = json.dumps({**json.loads(provs[i]), "depth_model": self.cfg.depth.model}, sort_keys=True)
         for i in live:
             if not errs[i] and np.asarray(depths[i]).size == 0:
                 errs[i] = "no depth for this input (depth: given needs depth files)"
@@ -182,13 +176,8 @@ class InpaintStage:
     """
 
     def __init__(self, cfg_json: str, donor_items=None, proc_shape=(256, 512)):
-        from booster.generate.inpaint import build_inpainter
-
         self.cfg = GenerateConfig.model_validate_json(cfg_json)
-        c = self.cfg
-        self.inpainter = build_inpainter(c.inpaint, radius=c.inpaint_radius, model=c.sd_model, steps=c.sd_steps,
-                                         guidance=c.sd_guidance, prompt=c.sd_prompt, batch_size=c.sd_batch_size,
-                                         device=c.device, dtype=c.dtype)
+        self.inpainter = backends.inpainter(self.cfg)
         if donor_items is not None and not isinstance(donor_items, list):  # an ObjectRef
             import ray
 
@@ -218,7 +207,7 @@ class InpaintStage:
         errs = [str(e) for e in batch["error"]]
         live = [i for i in range(n) if not errs[i]]
         donors, donor_ids = None, {}
-        if self.cfg.inpaint == "background":
+        if self.cfg.inpaint.method == "background":
             donors = []
             for i in list(live):
                 try:
@@ -233,7 +222,7 @@ class InpaintStage:
             wps = {i: warped_of(batch, i) for i in live}
             filled = self.inpainter([wps[i].right for i in live], [wps[i].holes for i in live],
                                     [inpaint_seed(self.cfg, ids[i]) for i in live], donors)
-            depth_name = self.cfg.depth_model if self.cfg.depth == "depth_anything" else "given"
+            depth_name = backends.depth_name(self.cfg)
             for i, right in zip(live, filled):
                 prov = json.loads(str(batch["prov"][i]))
                 if i in donor_ids:

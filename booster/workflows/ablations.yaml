@@ -30,7 +30,7 @@ defaults:
   ingest_source: {shard_size: 64}
   generate_diffmfs:
     images: ${data_root}/single_view          # COCO / ADE20K / ... images
-    generate: {depth: depth_anything, depth_model: "${depth_model}", sd_model: "${sd_model}", ea: true, inpaint: sd}
+    generate: {depth: {backend: depth_anything, model: "${depth_model}"}, ea: true, inpaint: {method: sd, sd: {model: "${sd_model}"}}}
   pseudo_label: {mono: depth_anything, depth: {model: "${depth_model}", workers: 4, gpus_per_worker: 1.0}, source_name: drivingstereo}
   train:
     train:
@@ -55,7 +55,7 @@ profiles:
         procedural: 8
         procedural_height: 64
         procedural_width: 128
-        generate: {depth: given, inpaint: telea, dmin: 2.0, dmax: 10.0, unit: px, shard_size: 8, batch_size: 4}
+        generate: {depth: {backend: given}, inpaint: {method: telea}, dmin: 2.0, dmax: 10.0, unit: px, shard_size: 8, batch_size: 4}
       pseudo_label: {mono: given, sparsify: {density: 0.05, row_spacing: 4}, shard_size: 8}
       train:
         local: true
@@ -78,18 +78,18 @@ profiles:
     stages:
       sf: {config: {source: procedural, root: null, seed: 1}}
       ds_raw: {config: {source: procedural, root: null, seed: 2}}
-      gen_none: {config: {generate: {inpaint: none}}}
+      gen_none: {config: {generate: {inpaint: {method: none}}}}
       gen_sd: {config: {generate: {inpaint: telea}}}      # no SD weights here: OpenCV TELEA stands in
-      gen_ea_sd: {config: {generate: {inpaint: telea}}}
+      gen_ea_sd: {config: {generate: {inpaint: {method: telea}}}}
 
 stages:
   # ---- data ---------------------------------------------------------------------------------------
   sf:      {kind: ingest_source, config: {source: sceneflow, root: "${data_root}/sceneflow"}}
   ds_raw:  {kind: ingest_source, config: {source: drivingstereo, root: "${data_root}/drivingstereo"}}
   ds:      {kind: pseudo_label, inputs: {data: ds_raw}}
-  gen_none:  {kind: generate_diffmfs, config: {generate: {ea: false, inpaint: none}}}
-  gen_sd:    {kind: generate_diffmfs, config: {generate: {ea: false, inpaint: sd}}}
-  gen_ea_sd: {kind: generate_diffmfs, config: {generate: {ea: true, inpaint: sd}}}
+  gen_none:  {kind: generate_diffmfs, config: {generate: {ea: false, inpaint: {method: none}}}}
+  gen_sd:    {kind: generate_diffmfs, config: {generate: {ea: false, inpaint: {method: sd}}}}
+  gen_ea_sd: {kind: generate_diffmfs, config: {generate: {ea: true, inpaint: {method: sd}}}}
 
   # ---- (a) data mixture (model: ours) ---------------------------------------------------------------
   train_sf:         {kind: train, inputs: {data: [sf]}, config: {train: {model: *booster}}}

@@ -27,7 +27,8 @@ vars:
 defaults:
   generate_diffmfs:
     images: ${data_root}/single_view
-    generate: {depth: depth_anything, depth_model: "${depth_model}", sd_model: "${sd_model}", gpus_per_worker: 1.0}
+    generate: {depth: {backend: depth_anything, model: "${depth_model}"}, inpaint: {sd: {model: "${sd_model}"}},
+               gpus_per_worker: 1.0}
   train:
     train:
       model: {config: {size: "${model_size}"}}
@@ -50,7 +51,7 @@ profiles:
         procedural: 8
         procedural_height: 64
         procedural_width: 128
-        generate: {depth: given, dmin: 2.0, dmax: 10.0, unit: px, shard_size: 8, batch_size: 4, gpus_per_worker: 0.0}
+        generate: {depth: {backend: given}, dmin: 2.0, dmax: 10.0, unit: px, shard_size: 8, batch_size: 4, gpus_per_worker: 0.0}
       train:
         local: true
         train:
@@ -75,8 +76,8 @@ profiles:
 
 stages:
   sceneflow: {kind: ingest_source, config: {source: sceneflow, root: "${data_root}/sceneflow"}}
-  mfs:       {kind: generate_diffmfs, config: {generate: {ea: false, inpaint: background}}}
-  diffmfs:   {kind: generate_diffmfs, config: {generate: {ea: true, inpaint: sd}}}
+  mfs:       {kind: generate_diffmfs, config: {generate: {ea: false, inpaint: {method: background}}}}
+  diffmfs:   {kind: generate_diffmfs, config: {generate: {ea: true, inpaint: {method: sd}}}}
 
   train_stereobase_sf:      {kind: train, inputs: {data: [sceneflow]}, config: {train: {model: {name: stereobase}}}}
   train_stereobase_mfs:     {kind: train, inputs: {data: [mfs]}, config: {train: {model: {name: stereobase}}}}

@@ -27,7 +27,8 @@ defaults:
     procedural: 48
     procedural_height: ${height}
     procedural_width: ${width}
-    generate: {depth: given, ea: true, inpaint: telea, dmin: 2.0, dmax: 28.0, unit: px, shard_size: 16, batch_size: 8,
+    generate: {depth: {backend: given}, ea: true, inpaint: {method: telea}, dmin: 2.0, dmax: 28.0, unit: px, shard_size: 16,
+               batch_size: 8,
                gpus_per_worker: 0.0}
   pseudo_label: {mono: given, sparsify: {density: 0.05, row_spacing: 4}, source_name: sparse_real, shard_size: 16}
   train:

@@ -25,13 +25,9 @@ defaults:
   generate_diffmfs:
     images: ${data_root}/single_view
     generate:
-      depth: depth_anything
-      depth_model: ${depth_model}
+      depth: {backend: depth_anything, model: "${depth_model}", workers: 8}
       ea: true
-      inpaint: sd
-      sd_model: ${sd_model}
-      depth_workers: 8
-      inpaint_workers: 8
+      inpaint: {method: sd, workers: 8, sd: {model: "${sd_model}"}}
       gpus_per_worker: 1.0
   pseudo_label: {mono: depth_anything, depth: {model: "${depth_model}", workers: 4, gpus_per_worker: 1.0}, source_name: drivingstereo}
   train:
@@ -56,8 +52,8 @@ profiles:
         procedural: 8
         procedural_height: 64
         procedural_width: 128
-        generate: {depth: given, inpaint: telea, dmin: 2.0, dmax: 10.0, unit: px, shard_size: 8, batch_size: 4,
-                   depth_workers: 1, inpaint_workers: 1, gpus_per_worker: 0.0}
+        generate: {depth: {backend: given, workers: 1}, inpaint: {method: telea, workers: 1}, dmin: 2.0, dmax: 10.0,
+                   unit: px, shard_size: 8, batch_size: 4, gpus_per_worker: 0.0}
       pseudo_label: {mono: given, sparsify: {density: 0.05, row_spacing: 4}, shard_size: 8}
       train:
         local: true

@@ -1,7 +1,7 @@
 # Runs with nothing downloaded: procedural single views (booster generate --procedural N) or image
 # folders with sibling <name>.depth.npy files; classical inpainting.
-depth: given
-inpaint: telea
+depth: given        # shorthand of depth: {backend: given}
+inpaint: telea      # shorthand of inpaint: {method: telea}
 ea: true
 tau: 1.0
 ea_width: 3

@@ -1,12 +1,17 @@
 # The paper's generator: Depth Anything V2 for D_mono, random scaling, EA + Stable Diffusion inpainting.
 # Needs the two models (hub ids below, or local directories saved with save_pretrained) and a GPU.
-depth: depth_anything
-depth_model: depth-anything/Depth-Anything-V2-Small-hf
-depth_short_side: 518
-inpaint: sd
-sd_model: stabilityai/stable-diffusion-2-inpainting
-sd_steps: 25
-sd_guidance: 7.5
+depth:
+  backend: depth_anything
+  model: depth-anything/Depth-Anything-V2-Small-hf
+  short_side: 518
+  workers: 1
+inpaint:
+  method: sd
+  workers: 1
+  sd:
+    model: stabilityai/stable-diffusion-2-inpainting
+    steps: 25
+    guidance: 7.5
 ea: true
 tau: 1.0
 ea_width: 3
@@ -15,5 +20,3 @@ dmax: 0.15
 unit: width
 seed: 0
 shard_size: 64
-depth_workers: 1
-inpaint_workers: 1

@@ -25,7 +25,7 @@ class GenerateStageConfig(Config):
     def _one_source(self) -> "GenerateStageConfig":
         if (self.procedural is None) == (self.images is None):
             raise ValueError("give exactly one of 'procedural' (a count) or 'images' (a directory)")
-        if self.procedural is not None and self.generate.depth != "given":
+        if self.procedural is not None and self.generate.depth.backend != "given":
             raise ValueError("procedural images come with their depth: set generate.depth: given")
         return self
 
