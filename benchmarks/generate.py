@@ -64,12 +64,12 @@ def plain_loop(items, cfg, out: Path) -> tuple[float, dict]:
     """The pure per-image path in one process; returns (wall s, {stage: s})."""
     from booster.data.schema import encode_sample
     from booster.data.shard_sink import write_named_shard
-    from booster.generate.inpaint import build_inpainter
+    from booster.generate import backends
     from booster.generate.inputs import load_item
     from booster.generate.single_view import assemble, inpaint_seed, scale_and_warp
 
     out.mkdir(parents=True)
-    inp = build_inpainter(cfg.inpaint, radius=cfg.inpaint_radius)
+    inp = backends.inpainter(cfg)
     st = dict.fromkeys(STAGES, 0.0)
     rows: list[dict] = []
     t_all = time.perf_counter()
@@ -111,7 +111,8 @@ def ray_run(items, cfg, out: Path, workers: int) -> dict:
     booster; the actors still start in the measured job, and that start-up is reported apart)."""
     from booster.generate.fanout import run_generate
 
-    c = cfg.model_copy(update={"inpaint_workers": workers, "depth_workers": workers})
+    c = cfg.model_copy(update={"inpaint": cfg.inpaint.model_copy(update={"workers": workers}),
+                               "depth": cfg.depth.model_copy(update={"workers": workers})})
     run_generate(items[:8], out.with_name(out.name + "-warm"), c, {"bench": "warm"}, progress=False)
     stats: dict = {}
     t = time.perf_counter()

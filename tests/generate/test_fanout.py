@@ -61,7 +61,7 @@ def test_generate_procedural_resume_after_crash_equals_uninterrupted(ray_session
     # the worst moment of a kill: shards renamed, manifest never written; the resume adopts the shards
     (tmp_path / "crash" / "manifest.json").unlink()
     # resume with other batching / worker settings: they are not part of the store's hash nor of the samples
-    resumed = run_generate(items, tmp_path / "crash", _cfg(batch_size=3, inpaint_workers=2), desc, proc_shape=PROC,
+    resumed = run_generate(items, tmp_path / "crash", _cfg(batch_size=3, inpaint={"method": "telea", "workers": 2}), desc, proc_shape=PROC,
                            progress=False)
     assert resumed.complete and resumed.rows == 7
     ra, rb = _rows_by_id(tmp_path / "full"), _rows_by_id(tmp_path / "crash")
@@ -126,7 +126,7 @@ def test_generate_hostile_folder_with_tiny_depth_anything(ray_session, tmp_path)
 
     exp = make_hostile_folder(tmp_path / "in")
     da = save_tiny_depth_anything(tmp_path / "da")
-    cfg = _cfg(depth="depth_anything", depth_model=str(da), depth_short_side=56, inpaint="background",
+    cfg = _cfg(depth={"backend": "depth_anything", "model": str(da), "short_side": 56}, inpaint="background",
                max_side=160, min_side=32)
     man = run_generate(file_items(tmp_path / "in"), tmp_path / "store", cfg, {"images": "hostile"}, progress=False)
     rejected = {r.id: r.reason for r in man.rejected}
@@ -162,10 +162,10 @@ def test_preflight_names_missing_models(tmp_path, monkeypatch):
     from booster.generate.fanout import preflight_models
 
     monkeypatch.setenv("HF_HUB_OFFLINE", "1")
-    with pytest.raises(ConfigError, match="sd_model"):
-        preflight_models(_cfg(inpaint="sd", sd_model="someone/not-cached-inpainting"))
+    with pytest.raises(ConfigError, match="inpaint.sd.model"):
+        preflight_models(_cfg(inpaint={"method": "sd", "sd": {"model": "someone/not-cached-inpainting"}}))
     with pytest.raises(ConfigError, match="does not exist"):
-        preflight_models(_cfg(depth="depth_anything", depth_model=str(tmp_path / "nope")))
+        preflight_models(_cfg(depth={"backend": "depth_anything", "model": str(tmp_path / "nope")}))
     preflight_models(_cfg())  # given depth + telea need no model
 
 

@@ -28,7 +28,7 @@ def test_config_validation_and_yaml(tmp_path):
     p = tmp_path / "gen.yaml"
     p.write_text("inpaint: telea\ndmin: 4\ndmax: 20\nunit: px\n")
     cfg = load_config(GenerateConfig, p)
-    assert cfg.inpaint == "telea" and cfg.unit == "px"
+    assert cfg.inpaint.method == "telea" and cfg.unit == "px"
     p.write_text("inpaint: telea\ndmni: 4\n")
     with pytest.raises(ConfigError, match="dmni"):
         load_config(GenerateConfig, p)
@@ -93,8 +93,10 @@ def test_presets_load():
     root = Path(__file__).resolve().parents[2] / "booster" / "generate" / "presets"
     demo = load_config(GenerateConfig, root / "demo.yaml")
     paper = load_config(GenerateConfig, root / "paper.yaml")
-    assert demo.depth == "given" and demo.inpaint == "telea"
-    assert paper.depth == "depth_anything" and paper.inpaint == "sd" and paper.ea
+    assert demo.depth.backend == "given" and demo.inpaint.method == "telea"
+    assert paper.depth.backend == "depth_anything" and paper.inpaint.method == "sd" and paper.ea
+    assert paper.depth.model == "depth-anything/Depth-Anything-V2-Small-hf" and paper.depth.short_side == 518
+    assert paper.inpaint.sd.model == "stabilityai/stable-diffusion-2-inpainting" and paper.inpaint.sd.steps == 25
 
 
 def test_inputs_rejects_by_header_size_before_decoding(tmp_path):

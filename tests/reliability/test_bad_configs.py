@@ -107,7 +107,10 @@ def test_cli_generate_bad_config(tmp_path, capsys):
     line = _cli_error(capsys, ["generate", "--procedural", "2", "--out", str(tmp_path / "o"), "--config", str(cfg)])
     assert "field 'shard_size'" in line and "'many'" in line
     line = _cli_error(capsys, ["generate", "--procedural", "2", "--out", str(tmp_path / "o"), "--set", "inpaint=magic"])
-    assert "field 'inpaint'" in line
+    assert "field 'inpaint.method'" in line
+    cfg.write_text("sd_model: some/model\n")  # a flat key of the old config names its new place
+    line = _cli_error(capsys, ["generate", "--procedural", "2", "--out", str(tmp_path / "o"), "--config", str(cfg)])
+    assert "generate.sd_model moved: write inpaint: {sd: {model: ...}}" in line
     line = _cli_error(capsys, ["generate", "--images", str(tmp_path / "no_such_dir"), "--out", str(tmp_path / "o"),
                                "--set", "depth=given"])
     assert str(tmp_path / "no_such_dir") in line

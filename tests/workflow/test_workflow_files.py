@@ -56,4 +56,4 @@ def test_paper_zero_shot_is_the_5_6_1_mixture_on_gpus():
     assert t.ratios == {"sceneflow": 5, "generate": 6, "drivingstereo": 1}
     assert t.train["steps"] == 600000 and t.train["use_gpu"] is True
     assert wf.stages["eval_booster"].config.benchmarks == ["kitti2012", "kitti2015", "eth3d", "middlebury"]
-    assert wf.stages["generate"].config.generate.inpaint == "sd" and wf.stages["generate"].config.generate.ea
+    assert wf.stages["generate"].config.generate.inpaint.method == "sd" and wf.stages["generate"].config.generate.ea
