@@ -12,10 +12,10 @@ from __future__ import annotations
 
 from typing import Any, ClassVar, Literal
 
-from pydantic import Field, model_validator
+from pydantic import Field, ValidationError, model_validator
+from pydantic_core import InitErrorDetails, PydanticCustomError
 
 from booster.config import Config
-from booster.errors import ConfigError
 from booster.runtime.digest import digest_json
 
 #: old flat key -> where it lives now (the refusal message writes the new YAML)
@@ -47,6 +47,13 @@ def expand_shorthand(data: dict[str, Any]) -> dict[str, Any]:
 def _shorthand(data: Any, key: str) -> Any:
     """A bare string stands for ``{key: string}``."""
     return {key: data} if isinstance(data, str) else data
+
+
+def _moved_error(key: str, value: Any) -> InitErrorDetails:
+    """The validation error of an old flat key: located at the key, its message names the new place."""
+    return InitErrorDetails(type=PydanticCustomError("moved_key", "generate.{key} moved: write {new}",
+                                                     {"key": key, "new": MOVED_KEYS[key]}),
+                            loc=(key,), input=value)
 
 
 class DepthConfig(Config):
@@ -150,8 +157,8 @@ class GenerateConfig(Config):
     def _refuse_moved_keys(cls, data: Any) -> Any:
         if isinstance(data, dict):
             moved = [k for k in MOVED_KEYS if k in data]
-            if moved:  # ConfigError, not ValueError: pydantic passes it through with its one line per key
-                raise ConfigError("\n".join(f"generate.{k} moved: write {MOVED_KEYS[k]}" for k in moved))
+            if moved:  # one error per key, located at the key: pydantic merges these into its own (2.13, tested)
+                raise ValidationError.from_exception_data(cls.__name__, [_moved_error(k, data[k]) for k in moved])
         return data
 
     @model_validator(mode="after")

@@ -37,7 +37,7 @@ def test_shorthand_and_nested_form_are_one_config():
 def test_each_old_flat_key_is_refused_naming_its_new_place(old, new, path, value):
     with pytest.raises(ConfigError) as err:
         parse_config(GenerateConfig, {"depth": "given", old: value}, "gen.yaml")
-    assert str(err.value) == f"generate.{old} moved: write {new}"
+    assert str(err.value) == f"gen.yaml: field '{old}': generate.{old} moved: write {new} (got {value!r})"
     # the new place is a real setting: the value written there is what the config holds
     data: dict = {}
     node = data
@@ -52,9 +52,16 @@ def test_each_old_flat_key_is_refused_naming_its_new_place(old, new, path, value
 
 def test_several_old_keys_give_one_line_each():
     with pytest.raises(ConfigError) as err:
-        GenerateConfig(sd_model="a", depth_workers=2)
-    assert str(err.value).splitlines() == ["generate.depth_workers moved: write depth: {workers: ...}",
-                                           "generate.sd_model moved: write inpaint: {sd: {model: ...}}"]
+        parse_config(GenerateConfig, {"sd_model": "a", "depth_workers": 2}, "gen.yaml")
+    assert str(err.value).splitlines() == [
+        "gen.yaml: field 'depth_workers': generate.depth_workers moved: write depth: {workers: ...} (got 2)",
+        "gen.yaml: field 'sd_model': generate.sd_model moved: write inpaint: {sd: {model: ...}} (got 'a')"]
+    # nested in a workflow stage config, the error is located under the stage's generate: section
+    from booster.workflow.stages.generate import GenerateStageConfig
+
+    with pytest.raises(ConfigError, match=r"^wf: field 'generate.sd_steps': generate.sd_steps moved: write "
+                                          r"inpaint: \{sd: \{steps: \.\.\.\}\} \(got 5\)$"):
+        parse_config(GenerateStageConfig, {"procedural": 2, "generate": {"depth": "given", "sd_steps": 5}}, "wf")
     assert set(MOVED_KEYS) == {"depth_model", "depth_short_side", "depth_batch_size", "depth_workers",
                                "inpaint_radius", "inpaint_workers", "sd_model", "sd_steps", "sd_guidance",
                                "sd_prompt", "sd_batch_size"}
