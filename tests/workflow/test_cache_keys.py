@@ -45,6 +45,13 @@ def test_a_result_setting_changes_its_stage_and_everything_downstream():
     assert {sid for sid in base if base[sid] != steps[sid]} == {"train", "eval_booster"}
 
 
+def test_a_nested_generate_result_setting_changes_the_generator_key():
+    base = _keys([])
+    for change in ("defaults.generate_diffmfs.generate.inpaint.sd.steps=10",
+                   "defaults.generate_diffmfs.generate.depth.short_side=266"):
+        assert _keys([change])["generate"] != base["generate"], change
+
+
 def test_spelling_out_a_model_default_changes_nothing():
     """The key hashes the model config resolved from its preset, not how it was written."""
     spelled = _keys(["defaults.train.train.model.config.refinement.hidden_dim=128"])  # the full preset's value
