@@ -61,8 +61,8 @@ def test_generate_procedural_resume_after_crash_equals_uninterrupted(ray_session
     # the worst moment of a kill: shards renamed, manifest never written; the resume adopts the shards
     (tmp_path / "crash" / "manifest.json").unlink()
     # resume with other batching / worker settings: they are not part of the store's hash nor of the samples
-    resumed = run_generate(items, tmp_path / "crash", _cfg(batch_size=3, inpaint={"method": "telea", "workers": 2}), desc, proc_shape=PROC,
-                           progress=False)
+    resumed_cfg = _cfg(batch_size=3, inpaint={"method": "telea", "workers": 2})
+    resumed = run_generate(items, tmp_path / "crash", resumed_cfg, desc, proc_shape=PROC, progress=False)
     assert resumed.complete and resumed.rows == 7
     ra, rb = _rows_by_id(tmp_path / "full"), _rows_by_id(tmp_path / "crash")
     assert sorted(ra) == sorted(rb) == sorted(i["id"] for i in items)

@@ -25,7 +25,8 @@ def _keys(sets: list[str]) -> dict[str, str]:
 @pytest.mark.parametrize("sets", [
     ["defaults.generate_diffmfs.generate.depth.workers=3", "defaults.generate_diffmfs.generate.inpaint.workers=5"],
     ["defaults.generate_diffmfs.generate.depth.workers=3"],
-    ["defaults.generate_diffmfs.generate.depth.batch_size=2", "defaults.generate_diffmfs.generate.inpaint.sd.batch_size=1"],
+    ["defaults.generate_diffmfs.generate.depth.batch_size=2",
+     "defaults.generate_diffmfs.generate.inpaint.sd.batch_size=1"],
     ["defaults.train.train.mlflow.log_every=7"],
     ["defaults.train.train.num_workers=6"],                 # DataLoader processes
     ["defaults.train.train.workers=2", "defaults.train.train.cpus_per_worker=2"],
