@@ -23,7 +23,10 @@ def _keys(sets: list[str]) -> dict[str, str]:
 
 
 @pytest.mark.parametrize("sets", [
-    ["defaults.generate_diffmfs.generate.depth_workers=3", "defaults.generate_diffmfs.generate.inpaint_workers=5"],
+    ["defaults.generate_diffmfs.generate.depth.workers=3", "defaults.generate_diffmfs.generate.inpaint.workers=5"],
+    ["defaults.generate_diffmfs.generate.depth.workers=3"],
+    ["defaults.generate_diffmfs.generate.depth.batch_size=2",
+     "defaults.generate_diffmfs.generate.inpaint.sd.batch_size=1"],
     ["defaults.train.train.mlflow.log_every=7"],
     ["defaults.train.train.num_workers=6"],                 # DataLoader processes
     ["defaults.train.train.workers=2", "defaults.train.train.cpus_per_worker=2"],
@@ -41,6 +44,13 @@ def test_a_result_setting_changes_its_stage_and_everything_downstream():
     assert changed == {"generate", "train", "eval_booster"}
     steps = _keys(["defaults.train.train.steps=1000"])
     assert {sid for sid in base if base[sid] != steps[sid]} == {"train", "eval_booster"}
+
+
+def test_a_nested_generate_result_setting_changes_the_generator_key():
+    base = _keys([])
+    for change in ("defaults.generate_diffmfs.generate.inpaint.sd.steps=10",
+                   "defaults.generate_diffmfs.generate.depth.short_side=266"):
+        assert _keys([change])["generate"] != base["generate"], change
 
 
 def test_spelling_out_a_model_default_changes_nothing():
