@@ -135,7 +135,8 @@ def bench_size(tmp: Path, n: int, h: int, w: int, repeats: int, cpus_per_worker:
     cfg = GenerateConfig(depth="given", inpaint="telea", ea=True, shard_size=16, batch_size=4,
                          cpus_per_worker=cpus_per_worker)
     plain_loop(items[:2], cfg, tmp / f"warm{h}")  # compile/load the warp kernel, cv2 and PNG paths once
-    print(f"\n== {n} images {w}x{h}, depth given, telea, EA on, shard_size {cfg.shard_size}, batch_size {cfg.batch_size}")
+    print(f"\n== {n} images {w}x{h}, depth given, telea, EA on, shard_size {cfg.shard_size}, "
+          f"batch_size {cfg.batch_size}")
     res = {"loops": [], "ray1": [], "ray2": []}
     for r in range(repeats):
         wall, st = plain_loop(items, cfg, tmp / f"plain{h}-{r}")
@@ -204,7 +205,8 @@ def encode_choices(h: int = 480, w: int = 640, n: int = 6) -> None:
             params = [cv2.IMWRITE_PNG_COMPRESSION, level] + ([] if flt is None else [cv2.IMWRITE_PNG_FILTER, flt])
             cands[f"level {level} {fname}"] = (lambda p=params: [cv2.imencode(".png", b, p)[1] for b in bgr])
     enc = interleaved(cands)
-    dec = interleaved({k: (lambda bufs=v[1]: [cv2.imdecode(b, cv2.IMREAD_COLOR) for b in bufs]) for k, v in enc.items()})
+    dec = interleaved({k: (lambda bufs=v[1]: [cv2.imdecode(b, cv2.IMREAD_COLOR) for b in bufs])
+                       for k, v in enc.items()})
     print(f"  {'PNG (zlib level, filter)':26s} {'enc ms':>8s} {'dec ms':>8s} {'kB':>8s}")
     for k, (te, bufs) in enc.items():
         assert all(np.array_equal(a, b) for a, b in zip(dec[k][1], bgr))  # lossless
@@ -227,7 +229,8 @@ def encode_choices(h: int = 480, w: int = 640, n: int = 6) -> None:
             back = [c.decompress(x, len(r), asbytes=True) for x, r in zip(comp, src)]
             td = time.perf_counter() - t
             assert back == src  # lossless
-            print(f"  {col + ' ' + name:26s} {te / n * 1e3:8.2f} {td / n * 1e3:8.2f} {sum(map(len, comp)) / n / 1e3:8.1f}")
+            print(f"  {col + ' ' + name:26s} {te / n * 1e3:8.2f} {td / n * 1e3:8.2f} "
+                  f"{sum(map(len, comp)) / n / 1e3:8.1f}")
 
 
 def model_costs() -> None:
@@ -246,7 +249,8 @@ def model_costs() -> None:
         t = time.perf_counter()
         da(pixel_values=x)
         dt = time.perf_counter() - t
-    print(f"Depth Anything V2-S ({sum(p.numel() for p in da.parameters()) / 1e6:.1f} M) at {h}x{w}, CPU: {dt:.2f} s/image")
+    print(f"Depth Anything V2-S ({sum(p.numel() for p in da.parameters()) / 1e6:.1f} M) at {h}x{w}, "
+          f"CPU: {dt:.2f} s/image")
     del da
     unet = UNet2DConditionModel(  # the SD-2 inpainting UNet architecture
         sample_size=64, in_channels=9, out_channels=4, layers_per_block=2, block_out_channels=(320, 640, 1280, 1280),
@@ -258,8 +262,8 @@ def model_costs() -> None:
         t = time.perf_counter()
         unet(lat, torch.tensor([500]), encoder_hidden_states=torch.randn(2, 77, 1024))
         dt = time.perf_counter() - t
-    print(f"SD-2 inpainting UNet ({sum(p.numel() for p in unet.parameters()) / 1e6:.0f} M), one CFG step at 480x640, CPU: "
-          f"{dt:.1f} s -> 25 steps ~ {25 * dt / 60:.0f} min/image")
+    print(f"SD-2 inpainting UNet ({sum(p.numel() for p in unet.parameters()) / 1e6:.0f} M), "
+          f"one CFG step at 480x640, CPU: {dt:.1f} s -> 25 steps ~ {25 * dt / 60:.0f} min/image")
 
 
 def main() -> int:

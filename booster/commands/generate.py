@@ -16,14 +16,18 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     src.add_argument("--procedural", metavar="N", type=int,
                      help="use N procedural single-view images with their exact relative depth (sets depth: given)")
     p.add_argument("--out", metavar="STORE", required=True, help="output store directory (created or resumed)")
-    p.add_argument("--config", metavar="YAML", help="GenerateConfig YAML (fields: booster/generate/config.py; examples: booster/generate/presets/demo.yaml, paper.yaml)")
+    p.add_argument("--config", metavar="YAML",
+                   help="GenerateConfig YAML (fields: booster/generate/config.py; "
+                        "examples: booster/generate/presets/demo.yaml, paper.yaml)")
     p.add_argument("--set", metavar="KEY=VALUE", action="append", default=[],
                    help="override a config field, e.g. --set inpaint=telea or --set inpaint.sd.steps=10 (repeatable)")
-    p.add_argument("--procedural-size", metavar="HxW", default="256x512", help="size of procedural images (default 256x512)")
+    p.add_argument("--procedural-size", metavar="HxW", default="256x512",
+                   help="size of procedural images (default 256x512)")
     p.add_argument("--limit", type=int, default=None, help="only the first N inputs (sorted)")
     p.add_argument("--verify", action="store_true",
                    help="on resume, re-hash every listed shard and redo the samples of damaged ones (reads the whole "
-                        "store; without it a shard is trusted by its manifest entry, and `booster info --verify` checks)")
+                        "store; without it a shard is trusted by its manifest entry, "
+                        "and `booster info --verify` checks)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
 
 
@@ -59,7 +63,8 @@ def run(args: argparse.Namespace) -> int:
     items, desc = select_items(args.images, args.procedural, cfg.seed, args.limit, proc_shape)
     manifest = run_generate(items, args.out, cfg, desc, proc_shape=proc_shape, progress=not args.no_progress,
                             verify=args.verify)
-    print(f"{args.out}: {manifest.rows} samples in {len(manifest.shards)} shards, {len(manifest.rejected)} inputs rejected")
+    print(f"{args.out}: {manifest.rows} samples in {len(manifest.shards)} shards, "
+          f"{len(manifest.rejected)} inputs rejected")
     for r in manifest.rejected[:10]:
         print(f"  rejected {r.id}: {r.reason}")
     return 0

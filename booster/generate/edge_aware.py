@@ -83,8 +83,10 @@ def warp_with_edges(image: np.ndarray, disp: np.ndarray, tau: float, width: int,
 
     img = np.asarray(image)
     d = np.asarray(disp, np.float32)
-    kernel_ok = img.ndim == 3 and img.shape[:2] == d.shape and (img.dtype.kind in "ui" or img.dtype in (np.float32, np.float64))
-    use_kernel = ea and width > 0 and kernel_ok and (backend == "kernel" or (backend == "auto" and warp_kernel.available()))
+    kernel_dtype = img.dtype.kind in "ui" or img.dtype in (np.float32, np.float64)
+    kernel_ok = img.ndim == 3 and img.shape[:2] == d.shape and kernel_dtype
+    use_kernel = ea and width > 0 and kernel_ok and (backend == "kernel"
+                                                     or (backend == "auto" and warp_kernel.available()))
     if use_kernel:
         h, w = d.shape
         right = np.empty(img.shape, img.dtype)

@@ -130,14 +130,16 @@ def build_dataset(todo: list[dict], cfg: GenerateConfig, donor_ref, out: str | P
     # the item list is tiny, so Ray's byte target would make one block of it: cut it into blocks of
     # batch_size items so that the read tasks run in parallel. Later blocks are sized by Ray (bytes).
     ds = ray.data.from_items(todo, override_num_blocks=max(1, min(len(todo), (len(todo) + bs - 1) // bs)))
-    ds = ds.map_batches(read_batch_fn, batch_size=bs, num_cpus=light, fn_kwargs={"cfg_json": cj, "proc_shape": proc_shape},
-                        **cpu_at)
+    ds = ds.map_batches(read_batch_fn, batch_size=bs, num_cpus=light,
+                        fn_kwargs={"cfg_json": cj, "proc_shape": proc_shape}, **cpu_at)
     if cfg.depth.backend == "depth_anything":
         ds = ds.map_batches(DepthStage, batch_size=bs, compute=ray.data.ActorPoolStrategy(size=cfg.depth.workers),
-                            num_cpus=cfg.cpus_per_worker, num_gpus=gpus, fn_constructor_kwargs={"cfg_json": cj}, **acc_at)
+                            num_cpus=cfg.cpus_per_worker, num_gpus=gpus, fn_constructor_kwargs={"cfg_json": cj},
+                            **acc_at)
     else:
         ds = ds.map_batches(given_depth_fn, batch_size=bs, num_cpus=light, fn_kwargs={"cfg_json": cj}, **cpu_at)
-    ds = ds.map_batches(warp_batch_fn, batch_size=bs, num_cpus=cfg.cpus_per_worker, fn_kwargs={"cfg_json": cj}, **cpu_at)
+    ds = ds.map_batches(warp_batch_fn, batch_size=bs, num_cpus=cfg.cpus_per_worker, fn_kwargs={"cfg_json": cj},
+                        **cpu_at)
     sd = cfg.inpaint.method == "sd"
     ds = ds.map_batches(InpaintStage, batch_size=bs, compute=ray.data.ActorPoolStrategy(size=cfg.inpaint.workers),
                         num_cpus=cfg.cpus_per_worker, num_gpus=gpus if sd else 0.0,
@@ -183,7 +185,6 @@ def run_generate(items: list[dict], out: str | Path, cfg: GenerateConfig, inputs
 
     from booster.data.manifest import ShardInfo
     from booster.data.shard_sink import ManifestAssembler
-
     from booster.runtime.ray_session import data_context, ensure_ray
 
     ensure_ray()

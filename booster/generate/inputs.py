@@ -152,7 +152,8 @@ def load_item(item: dict, cfg: GenerateConfig, proc_shape: tuple[int, int] = (25
         try:
             depth = _read_depth(dp)
         except Exception as err:  # noqa: BLE001
-            raise InputRejected(f"cannot read depth {dp.name}: {str(err).splitlines()[0] if str(err) else err}") from None
+            first = str(err).splitlines()[0] if str(err) else err
+            raise InputRejected(f"cannot read depth {dp.name}: {first}") from None
         if depth.shape[:2] != (h, w):
             raise InputRejected(f"depth {dp.name} is {depth.shape[:2]}, image is {(h, w)}")
         depth = depth if depth.ndim == 2 else depth[..., 0]

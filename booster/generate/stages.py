@@ -296,7 +296,8 @@ def write_batch(batch: dict, out_dir: str, store_hash: str) -> dict:
 def process_items_locally(items: list[dict], cfg: GenerateConfig, proc_shape=(256, 512), donor_items=None):
     """All stages in this process, one batch: -> [(id, StereoSample or None, error)] (tests, references)."""
     cj = cfg.model_dump_json()
-    batch = {"id": np.array([i["id"] for i in items], dtype=object), "path": np.array([i["path"] for i in items], dtype=object),
+    batch = {"id": np.array([i["id"] for i in items], dtype=object),
+             "path": np.array([i["path"] for i in items], dtype=object),
              "proc_seed": np.array([i["proc_seed"] for i in items])}
     b = read_batch(batch, cj, proc_shape)
     b = DepthStage(cj)(b)

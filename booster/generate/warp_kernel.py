@@ -18,7 +18,8 @@ splatted a second time, onto the touched slots only, filling pixels that are sti
 bit for bit what the plain kernel gives for ``forward_warp(image, carry, valid=carry > 0)`` composed as in
 ``warp_with_edges`` (tested), without the second full-image warp.
 
-numba is optional (the ``fast`` extra, ``pip install "booster[fast]"``; the image installs it): :func:`available` says whether it imports, and ``warp.py`` falls back to numpy.
+numba is optional (the ``fast`` extra, ``pip install "booster[fast]"``; the image installs it): :func:`available`
+says whether it imports, and ``warp.py`` falls back to numpy.
 The first call compiles (about 2 s per dtype; cached on disk afterwards, 0.2-0.3 s to load).
 """
 

@@ -32,7 +32,8 @@ def test_cli_generate_procedural(ray_session, tmp_path, capsys):
     assert all(v.left.shape == (48, 80, 3) and v.provenance["inpaint"] == "ns" for v in s.values())
     assert "3 samples" in capsys.readouterr().out
     # bad input -> one-line user error, exit 2
-    assert main(["generate", "--images", str(tmp_path / "nope"), "--out", str(tmp_path / "o2"), "--config", str(cfg)]) == 2
+    rc = main(["generate", "--images", str(tmp_path / "nope"), "--out", str(tmp_path / "o2"), "--config", str(cfg)])
+    assert rc == 2
 
 
 def _cli(args, env):

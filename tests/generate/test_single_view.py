@@ -21,9 +21,11 @@ def test_alpha_is_uniform_reproducible_and_per_sample():
 
 
 def test_config_validation_and_yaml(tmp_path):
+    from pydantic import ValidationError
+
     from booster.config import load_config
 
-    with pytest.raises(Exception):
+    with pytest.raises(ValidationError, match=r"dmin \(5.0\) must be <= dmax \(1.0\)"):
         GenerateConfig(dmin=5, dmax=1)
     p = tmp_path / "gen.yaml"
     p.write_text("inpaint: telea\ndmin: 4\ndmax: 20\nunit: px\n")

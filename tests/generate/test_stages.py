@@ -19,7 +19,8 @@ PROC = (40, 64)
 
 
 def _batch(items):
-    return {"id": np.array([i["id"] for i in items], dtype=object), "path": np.array([i["path"] for i in items], dtype=object),
+    return {"id": np.array([i["id"] for i in items], dtype=object),
+            "path": np.array([i["path"] for i in items], dtype=object),
             "proc_seed": np.array([i["proc_seed"] for i in items])}
 
 
@@ -34,7 +35,8 @@ def test_columns_are_arrays_and_a_bad_row_carries_its_reason_to_the_writer(tmp_p
 
     cfg = _cfg()
     cj = cfg.model_dump_json()
-    items = procedural_items(3, seed=3) + [{"id": "missing.png", "path": str(tmp_path / "missing.png"), "proc_seed": -1}]
+    missing = {"id": "missing.png", "path": str(tmp_path / "missing.png"), "proc_seed": -1}
+    items = procedural_items(3, seed=3) + [missing]
     b = read_batch(_batch(items), cj, PROC)
     assert [bool(e) for e in b["error"]] == [False, False, False, True] and "cannot open" in b["error"][3]
     assert b["image"][0].shape == PROC + (3,) and b["image"][0].dtype == np.uint8 and b["image"][3].size == 0
@@ -55,7 +57,8 @@ def test_columns_are_arrays_and_a_bad_row_carries_its_reason_to_the_writer(tmp_p
     # the stored samples equal the pure per-image function on the same inputs
     from booster.data.manifest import Manifest, ShardInfo, write_manifest
 
-    info = ShardInfo(name=str(res["name"][sh]), rows=3, sha256=str(res["sha256"][sh]), size_bytes=int(res["size_bytes"][sh]))
+    info = ShardInfo(name=str(res["name"][sh]), rows=3, sha256=str(res["sha256"][sh]),
+                     size_bytes=int(res["size_bytes"][sh]))
     write_manifest(tmp_path, Manifest(config_hash="x", shards=[info], complete=True))
     got = {s.id: s for s in StereoStore(tmp_path, check_sha256=True)}
     for it in items[:3]:

@@ -85,7 +85,8 @@ def test_source_options_and_roots(tmp_path):
 
 # --------------------------------------------------------------------------- through the CLI
 def test_cli_ingest_bad_input(tmp_path, capsys):
-    line = _cli_error(capsys, ["ingest", "kitti2015", "--root", str(tmp_path / "missing"), "--out", str(tmp_path / "o")])
+    line = _cli_error(capsys, ["ingest", "kitti2015", "--root", str(tmp_path / "missing"),
+                               "--out", str(tmp_path / "o")])
     assert str(tmp_path / "missing") in line
     line = _cli_error(capsys, ["ingest", "kitti2015", "--root", str(tmp_path), "--out", str(tmp_path / "o")])
     assert "image_2" in line
@@ -139,7 +140,8 @@ def test_real_process_exit_status_2_without_traceback(tmp_path):
     env = dict(os.environ, PYTHONPATH=str(REPO), OMP_NUM_THREADS="1")
     env.pop("BOOSTER_DEBUG", None)
     for argv, needle in [
-        (["ingest", "sceneflow", "--root", str(tmp_path / "absent"), "--out", str(tmp_path / "o")], str(tmp_path / "absent")),
+        (["ingest", "sceneflow", "--root", str(tmp_path / "absent"), "--out", str(tmp_path / "o")],
+         str(tmp_path / "absent")),
         (["ingest", "procedural", "--n", "2", "--height", "3", "--out", str(tmp_path / "o")], "height"),
     ]:
         r = subprocess.run([sys.executable, "-m", "booster.cli", *argv], env=env, capture_output=True, text=True,
@@ -156,7 +158,8 @@ def test_cli_train_missing_store_names_it(tmp_path, capsys, mlflow_uri):
     """A store path that does not exist: exit 2, the path named, no traceback. (Before the error, the
     training sets up MLflow, whose INFO lines also reach stderr: reported to the train owner.)"""
     cfg = tmp_path / "train.yaml"
-    cfg.write_text(yaml.safe_dump({"stores": [{"path": str(tmp_path / "no_store")}], "output_dir": str(tmp_path / "runs"),
+    cfg.write_text(yaml.safe_dump({"stores": [{"path": str(tmp_path / "no_store")}],
+                                   "output_dir": str(tmp_path / "runs"),
                                    "model": {"name": "stereobase", "config": {"size": "tiny"}}, "steps": 1}))
     capsys.readouterr()
     assert main(["train", "--local", "--config", str(cfg)]) == 2

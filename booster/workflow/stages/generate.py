@@ -15,7 +15,8 @@ STORE = "store"
 
 class GenerateStageConfig(Config):
     generate: GenerateConfig = Field(default_factory=GenerateConfig)
-    procedural: int | None = Field(None, ge=1, description="N procedural single-view images (needs generate.depth: given)")
+    procedural: int | None = Field(None, ge=1,
+                                   description="N procedural single-view images (needs generate.depth: given)")
     procedural_height: int = Field(256, ge=16)
     procedural_width: int = Field(512, ge=16)
     images: str | None = Field(None, description="a directory of single-view images (COCO, ADE20K, ...)")
