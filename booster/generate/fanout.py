@@ -20,7 +20,6 @@ run. The same code runs on local Ray and on a cluster (``ray job submit``): the 
 
 from __future__ import annotations
 
-import hashlib
 import json
 import time
 from pathlib import Path
@@ -33,6 +32,7 @@ from booster.generate.stages import (
     warp_batch,
     write_batch,
 )
+from booster.runtime.digest import digest_json
 
 
 def job_hash(cfg: GenerateConfig, inputs_desc: dict) -> str:
@@ -41,8 +41,7 @@ def job_hash(cfg: GenerateConfig, inputs_desc: dict) -> str:
     Which subset of the inputs a job takes (``limit``, a procedural count) is not part of it: jobs on
     disjoint subsets write into one store, and a larger ``--limit`` continues a store."""
     inputs = {k: v for k, v in inputs_desc.items() if k not in ("limit", "procedural")}
-    payload = json.dumps({"gen": cfg.content_hash(), "inputs": inputs}, sort_keys=True).encode()
-    return hashlib.sha256(payload).hexdigest()[:16]
+    return digest_json({"gen": cfg.content_hash(), "inputs": inputs}, 16)
 
 
 def _gpus_per_worker(cfg: GenerateConfig) -> float:
@@ -183,7 +182,6 @@ def run_generate(items: list[dict], out: str | Path, cfg: GenerateConfig, inputs
 
     from booster.data.manifest import ShardInfo
     from booster.data.shard_sink import ManifestAssembler
-
     from booster.runtime.ray_session import data_context, ensure_ray
 
     ensure_ray()
