@@ -9,7 +9,8 @@ HELP = "train a stereo model on mixed stores with Ray Train (checkpoints, resume
 DESCRIPTION = (
     "Trains the model named in the TrainConfig (booster/train/config.py) on the configured stores, mixed by "
     "their ratios (paper: SceneFlow:DiffMFS:DrivingStereo = 5:6:1), with sequence L1 on the ground truth and "
-    "DSSI on the stores flagged dssi: true (the sparse real source). Runs on Ray Train workers (gloo on CPU, NCCL on GPUs); a failed worker "
+    "DSSI on the stores flagged dssi: true (the sparse real source). Runs on Ray Train workers (gloo on CPU, "
+    "NCCL on GPUs); a failed worker "
     "restarts from the last checkpoint; --resume continues a run directory <output_dir>/<name>."
 )
 
