@@ -14,18 +14,18 @@ re-exported so ``from booster import tracking as T; T.TAG_STAGE`` keeps working.
 
 from booster.tracking import tags
 from booster.tracking.client import (
-                                     DEFAULT_TRACKING_DIR,
-                                     configure_mlflow,
-                                     default_artifact_location,
-                                     experiment_id,
-                                     finish_run,
-                                     get_client,
-                                     git_commit,
-                                     log_metrics,
-                                     log_params,
-                                     resolve_tracking_uri,
-                                     run_experiment_id,
-                                     source_tags,
+    DEFAULT_TRACKING_DIR,
+    configure_mlflow,
+    default_artifact_location,
+    experiment_id,
+    finish_run,
+    get_client,
+    git_commit,
+    log_metrics,
+    log_params,
+    resolve_tracking_uri,
+    run_experiment_id,
+    source_tags,
 )
 from booster.tracking.lineage import WorkflowTracker, create_stage_run, dataset_entity, log_dataset, start_workflow_run
 from booster.tracking.tags import *  # noqa: F403  every tag constant
