@@ -77,11 +77,6 @@ def resize_image(img: np.ndarray, sx: float, sy: float) -> np.ndarray:
     return cv2.resize(img, size, interpolation=cv2.INTER_LINEAR)
 
 
-def _exact_scales(shape: tuple[int, int], new: tuple[int, int]) -> tuple[float, float]:
-    """The scale factors OpenCV actually applies for ``shape -> new`` (after rounding the size)."""
-    return new[1] / shape[1], new[0] / shape[0]
-
-
 def resize_disparity(
     disp: np.ndarray, valid: np.ndarray | None, sx: float, sy: float
 ) -> tuple[np.ndarray, np.ndarray | None]:

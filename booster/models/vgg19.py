@@ -87,7 +87,6 @@ def load_vgg19_weights(model: VGG19Features, source: str | Path | dict[str, torc
         raise DataError(f"VGG19 state dict has keys outside features.*/classifier.*: {other[:5]}"
                         f"{' ...' if len(other) > 5 else ''} (is this a torchvision vgg19 file?)")
     features = {k: v for k, v in state.items() if k.startswith("features.")}
-    missing, unexpected = [], []
     own = model.state_dict()
     missing = sorted(set(own) - set(features))
     unexpected = sorted(set(features) - set(own))
