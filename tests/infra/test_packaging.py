@@ -14,6 +14,7 @@ from pathlib import Path
 
 import pytest
 from packaging.requirements import Requirement
+from packaging.utils import canonicalize_name
 
 ROOT = Path(__file__).resolve().parents[2]
 PYPROJECT = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
@@ -51,9 +52,9 @@ def test_module_level_imports_are_core_dependencies():
     missing = {}
     for f in (ROOT / "booster").rglob("*.py"):
         for mod in _module_level_imports(f) - stdlib - {"booster", "__future__"}:
-            owners = {d.lower() for d in dists.get(mod, [mod])}
+            owners = {canonicalize_name(d) for d in dists.get(mod, [mod])}
             # ray[...] pulls its own deps (e.g. packaging); accept a module of a dependency's dependency only if named
-            if not owners & set(CORE):
+            if not owners & {canonicalize_name(n) for n in CORE}:
                 missing.setdefault(mod, []).append(str(f.relative_to(ROOT)))
     assert not missing, f"imported at module level but not a core dependency: {missing}"
 
