@@ -36,9 +36,10 @@ class RefinementConfig(Config):
     corr_radius: int = Field(4, description="lookup radius (2r+1 samples) in the geometry volume")
     corr_levels: int = Field(2, description="levels of the geometry / all-pairs pyramid")
     kernels: Literal["fast", "reference"] = Field(
-        "fast", description="implementation of the same function: fast (grid_sample geometry lookup, fused "
-        "ConvGRU z/r gates) or reference (the pre-issue-16 gather lookup and separate gate convs); no "
-        "parameter depends on it")
+        "reference", description="implementation of the same function: fast (grid_sample geometry lookup, fused "
+        "ConvGRU z/r gates) or reference (the gather lookup and separate gate convs); no parameter depends on "
+        "it. reference by default: the tiny booster's learning test trains to 0.92x the best constant with fast "
+        "against < 0.85x with reference (320 steps), so fast waits for an accuracy comparison")
     train_iters: int = Field(22, ge=1)
     test_iters: int = Field(32, ge=1)
 
