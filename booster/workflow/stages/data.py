@@ -15,8 +15,7 @@ from booster.data.procedural import ProceduralConfig
 from booster.data.sparsify import SparsifyConfig, sparsify
 from booster.generate.config import PseudoLabelConfig
 from booster.workflow.registry import Resources, stage
-
-STORE = "store"
+from booster.workflow.stages.store_output import STORE, store_result
 
 
 class ProceduralIngestConfig(Config):
@@ -24,13 +23,6 @@ class ProceduralIngestConfig(Config):
     seed: int = Field(0, description="base seed (scene i uses a seed derived from (seed, i))")
     procedural: ProceduralConfig = Field(default_factory=ProceduralConfig)
     shard_size: int = Field(64, ge=1)
-
-
-def _store_result(manifest, ctx) -> dict:
-    rows = sum(s.rows for s in manifest.shards)
-    ctx.log(f"store: {rows} samples in {len(manifest.shards)} shards, {len(manifest.rejected)} rejected")
-    return {"dataset": STORE, "rows": rows, "rejected": len(manifest.rejected),
-            "metrics": {"rows": rows, "rejected": len(manifest.rejected)}}
 
 
 @stage("ingest_procedural", config=ProceduralIngestConfig, version="1", resumable=True,
@@ -42,7 +34,7 @@ def ingest_procedural(cfg: ProceduralIngestConfig, inputs, ctx):
     icfg = IngestConfig(source="procedural", n=cfg.n, seed=cfg.seed, procedural=cfg.procedural,
                         shard_size=cfg.shard_size)
     manifest = ingest(icfg, ctx.out_dir / STORE, resume=ctx.resume, progress=True)
-    return _store_result(manifest, ctx)
+    return store_result(manifest, ctx)
 
 
 @stage("ingest_source", config=IngestConfig, version="1", resumable=True, resources=Resources(cpu=0.5))
@@ -51,7 +43,7 @@ def ingest_source(cfg: IngestConfig, inputs, ctx):
     from booster.data.ingest import ingest
 
     manifest = ingest(cfg, ctx.out_dir / STORE, resume=ctx.resume, progress=True)
-    return _store_result(manifest, ctx)
+    return store_result(manifest, ctx)
 
 
 class SparseRealConfig(Config):
@@ -115,7 +107,7 @@ def sparse_real(cfg: SparseRealConfig, inputs, ctx):
         (ctx.out_dir / ".mono_done").write_text(cfg.depth.config_hash())
     from booster.data.store import read_manifest
 
-    return _store_result(read_manifest(out), ctx)
+    return store_result(read_manifest(out), ctx)
 
 
 def _labelled(out_dir) -> bool:

@@ -9,8 +9,7 @@ from pydantic import Field, model_validator
 from booster.config import Config
 from booster.generate.config import GenerateConfig
 from booster.workflow.registry import Resources, stage
-
-STORE = "store"
+from booster.workflow.stages.store_output import STORE, store_result
 
 
 class GenerateStageConfig(Config):
@@ -40,7 +39,4 @@ def generate_diffmfs(cfg: GenerateStageConfig, inputs, ctx):
     shape = (cfg.procedural_height, cfg.procedural_width)
     items, desc = select_items(cfg.images, cfg.procedural, cfg.generate.seed, cfg.limit, shape)
     manifest = run_generate(items, ctx.out_dir / STORE, cfg.generate, desc, proc_shape=shape, progress=True)
-    rows = sum(s.rows for s in manifest.shards)
-    ctx.log(f"generated {rows} pairs, {len(manifest.rejected)} inputs rejected")
-    return {"dataset": STORE, "rows": rows, "rejected": len(manifest.rejected),
-            "metrics": {"rows": rows, "rejected": len(manifest.rejected)}}
+    return store_result(manifest, ctx, what="generated pairs")
