@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import argparse
 
+from booster.data.sources.registry import SOURCE_NAMES  # the names only; the readers import when used
+
 NAME = "ingest"
 HELP = "turn a dataset reader's data (or procedural scenes) into a Parquet stereo store"
 DESCRIPTION = (
@@ -13,7 +15,7 @@ DESCRIPTION = (
     "recorded as rejects with their reason and the ingest goes on. Re-run with --resume after an interruption."
 )
 
-SOURCES = ("procedural", "sceneflow", "kitti2012", "kitti2015", "eth3d", "middlebury", "drivingstereo", "motorcycle")
+SOURCES = ("procedural", *SOURCE_NAMES)
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
