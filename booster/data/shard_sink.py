@@ -23,14 +23,12 @@ manifest (a kill between rename and merge) is adopted after checking its schema 
 
 from __future__ import annotations
 
-import fcntl
 import os
 import re
 import time
 import uuid
 import warnings
 from collections import Counter
-from contextlib import contextmanager
 from pathlib import Path
 
 import pyarrow as pa
@@ -47,8 +45,10 @@ from booster.data.manifest import (
     write_manifest,
 )
 from booster.data.schema import COMPRESSION, SCHEMA, SCHEMA_VERSION
+from booster.data.store_writer import read_ids_sources
 from booster.errors import DataError
 from booster.runtime.digest import digest_bytes
+from booster.runtime.file_lock import locked
 
 NAMED_SHARD_RE = re.compile(r"^shard-([0-9a-f]{8})-([0-9a-f]{16})\.parquet$")
 LOCK_NAME = ".manifest.lock"
@@ -93,23 +93,6 @@ def write_named_shard(out_dir: str | Path, rows: list[dict], store_hash: str,
     return ShardInfo(name=name, rows=len(rows), sha256=sha, size_bytes=buf.size)
 
 
-def _read_ids_sources(path: Path) -> tuple[list[str], list[str]]:
-    t = pq.read_table(path, columns=["id", "source"])
-    return t.column("id").to_pylist(), t.column("source").to_pylist()
-
-
-@contextmanager
-def _locked(out_dir: Path):
-    """Exclusive advisory lock of the store's manifest (held only while merging, milliseconds)."""
-    fd = os.open(out_dir / LOCK_NAME, os.O_RDWR | os.O_CREAT, 0o644)
-    try:
-        fcntl.flock(fd, fcntl.LOCK_EX)
-        yield
-    finally:
-        fcntl.flock(fd, fcntl.LOCK_UN)
-        os.close(fd)
-
-
 class ManifestAssembler:
     """The driver's view of a store that workers write into (see the module docstring).
 
@@ -140,7 +123,7 @@ class ManifestAssembler:
         self._merge_cost = 0.0
         self.stored_ids: set[str] = set()
         self.rejected_ids: set[str] = set()
-        with _locked(self.out_dir):
+        with locked(self.out_dir / LOCK_NAME):
             self._open()
 
     # ------------------------------------------------------------ open / resume
@@ -164,7 +147,7 @@ class ManifestAssembler:
             path = self.out_dir / info.name
             try:
                 ok = path.stat().st_size == info.size_bytes and (not self.verify or sha256_file(path) == info.sha256)
-                ids = _read_ids_sources(path)[0] if ok else []
+                ids = read_ids_sources(path)[0] if ok else []
             except (OSError, pa.ArrowException):
                 ok = False
             if not ok:
@@ -178,12 +161,12 @@ class ManifestAssembler:
         if old is not None and len(kept) != len(listed):
             sources = Counter()  # recount from the shards that remain
             for info in kept:
-                sources.update(_read_ids_sources(self.out_dir / info.name)[1])
+                sources.update(read_ids_sources(self.out_dir / info.name)[1])
         for path in sorted(self.out_dir.glob("shard-*.parquet")):  # renamed, never listed: adopt
             if path.name in listed or not NAMED_SHARD_RE.match(path.name):
                 continue
             try:
-                ids, srcs = _read_ids_sources(path)
+                ids, srcs = read_ids_sources(path)
                 if pq.read_schema(path).remove_metadata() != SCHEMA.remove_metadata() or self.stored_ids & set(ids):
                     raise DataError("foreign or overlapping shard")
                 if named_shard(self.store_hash, ids) != path.name:
@@ -230,7 +213,7 @@ class ManifestAssembler:
         if not force and not complete and (not self._pending or time.monotonic() - self._last_merge < wait):
             return self.manifest
         t0 = time.monotonic()
-        with _locked(self.out_dir):
+        with locked(self.out_dir / LOCK_NAME):
             cur = read_manifest(self.out_dir) if (self.out_dir / MANIFEST_NAME).exists() else self.manifest
             if cur.config_hash != self.store_hash:
                 raise DataError(f"{self.out_dir}: manifest config hash changed to {cur.config_hash} during the job")
@@ -241,7 +224,7 @@ class ManifestAssembler:
                 counts.update(self._new_sources)
             else:  # another assembler listed some of ours already (it adopted them): count per shard
                 for s in added:
-                    counts.update(_read_ids_sources(self.out_dir / s.name)[1])
+                    counts.update(read_ids_sources(self.out_dir / s.name)[1])
             shards.update((s.name, s) for s in added)
             rejects = {r.id: r.reason for r in cur.rejected}
             rejects.update(self._new_rejects)

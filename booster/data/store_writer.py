@@ -47,7 +47,8 @@ def write_shard(path: Path, rows: list[dict], row_group_size: int) -> None:
     fsync_dir(path.parent)
 
 
-def _read_ids_sources(path: Path) -> tuple[list[str], list[str]]:
+def read_ids_sources(path: Path) -> tuple[list[str], list[str]]:
+    """The ``id`` and ``source`` columns of one shard (the only columns a resume reads)."""
     t = pq.read_table(path, columns=["id", "source"])
     return t.column("id").to_pylist(), t.column("source").to_pylist()
 
@@ -111,9 +112,9 @@ class StoreWriter:
                 if info is not None:
                     if path.stat().st_size != info.size_bytes or sha256_file(path) != info.sha256:
                         raise DataError("checksum mismatch")
-                    ids, sources = _read_ids_sources(path)
+                    ids, sources = read_ids_sources(path)
                 else:  # renamed (so complete) but the manifest update did not happen: adopt it
-                    ids, sources = _read_ids_sources(path)
+                    ids, sources = read_ids_sources(path)
                     foreign = pq.read_schema(path).remove_metadata() != SCHEMA.remove_metadata()
                     if foreign or self._stored_ids & set(ids):
                         raise DataError("foreign or overlapping shard")

@@ -8,7 +8,8 @@ time), and rerunning after the first finishes is a cache hit. The kernel drops a
 process dies, so a killed runner never leaves a stale lock. Where ``fcntl`` is missing (Windows), no
 lock is taken.
 
-:func:`locked` is the blocking counterpart for short read-modify-writes of a shared file (the index).
+The blocking counterpart for short read-modify-writes of a shared file is
+:func:`booster.runtime.file_lock.locked`.
 """
 
 from __future__ import annotations
@@ -17,9 +18,7 @@ import json
 import os
 import socket
 import time
-from contextlib import contextmanager
 from pathlib import Path
-from typing import Iterator
 
 
 def lock_path(out_dir: Path) -> Path:
@@ -68,21 +67,3 @@ class StageLock:
             os.close(self._fd)  # closing the descriptor drops the flock
             self._fd = None
 
-
-@contextmanager
-def locked(path: Path) -> Iterator[None]:
-    """Hold an exclusive, *blocking* ``flock`` on ``<path>.lock`` for a short read-modify-write of
-    ``path`` (the workflow index); without ``fcntl`` the block runs unlocked."""
-    try:
-        import fcntl
-    except ImportError:  # pragma: no cover - not POSIX
-        yield
-        return
-    p = Path(path).with_name(Path(path).name + ".lock")
-    p.parent.mkdir(parents=True, exist_ok=True)
-    fd = os.open(p, os.O_RDWR | os.O_CREAT, 0o644)
-    try:
-        fcntl.flock(fd, fcntl.LOCK_EX)
-        yield
-    finally:
-        os.close(fd)

@@ -21,8 +21,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
+from booster.runtime.file_lock import locked
 from booster.workflow.execute import StagePayload, previous_attempt
-from booster.workflow.lock import StageLock, locked
+from booster.workflow.lock import StageLock
 from booster.workflow.outputs import StageOutput, index_path, read_done, read_index, stage_dir, write_json_atomic
 from booster.workflow.spec import ResolvedStage, Workflow
 
@@ -224,7 +225,7 @@ class Scheduler:
         """Read-modify-write of the workflow's index file under its lock (two runners of one workflow
         never lose each other's entries)."""
         path = index_path(self.wf.output_root, self.wf.name)
-        with locked(path):
+        with locked(path.with_name(path.name + ".lock")):
             idx = read_index(self.wf.output_root, self.wf.name)
             idx.update(entries)
             idx["_last_workflow_run"] = self.workflow_run
