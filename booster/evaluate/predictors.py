@@ -67,14 +67,11 @@ def _torch_device(device: str | None) -> str:
 
 
 def _run_model(model, left: np.ndarray, right: np.ndarray, iters: int | None, device: str) -> np.ndarray:
-    import torch
+    """(H, W) float32 disparity of one pair: the one inference path, :func:`booster.models.inference.predict_pair`
+    (eval mode for the call, the model's test-time iterations unless ``iters``)."""
+    from booster.models.inference import predict_pair
 
-    left_t = torch.from_numpy(np.ascontiguousarray(left)).permute(2, 0, 1)[None].float().to(device)  # (1,3,H,W)
-    right_t = torch.from_numpy(np.ascontiguousarray(right)).permute(2, 0, 1)[None].float().to(device)
-    with torch.inference_mode():
-        out = model(left_t, right_t, iters=iters) if iters is not None else model(left_t, right_t)
-    disp = out["disp"] if isinstance(out, dict) else out  # (1,1,H,W)
-    return disp[0, 0].float().cpu().numpy().astype(np.float32)  # (H, W)
+    return predict_pair(model, left, right, iters=iters, device=device).astype(np.float32)
 
 
 TRAIN_RUN_KEYS = ("train_run_id", "mlflow_run_id", "run_id")
