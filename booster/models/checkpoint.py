@@ -10,6 +10,7 @@ import torch
 
 from booster.errors import DataError
 from booster.models.registry import build_model
+from booster.models.state_dict import describe_mismatch
 
 WEIGHTS = "model.safetensors"
 META = "model.json"
@@ -46,24 +47,6 @@ def read_meta(directory: str | Path) -> dict:
     if "name" not in meta or "config" not in meta:
         raise DataError(f"{d / META}: needs 'name' and 'config'")
     return meta
-
-
-def describe_mismatch(model_state: dict[str, torch.Tensor], file_state: dict[str, torch.Tensor], limit: int = 8) -> str:
-    """'' if the two state dicts have the same keys and shapes, else a readable list of differences."""
-    missing = sorted(set(model_state) - set(file_state))
-    unexpected = sorted(set(file_state) - set(model_state))
-    shapes = [f"{k}: checkpoint {tuple(file_state[k].shape)} vs model {tuple(model_state[k].shape)}"
-              for k in sorted(set(model_state) & set(file_state)) if file_state[k].shape != model_state[k].shape]
-    parts = []
-    touched = sorted({".".join(k.split(":")[0].split(".")[:2]) for k in missing + unexpected + shapes})
-    if touched:
-        parts.append(f"modules that differ: {', '.join(touched)}")
-    for label, items in (("missing in checkpoint", missing), ("unexpected in checkpoint", unexpected),
-                         ("shape mismatches", shapes)):
-        if items:
-            more = f" (+{len(items) - limit} more)" if len(items) > limit else ""
-            parts.append(f"{label} ({len(items)}): " + "; ".join(items[:limit]) + more)
-    return "\n".join(parts)
 
 
 def load_weights_into(model, directory: str | Path, map_location: str | torch.device = "cpu") -> None:

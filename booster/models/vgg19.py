@@ -20,6 +20,7 @@ import torch
 import torch.nn as nn
 
 from booster.errors import ConfigError, DataError
+from booster.models.state_dict import describe_mismatch
 
 # torchvision's configuration "E": numbers are conv widths, "M" a 2×2 max-pool.
 VGG19_LAYOUT: list[int | str] = [64, 64, "M", 128, 128, "M", 256, 256, 256, 256, "M",
@@ -87,13 +88,8 @@ def load_vgg19_weights(model: VGG19Features, source: str | Path | dict[str, torc
         raise DataError(f"VGG19 state dict has keys outside features.*/classifier.*: {other[:5]}"
                         f"{' ...' if len(other) > 5 else ''} (is this a torchvision vgg19 file?)")
     features = {k: v for k, v in state.items() if k.startswith("features.")}
-    own = model.state_dict()
-    missing = sorted(set(own) - set(features))
-    unexpected = sorted(set(features) - set(own))
-    shapes = [f"{k}: file {tuple(features[k].shape)} vs model {tuple(own[k].shape)}"
-              for k in sorted(set(own) & set(features)) if features[k].shape != own[k].shape]
-    if missing or unexpected or shapes:
-        raise DataError("VGG19 weights do not match torchvision's vgg19 layout: "
-                        f"missing {missing[:5]}, unexpected {unexpected[:5]}, shape mismatches {shapes[:5]}")
+    diff = describe_mismatch(model.state_dict(), features, limit=5, source="file", sep="; ")
+    if diff:
+        raise DataError(f"VGG19 weights do not match torchvision's vgg19 layout: {diff}")
     model.load_state_dict(features, strict=True)
     return ignored
