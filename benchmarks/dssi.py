@@ -29,6 +29,7 @@ import torch
 
 DENSITY = 0.05  # LiDAR-like: 5 % of the pixels labelled
 ROW_SPACING = 4
+TOP_GAP = 0.3  # rows above the LiDAR's vertical field of view (a KITTI / DrivingStereo frame: about 0.3)
 ABLATION_STEPS = 200  # per run (the recorded ablation in docs/notes/train.md)
 
 
@@ -41,32 +42,39 @@ class Arm:
 
     @property
     def name(self) -> str:
+        if self.units == "dense":
+            return "dense gt (oracle)"
         return "sparse only" if self.beta == 0 else f"sparse + {self.beta:g} DSSI[{self.units}]"
 
     @classmethod
     def parse(cls, text: str) -> "Arm":
-        """``sparse`` or ``UNITS:BETA`` (e.g. ``disparity:1``, ``mono:1``)."""
+        """``sparse``, ``dense`` (the dense ground truth itself: the upper bound) or ``UNITS:BETA``
+        (e.g. ``disparity:1``, ``mono:1``)."""
         if text == "sparse":
             return cls("disparity", 0.0)
+        if text == "dense":
+            return cls("dense", 0.0)
         units, _, beta = text.partition(":")
         return cls(units, float(beta or 1.0))
 
 
 # ------------------------------------------------------------------------------------------ data
-def make_batch(seeds: list[int], height: int = 64, width: int = 128, max_disp: float = 16.0) -> dict[str, torch.Tensor]:
+def make_batch(seeds: list[int], height: int = 64, width: int = 128, max_disp: float = 16.0,
+               top_gap: float = TOP_GAP) -> dict[str, torch.Tensor]:
     """Procedural scenes as one batch: ``left``/``right`` (B,3,H,W) [0,255], ``gt`` (B,1,H,W) dense px,
-    ``disp``/``valid`` (B,1,H,W) the 5 % LiDAR-like labels (0 / False elsewhere), ``mono`` (B,1,H,W) the
-    scene's dense given mono (normalised disparity, [0, 1]), ``dssi`` (B,) True."""
+    ``disp``/``valid`` (B,1,H,W) the 5 % LiDAR-like labels (0 / False elsewhere; none in the top
+    ``top_gap`` of the rows), ``mono`` (B,1,H,W) the scene's dense given mono (normalised disparity,
+    [0, 1]), ``dssi`` (B,) True."""
     from booster.data.procedural import ProceduralConfig, render_scene
+    from booster.data.sparsify import lidar_mask
     from booster.data.torch_dataset import sample_to_item
-    from booster.workflow.stages.data import lidar_mask
 
     cfg = ProceduralConfig(height=height, width=width, max_disp=max_disp, min_objects=2, max_objects=6)
     items = []
     for s in seeds:
         sample = render_scene(s, cfg)
         item = sample_to_item(sample)
-        keep = lidar_mask(sample.shape, DENSITY, ROW_SPACING, seed=10_007 * s + 1)
+        keep = lidar_mask(sample.shape, DENSITY, ROW_SPACING, seed=10_007 * s + 1, top_gap=top_gap)
         item["gt"] = item["disp"]
         item["valid"] = torch.from_numpy(keep)[None].float()
         item["disp"] = item["gt"] * item["valid"]
@@ -123,7 +131,9 @@ def train_arm(arm: Arm, train: dict[str, torch.Tensor], seed: int, steps: int, b
     if init_state is not None:
         model.load_state_dict(init_state)
     model.train()
-    loss_cfg = LossConfig(beta=arm.beta, dssi_units=arm.units)
+    if arm.units == "dense":  # the oracle: every pixel's ground truth, no DSSI
+        train = {**train, "disp": train["gt"], "valid": torch.ones_like(train["gt"])}
+    loss_cfg = LossConfig(beta=arm.beta, dssi_units="disparity" if arm.units == "dense" else arm.units)
     opt = torch.optim.AdamW(model.parameters(), lr=lr, weight_decay=0.05)
     warm = max(1, steps // 10)
     sched = torch.optim.lr_scheduler.LambdaLR(opt, lambda s: min(1.0, (s + 1) / warm))
@@ -161,7 +171,8 @@ def dense_scores(pred: torch.Tensor, gt: torch.Tensor) -> dict[str, float]:
 
 
 def run_ablation(arms: list[Arm], seeds: list[int], steps: int, n_train: int = 24, n_test: int = 8,
-                 size: str = "small", height: int = 64, width: int = 128, warm_start: int = 0, log=print) -> list[dict]:
+                 size: str = "small", height: int = 64, width: int = 128, warm_start: int = 0,
+                 top_gap: float = TOP_GAP, log=print) -> list[dict]:
     """Every arm x seed -> rows ``{arm, seed, epe, d1, d3, epe_ratio (vs the sparse-only arm of that seed),
     seconds, model}``; the first arm should be sparse-only (beta 0) for the ratios.
 
@@ -170,8 +181,8 @@ def run_ablation(arms: list[Arm], seeds: list[int], steps: int, n_train: int = 2
     regime in which the paper applies DSSI (a model that already matches, meeting sparse real data)."""
     import copy
 
-    train = make_batch(list(range(n_train)), height, width)
-    test = make_batch(list(range(100_000, 100_000 + n_test)), height, width)
+    train = make_batch(list(range(n_train)), height, width, top_gap=top_gap)
+    test = make_batch(list(range(100_000, 100_000 + n_test)), height, width, top_gap=top_gap)
     dense = None
     if warm_start:
         dense = make_batch(list(range(50_000, 50_000 + n_train)), height, width)
@@ -188,7 +199,7 @@ def run_ablation(arms: list[Arm], seeds: list[int], steps: int, n_train: int = 2
             t = time.perf_counter()
             model = train_arm(arm, train, seed, steps, size=size, init_state=init)
             scores = dense_scores(predict(model, test), test["gt"])
-            base = scores["epe"] if arm.beta == 0 and base is None else base
+            base = scores["epe"] if arm.beta == 0 and arm.units != "dense" and base is None else base
             row = {"arm": arm.name, "units": arm.units, "beta": arm.beta, "seed": seed, **scores,
                    "epe_ratio": scores["epe"] / base if base else float("nan"),
                    "seconds": time.perf_counter() - t, "model": model}
@@ -216,18 +227,23 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--size", default="small", choices=["tiny", "small"])
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--warm-start", type=int, default=0, help="dense (SceneFlow-like) steps before the arms fine-tune")
+    ap.add_argument("--top-gap", type=float, default=TOP_GAP, help="unlabelled top fraction of the rows (0: uniform)")
+    ap.add_argument("--train-scenes", type=int, default=24)
+    ap.add_argument("--test-scenes", type=int, default=8)
     args = ap.parse_args(argv)
     torch.set_num_threads(args.threads)
     arms = [Arm.parse(a) for a in args.arms.split(",")]
     seeds = [int(s) for s in args.seeds.split(",")]
-    print(f"DSSI benchmark: booster '{args.size}', 64x128 procedural scenes, {DENSITY:.0%} LiDAR-like labels, "
+    print(f"DSSI benchmark: booster '{args.size}', 64x128 procedural scenes, {DENSITY:.0%} LiDAR-like labels "
+          f"(none in the top {args.top_gap:.0%} of the rows), "
           f"dense given mono; torch threads {args.threads} (machine shared: times are indicative only)")
 
     print(f"\nablation: {args.steps} steps, batch 2, {len(seeds)} seeds; held-out dense scores over all pixels")
-    rows = run_ablation(arms, seeds, args.steps, size=args.size, warm_start=args.warm_start)
+    rows = run_ablation(arms, seeds, args.steps, n_train=args.train_scenes, n_test=args.test_scenes, size=args.size,
+                        warm_start=args.warm_start, top_gap=args.top_gap)
 
-    probe = make_batch(list(range(4)))  # sparse-labelled training scenes
-    sparse_model = next(r["model"] for r in rows if r["beta"] == 0 and r["seed"] == seeds[0])
+    probe = make_batch(list(range(4)), top_gap=args.top_gap)  # sparse-labelled training scenes
+    sparse_model = next(r["model"] for r in rows if r["beta"] == 0 and r["units"] != "dense" and r["seed"] == seeds[0])
     models = {"untrained model": build(seeds[0], args.size).eval(), "gt + 1 px smooth noise": None,
               f"sparse-only model ({args.steps} steps)": sparse_model}
     table = ratio_table(models, probe, sorted({1.0} | {a.beta for a in arms if a.beta > 0}))

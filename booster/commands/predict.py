@@ -33,6 +33,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", required=True, help="output folder (created)")
     p.add_argument("--iters", type=int, default=None,
                    help="refinement iterations (default: the model's test_iters; an ONNX graph has its own)")
+    p.add_argument("--scale", type=float, default=1.0,
+                   help="inference scale in (0, 1]: run the model on the pair resized by it and return the disparity "
+                        "at full size, in full-size pixels (for disparities beyond the model's training range)")
     p.add_argument("--device", default="cpu",
                    help="torch device (default cpu); with --onnx, cuda picks onnxruntime's CUDA provider")
     p.add_argument("--half", action="store_true",
@@ -96,6 +99,8 @@ def make_predictor(args: argparse.Namespace):
             if "CUDAExecutionProvider" not in ort.get_available_providers():
                 raise UserError("--device cuda with --onnx needs onnxruntime-gpu (CUDAExecutionProvider not available)")
             providers = ["CUDAExecutionProvider", "CPUExecutionProvider"]
+        if args.scale != 1.0:
+            raise UserError("--scale applies to --checkpoint models; an ONNX graph runs at the size it is given")
         onnx = OnnxPredictor(args.onnx, providers=providers)
         baked = onnx.metadata.get("booster.iters")
         if args.iters is not None and baked is not None and int(baked) != args.iters:
@@ -109,7 +114,7 @@ def make_predictor(args: argparse.Namespace):
         label += f" {str(half_dtype(args.device)).replace('torch.', '')}"
     model = load_checkpoint(args.checkpoint, map_location=args.device)
     return (lambda lefts, rights: predict_batch(model, lefts, rights, iters=args.iters, device=args.device,
-                                                half=args.half)), label
+                                                half=args.half, scale=args.scale)), label
 
 
 def run(args: argparse.Namespace) -> int:

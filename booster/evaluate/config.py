@@ -41,6 +41,8 @@ class EvalConfig(Config):
         "experiment")
 
     iters: int | None = Field(None, description="test-time refinement iterations of the model (None = model default)")
+    scale: float = Field(1.0, gt=0, le=1, description="inference scale of checkpoint models: each pair is resized "
+                         "by it, and the disparity back (booster.models.inference); 1 = full resolution")
     local: bool = Field(False, description="plain loop in this process instead of Ray actors")
     num_workers: int = Field(2, ge=1, description="Ray actors (each takes a shard of pairs at a time)")
     shard_size: int = Field(4, ge=1, description="pairs per Ray task")

@@ -66,12 +66,13 @@ def _torch_device(device: str | None) -> str:
     return "cuda" if torch.cuda.is_available() else "cpu"
 
 
-def _run_model(model, left: np.ndarray, right: np.ndarray, iters: int | None, device: str) -> np.ndarray:
+def _run_model(model, left: np.ndarray, right: np.ndarray, iters: int | None, device: str,
+               scale: float = 1.0) -> np.ndarray:
     """(H, W) float32 disparity of one pair: the one inference path, :func:`booster.models.inference.predict_pair`
-    (eval mode for the call, the model's test-time iterations unless ``iters``)."""
+    (eval mode for the call, the model's test-time iterations unless ``iters``, at inference ``scale``)."""
     from booster.models.inference import predict_pair
 
-    return predict_pair(model, left, right, iters=iters, device=device).astype(np.float32)
+    return predict_pair(model, left, right, iters=iters, device=device, scale=scale).astype(np.float32)
 
 
 TRAIN_RUN_KEYS = ("train_run_id", "mlflow_run_id", "run_id")
@@ -120,7 +121,7 @@ class CheckpointPredictor(Predictor):
     """A checkpoint directory written by ``booster.models.save_checkpoint``."""
 
     def __init__(self, ckpt_dir: str | Path, iters: int | None = None, device: str | None = None,
-                 name: str | None = None):
+                 name: str | None = None, scale: float = 1.0):
         d = Path(ckpt_dir)
         weights = d / "model.safetensors"
         if not weights.is_file() or not (d / "model.json").is_file():
@@ -128,6 +129,7 @@ class CheckpointPredictor(Predictor):
                             f"(written by booster train / save_checkpoint)")
         self.ckpt_dir = str(d)
         self.iters = iters
+        self.scale = float(scale)
         self.device = device
         self.weights_sha256 = sha256_file(weights)
         self.train_run_id = read_train_run_id(d)
@@ -151,18 +153,22 @@ class CheckpointPredictor(Predictor):
 
     def predict(self, left, right):
         self.setup()
-        return _run_model(self._model, left, right, self.iters, self._device)
+        return _run_model(self._model, left, right, self.iters, self._device, self.scale)
 
     def identity(self):
-        return {"kind": "checkpoint", "model": self.model_name, "weights_sha256": self.weights_sha256,
-                "iters": self.iters}
+        ident = {"kind": "checkpoint", "model": self.model_name, "weights_sha256": self.weights_sha256,
+                 "iters": self.iters}
+        if self.scale != 1.0:  # full-scale identities stay as they were (earlier evaluations are reused)
+            ident["scale"] = self.scale
+        return ident
 
 
 class ModulePredictor(Predictor):
     """An in-memory model (``model(left, right, iters) -> {"disp": (B,1,H,W)}``), e.g. a tiny test model."""
 
-    def __init__(self, model, name: str = "module", iters: int | None = None, device: str | None = None):
-        self.model, self.name, self.iters, self.device = model, name, iters, device
+    def __init__(self, model, name: str = "module", iters: int | None = None, device: str | None = None,
+                 scale: float = 1.0):
+        self.model, self.name, self.iters, self.device, self.scale = model, name, iters, device, float(scale)
         self.uses_gpu = True
 
     def setup(self):
@@ -172,13 +178,16 @@ class ModulePredictor(Predictor):
     def predict(self, left, right):
         if not hasattr(self, "_device"):
             self.setup()
-        return _run_model(self.model, left, right, self.iters, self._device)
+        return _run_model(self.model, left, right, self.iters, self._device, self.scale)
 
     def identity(self):
         state = sorted(self.model.state_dict().items())
         weights = digest_chunks(b for k, v in state
                                 for b in (k.encode(), v.detach().cpu().contiguous().numpy().tobytes()))
-        return {"kind": "module", "name": self.name, "weights_sha256": weights, "iters": self.iters}
+        ident = {"kind": "module", "name": self.name, "weights_sha256": weights, "iters": self.iters}
+        if self.scale != 1.0:
+            ident["scale"] = self.scale
+        return ident
 
 
 _SGBM_MODES = {"sgbm": "STEREO_SGBM_MODE_SGBM", "hh": "STEREO_SGBM_MODE_HH",

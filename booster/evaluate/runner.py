@@ -164,6 +164,11 @@ def evaluate_model(predictor: Predictor, benchmark: str | Protocol, cfg: EvalCon
 
         bound = copy.copy(bound)
         bound.iters = cfg.iters
+    if cfg.scale != 1.0 and hasattr(bound, "scale"):  # inference scale of model predictors from the config
+        import copy
+
+        bound = copy.copy(bound)
+        bound.scale = cfg.scale
     loader = loader or loader_for(protocol, root)
     ids = loader.ids()[: cfg.limit] if cfg.limit else loader.ids()
     if not ids:

@@ -3,6 +3,10 @@
 * :func:`predict_pair` one pair; :func:`predict_batch` a batch of same-size pairs in one forward pass.
 * ``half=True`` runs under autocast: float16 on CUDA, bfloat16 on a CPU that supports it
   (:func:`half_dtype` says which, or why not). Outputs are always float32.
+* ``scale`` < 1 runs the model on the pair resized by that factor (antialiased bilinear) and
+  returns the disparity resized back to the input size and divided by ``scale``: pixels of the input. A pair
+  whose disparities exceed what a model was trained on (a close-range scene, a high-resolution camera) is
+  brought into its range; each output pixel then carries the error of a 1/scale coarser grid.
 """
 
 from __future__ import annotations
@@ -11,6 +15,7 @@ import contextlib
 
 import numpy as np
 import torch
+import torch.nn.functional as F
 
 from booster.errors import DataError, UserError
 
@@ -60,30 +65,60 @@ def _check_pair(left: np.ndarray, right: np.ndarray) -> None:
         raise DataError(f"expected (H, W, 3) RGB images, got {left.shape}")
 
 
+def check_scale(scale: float) -> float:
+    """``scale`` as a float in (0, 1]; a UserError naming the value otherwise."""
+    if not 0.0 < float(scale) <= 1.0:
+        raise UserError(f"inference scale must be in (0, 1] (1 = full resolution), got {scale}")
+    return float(scale)
+
+
+def resize_images(images: torch.Tensor, scale: float) -> torch.Tensor:
+    """(B,3,H,W) -> (B,3,round(H*scale),round(W*scale)), antialiased bilinear (``scale`` <= 1)."""
+    h, w = images.shape[-2:]
+    size = (max(1, round(h * scale)), max(1, round(w * scale)))
+    return F.interpolate(images, size=size, mode="bilinear", align_corners=False, antialias=True)
+
+
+def upsample_disparity(disp: torch.Tensor, size: tuple[int, int], scale: float) -> torch.Tensor:
+    """(B,1,h,w) px of the resized pair -> (B,1,*size) px of the input pair: bilinear, divided by ``scale``."""
+    if tuple(disp.shape[-2:]) == tuple(size):
+        return disp / scale
+    return F.interpolate(disp, size=size, mode="bilinear", align_corners=False) / scale
+
+
 @torch.inference_mode()
 def predict_batch(model: torch.nn.Module, lefts: np.ndarray, rights: np.ndarray, iters: int | None = None,
-                  device: str | torch.device = "cpu", half: bool = False) -> np.ndarray:
+                  device: str | torch.device = "cpu", half: bool = False, scale: float = 1.0) -> np.ndarray:
     """Disparities (B, H, W) float32 px of the left views, for uint8 RGB ``lefts``/``rights`` (B, H, W, 3).
 
+    ``scale`` in (0, 1]: run the model at that fraction of the resolution (see the module docstring).
     The model is put in eval mode for the call and restored afterwards.
     """
     _check_pair(lefts, rights)
     if lefts.ndim != 4:
         raise DataError(f"expected a batch (B, H, W, 3), got {lefts.shape}")
+    scale = check_scale(scale)
+    left, right = to_batch(lefts).to(device), to_batch(rights).to(device)  # (B,3,H,W)
+    size = tuple(left.shape[-2:])
+    if scale != 1.0:
+        left, right = resize_images(left, scale), resize_images(right, scale)  # (B,3,h,w)
     was_training = model.training
     model.eval()
     try:
         with _autocast(device, half):
-            out = model(to_batch(lefts).to(device), to_batch(rights).to(device), iters=iters)
+            out = model(left, right, iters=iters)
     finally:
         model.train(was_training)
-    return out["disp"][:, 0].float().cpu().numpy()
+    disp = out["disp"].float()  # (B,1,h,w) px of the resized pair
+    if scale != 1.0:
+        disp = upsample_disparity(disp, size, scale)  # (B,1,H,W) px of the input
+    return disp[:, 0].cpu().numpy()
 
 
 def predict_pair(model: torch.nn.Module, left: np.ndarray, right: np.ndarray, iters: int | None = None,
-                 device: str | torch.device = "cpu", half: bool = False) -> np.ndarray:
+                 device: str | torch.device = "cpu", half: bool = False, scale: float = 1.0) -> np.ndarray:
     """Disparity of the left view, (H, W) float32 px, for uint8 RGB ``left``/``right`` (H, W, 3)."""
     _check_pair(left, right)
     if left.ndim != 3:
         raise DataError(f"expected (H, W, 3) RGB images, got {left.shape}")
-    return predict_batch(model, left[None], right[None], iters=iters, device=device, half=half)[0]
+    return predict_batch(model, left[None], right[None], iters=iters, device=device, half=half, scale=scale)[0]

@@ -52,7 +52,8 @@ def evaluate(cfg: EvaluateStageConfig, inputs, ctx):
             raise ValueError("predictor 'checkpoint' needs the input 'checkpoint' (a train stage)")
         o = inputs["checkpoint"]
         ckpt = o.path / o.result["checkpoint"]
-        predictor = CheckpointPredictor(ckpt, iters=cfg.eval.iters, device=cfg.eval.device, name=f"{o.stage_id}")
+        predictor = CheckpointPredictor(ckpt, iters=cfg.eval.iters, device=cfg.eval.device, name=f"{o.stage_id}",
+                                        scale=cfg.eval.scale)
     else:
         predictor = SGBMPredictor(cfg.eval.sgbm)
     ecfg = cfg.eval if ctx.tracking_uri else cfg.eval.model_copy(update={"mlflow": False})
