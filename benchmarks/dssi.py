@@ -1,20 +1,23 @@
 """How hard DSSI pulls, and whether it helps: the evidence behind ``LossConfig.dssi_units`` and ``beta``.
 
 1. **Gradient ratio** ``||d(beta L_DSSI)/d pred|| / ||d L_sparse/d pred||`` on sparse-labelled batches
-   (procedural scenes, 5 % LiDAR-like labels from ``lidar_mask``, the scenes' dense given mono), for the
+   (procedural scenes, 5 % LiDAR-like labels from ``lidar_mask`` with none in the top ``--top-gap`` (0.3) of the
+   rows, as above a KITTI-like LiDAR's field of view; the scenes' dense given mono), for the
    DSSI units ``mono`` (the paper's formula as written: squared units of the [0, 1] mono map) and
    ``disparity`` (that loss times sg(var(pred) / var(mono)): squared pixels, like L_sparse's pixels), at
    three predictions: an untrained ``small`` booster model, the ground truth plus 1 px of smooth noise, and
    the model after the sparse-only arm of the ablation.
 2. **Ablation** on the same kind of data: the ``small`` booster model trained from scratch with sparse
    labels only (beta = 0) against sparse + DSSI (each unit, each beta), two seeds each, scored on held-out
-   scenes over **all** pixels (labelled in training or not): dense EPE and the > 1 px / > 3 px rates.
+   scenes over **all** pixels (labelled in training or not): dense EPE and the > 1 px / > 3 px rates. The arm
+   ``dense`` trains on the dense ground truth instead: the upper bound of any label completion.
 
 The ablation arms share everything but the loss (same scenes, same model init and batch order per seed),
 so the EPE ratio against the sparse-only arm of the same seed is the measure; absolute figures depend on
 the (shared, 2-core) machine only through time, not value.
 
-    PYTHONPATH=$PWD .venv/bin/python benchmarks/dssi.py                  # as recorded (--seeds 0 and 1)
+    PYTHONPATH=$PWD .venv/bin/python benchmarks/dssi.py --arms sparse,dense,disparity:1,disparity:4 --threads 2
+    PYTHONPATH=$PWD .venv/bin/python benchmarks/dssi.py --size tiny --arms sparse,dense,disparity:1,disparity:0.5
     PYTHONPATH=$PWD .venv/bin/python benchmarks/dssi.py --steps 60 --arms sparse,disparity:1
 """
 

@@ -136,6 +136,12 @@ class TrainConfig(Config):
         return self
 
     @property
+    def cpu_threads(self) -> int:
+        """torch intra-op threads of a CPU worker: its whole ``cpus_per_worker`` (at least 1). Set explicitly
+        because Ray caps OMP_NUM_THREADS of a task at its CPU request, which for a fractional request is 1."""
+        return max(1, int(self.cpus_per_worker))
+
+    @property
     def use_bn_sync(self) -> bool:
         """Whether BatchNorm statistics are synchronised across workers (GPU data parallel only)."""
         if self.freeze_bn or self.sync_bn == "off":

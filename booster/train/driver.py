@@ -56,7 +56,7 @@ def train_loop(config: dict[str, Any]) -> None:
         device = ray.train.torch.get_device()
     else:
         device = torch.device("cpu")
-        torch.set_num_threads(max(1, int(cfg.cpus_per_worker)))
+        torch.set_num_threads(cfg.cpu_threads)
 
     def report(metrics: dict[str, Any], path: str | None) -> None:
         if path is None:

@@ -65,6 +65,10 @@ def run_local(cfg: TrainConfig | None, config_path: str | None = None, resume: s
         last.update(metrics, checkpoint=path)
 
     sink = ttrack.MetricSink(run_id, uri) if run_id else None
+    if not cfg.use_gpu:
+        import torch
+
+        torch.set_num_threads(cfg.cpu_threads)  # this process may be a Ray task capped at one thread
     try:
         train_worker(cfg, WorkerContext(report=report, log_metrics=sink, checkpoint_root=str(run_dir),
                                          train_run_id=run_id, restore_dir=str(restore) if restore else None))

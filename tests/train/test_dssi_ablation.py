@@ -1,0 +1,36 @@
+"""The DSSI ablation's direction (benchmarks/dssi.py, recorded in docs/notes/train.md): on procedural scenes with
+5 % LiDAR-like labels that miss the top 30 % of the rows (above a KITTI-like LiDAR's field of view) and a dense
+given mono map, a model trained with sparse L1 + beta * DSSI is closer to the dense ground truth of held-out
+scenes, over all their pixels, than the same model trained with the sparse L1 alone, for each of two seeds."""
+
+import importlib.util
+import sys
+from pathlib import Path
+
+import pytest
+
+BENCH = Path(__file__).resolve().parents[2] / "benchmarks" / "dssi.py"
+
+
+def load_bench():
+    spec = importlib.util.spec_from_file_location("dssi_bench", BENCH)
+    mod = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = mod  # its dataclasses look their module up there
+    spec.loader.exec_module(mod)
+    return mod
+
+
+@pytest.mark.slow
+def test_sparse_plus_dssi_beats_sparse_only_on_held_out_dense_epe_for_both_seeds():
+    import torch
+
+    from booster.train.config import LossConfig
+
+    bench = load_bench()
+    torch.set_num_threads(1)
+    beta = LossConfig().beta  # the default the ablation chose
+    arms = [bench.Arm("disparity", 0.0), bench.Arm(LossConfig().dssi_units, beta)]
+    rows = bench.run_ablation(arms, seeds=[0, 1], steps=bench.ABLATION_STEPS, size="tiny", log=lambda *_: None)
+    for seed in (0, 1):
+        sparse, dssi = (next(r for r in rows if r["seed"] == seed and r["beta"] == b) for b in (0.0, beta))
+        assert dssi["epe"] < sparse["epe"], (seed, sparse["epe"], dssi["epe"])
