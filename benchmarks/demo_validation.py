@@ -39,7 +39,7 @@ def score(model, scenes, iters: int, scale: float) -> dict[str, float]:
     rows = []
     for s in scenes:
         pred = predict_pair(model, s.left, s.right, iters=iters, scale=scale)
-        rows.append(image_stats(pred, s.disp, eval_mask(s.disp)).as_row())
+        rows.append(image_stats(pred, s.disp, eval_mask(s.disp)).to_row())
     agg = aggregate_per_image(rows)
     return {"epe": agg["epe"], "d1": agg["d1"], "bad2": agg["bad_2"]}
 

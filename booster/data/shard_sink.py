@@ -5,9 +5,9 @@ A worker turns a batch of encoded rows into one complete shard with :func:`write
 * the name is derived from the store hash and the shard's ids, ``shard-<store8>-<ids16>.parquet``, so
   writers never coordinate, two jobs on disjoint inputs never collide, and a retried task (same rows)
   writes the same name with the same bytes;
-* the Parquet file is built in memory, its sha256 taken from those bytes (no re-read), written to a
-  hidden temporary name (``.shard-….tmp-<uuid>``), fsynced and renamed: a crash leaves only a hidden
-  temp file, never a half shard that looks whole.
+* the Parquet file is written to a hidden temporary name (``.shard-….tmp-<uuid>``), its sha256 taken
+  from the bytes as they are written (no re-read, no second copy in memory), fsynced and renamed: a crash
+  leaves only a hidden temp file, never a half shard that looks whole.
 
 The driver keeps a :class:`ManifestAssembler`: it opens (or resumes) the store, knows the ids already
 done, takes the :class:`~booster.data.manifest.ShardInfo` and rejects the writers return, and merges
@@ -23,7 +23,6 @@ manifest (a kill between rename and merge) is adopted after checking its schema 
 
 from __future__ import annotations
 
-import os
 import re
 import time
 import uuid
@@ -39,13 +38,12 @@ from booster.data.manifest import (
     Manifest,
     Reject,
     ShardInfo,
-    fsync_dir,
     read_manifest,
     sha256_file,
     write_manifest,
 )
-from booster.data.schema import COMPRESSION, SCHEMA, SCHEMA_VERSION
-from booster.data.store_writer import read_ids_sources
+from booster.data.schema import SCHEMA, SCHEMA_VERSION
+from booster.data.store_writer import read_ids_sources, write_table_durably
 from booster.errors import DataError
 from booster.runtime.digest import digest_bytes
 from booster.runtime.file_lock import locked
@@ -77,20 +75,9 @@ def write_named_shard(out_dir: str | Path, rows: list[dict], store_hash: str,
         table = pa.Table.from_pylist(rows, schema=SCHEMA)
     except (pa.ArrowException, TypeError, ValueError) as err:
         raise DataError(f"shard {name}: rows do not fit the store schema ({err})") from None
-    sink = pa.BufferOutputStream()
-    pq.write_table(table, sink, row_group_size=max(1, int(row_group_size)), compression=COMPRESSION,
-                   use_dictionary=["source"], write_page_checksum=True,
-                   write_statistics=["id", "source", "height", "width"])
-    buf = sink.getvalue()  # pa.Buffer: the whole file
-    sha = digest_bytes(memoryview(buf))
     tmp = out_dir / f".{name}{TMP_MARK}{uuid.uuid4().hex[:12]}"
-    with open(tmp, "wb") as f:
-        f.write(memoryview(buf))
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, out_dir / name)
-    fsync_dir(out_dir)
-    return ShardInfo(name=name, rows=len(rows), sha256=sha, size_bytes=buf.size)
+    sha, size = write_table_durably(table, tmp, out_dir / name, row_group_size)
+    return ShardInfo(name=name, rows=len(rows), sha256=sha, size_bytes=size)
 
 
 class ManifestAssembler:

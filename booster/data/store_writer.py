@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import hashlib
 import os
 import re
 import warnings
@@ -33,18 +34,57 @@ def shard_name(index: int) -> str:
     return f"shard-{index:05d}.parquet"
 
 
-def write_shard(path: Path, rows: list[dict], row_group_size: int) -> None:
-    """Write rows to ``path`` via ``path.tmp`` + fsync + rename: a crash leaves only a ``.tmp`` file."""
-    tmp = path.with_name(path.name + TMP_SUFFIX)
-    table = pa.Table.from_pylist(rows, schema=SCHEMA)
-    pq.write_table(
-        table, tmp, row_group_size=row_group_size, compression=COMPRESSION, use_dictionary=["source"],
-        write_page_checksum=True, write_statistics=["id", "source", "height", "width"],
-    )
-    with open(tmp, "rb+") as f:
-        os.fsync(f.fileno())
+class _HashingWriter:
+    """A write-only file object for ``pq.write_table``: each chunk goes to the file and into a sha256, so a
+    shard's checksum costs no second copy of its bytes in memory and no re-read."""
+
+    def __init__(self, raw):
+        self.raw, self.sha, self.size, self.closed = raw, hashlib.sha256(), 0, False
+
+    def write(self, data) -> int:
+        self.sha.update(data)
+        self.size += len(data)
+        return self.raw.write(data)
+
+    def tell(self) -> int:
+        return self.size
+
+    def flush(self) -> None:
+        self.raw.flush()
+
+    def writable(self) -> bool:
+        return True
+
+    def readable(self) -> bool:
+        return False
+
+    def seekable(self) -> bool:
+        return False
+
+    def close(self) -> None:  # the caller closes the real file after its fsync
+        self.closed = True
+
+
+def write_table_durably(table: pa.Table, tmp: Path, path: Path, row_group_size: int) -> tuple[str, int]:
+    """Write ``table`` as Parquet to ``tmp``, fsync it, rename it to ``path`` and fsync the folder: a crash
+    leaves only ``tmp``, never a partial file under ``path``. Returns (sha256 hex, size in bytes) of the
+    bytes written, hashed as they are written."""
+    with open(tmp, "wb", buffering=0) as raw:
+        out = _HashingWriter(raw)
+        pq.write_table(
+            table, out, row_group_size=max(1, int(row_group_size)), compression=COMPRESSION,
+            use_dictionary=["source"], write_page_checksum=True, write_statistics=["id", "source", "height", "width"],
+        )
+        os.fsync(raw.fileno())
     os.replace(tmp, path)
     fsync_dir(path.parent)
+    return out.sha.hexdigest(), out.size
+
+
+def write_shard(path: Path, rows: list[dict], row_group_size: int) -> tuple[str, int]:
+    """Write rows to ``path`` via ``path.tmp`` (see :func:`write_table_durably`); returns (sha256, size)."""
+    table = pa.Table.from_pylist(rows, schema=SCHEMA)
+    return write_table_durably(table, path.with_name(path.name + TMP_SUFFIX), path, row_group_size)
 
 
 def read_ids_sources(path: Path) -> tuple[list[str], list[str]]:
@@ -182,9 +222,8 @@ class StoreWriter:
         if self._buffer:
             name = shard_name(self._next_index)
             path = self.out_dir / name
-            write_shard(path, self._buffer, self.row_group_size)
-            info = ShardInfo(name=name, rows=len(self._buffer), sha256=sha256_file(path),
-                             size_bytes=path.stat().st_size)
+            sha, size = write_shard(path, self._buffer, self.row_group_size)
+            info = ShardInfo(name=name, rows=len(self._buffer), sha256=sha, size_bytes=size)
             self.manifest.shards.append(info)
             self._sources.update(r["source"] for r in self._buffer)
             self._stored_ids |= self._buffer_ids

@@ -134,9 +134,12 @@ CRASH_SCRIPT = textwrap.dedent("""
     def crashing_write_table(table, where, **kw):
         calls["shards"] += 1
         if mode == "mid-shard" and calls["shards"] == 3:
-            real_write_table(table, where, **kw)
-            data = open(where, "rb").read()
-            open(where, "wb").write(data[: len(data) // 2])  # half a file on disk, then the process dies
+            import pyarrow as pa
+            buf = pa.BufferOutputStream()
+            real_write_table(table, buf, **kw)
+            data = buf.getvalue().to_pybytes()
+            where.write(data[: len(data) // 2])  # half a file on disk, then the process dies
+            where.flush()
             os._exit(3)
         return real_write_table(table, where, **kw)
 
