@@ -40,6 +40,10 @@ def build_store(root: Path, n: int, h: int, w: int) -> Path:
 STEPS: dict[str, dict] = {
     "reference": {"model": {"refinement": {"kernels": "reference"}}, "train": {"iters": 6}},
     "fast": {"model": {"refinement": {"kernels": "fast"}}, "train": {"iters": 3}},
+    "fast-6": {"model": {"refinement": {"kernels": "fast"}}, "train": {"iters": 6}},
+    # the demo's step before the thread fix: its train stage is a Ray task with a fractional CPU request, which
+    # Ray caps at OMP_NUM_THREADS=1, and local training did not raise it (now: TrainConfig.cpu_threads)
+    "reference-1thread": {"model": {"refinement": {"kernels": "reference"}}, "train": {"iters": 6}, "threads": 1},
 }
 
 
@@ -137,7 +141,9 @@ def main() -> None:
             cpus: dict[str, list[float]] = {k: [] for k in STEPS}
             for r in range(args.repeat):
                 for step in STEPS:  # interleaved, so a change in machine load hits both alike
+                    torch.set_num_threads(STEPS[step].get("threads", args.threads))
                     s, c, n = bench_train(config(model, step), tmp / f"ck-{model}-{step}-{r}")
+                    torch.set_num_threads(args.threads)
                     secs[step].append(s)
                     cpus[step].append(c)
                     print(f"  {model:10s} {step:9s} run {r + 1}: {s:7.3f} s/step wall, {c:7.3f} CPU-s/step  "

@@ -102,8 +102,9 @@ def _bits(mask: np.ndarray | None) -> bytes | None:
     return None if mask is None else np.packbits(np.ascontiguousarray(mask, dtype=bool).ravel()).tobytes()
 
 
-def encode_sample(sample: StereoSample) -> dict[str, Any]:
-    """A validated sample -> one row (dict of plain Python values) of :data:`SCHEMA`."""
+def encode_sample(sample: StereoSample, store_mono: bool = True) -> dict[str, Any]:
+    """A validated sample -> one row (dict of plain Python values) of :data:`SCHEMA`. ``store_mono=False``
+    leaves the mono column null when the reader can derive it (:func:`derived_mono`: a DiffMFS sample)."""
     try:
         sample.validate()
     except ValueError as err:
@@ -123,7 +124,8 @@ def encode_sample(sample: StereoSample) -> dict[str, Any]:
         "disp": _f32(sample.disp),
         "valid": _bits(sample.valid),
         "nonocc": _bits(sample.nonocc),
-        "mono": _f32(sample.mono),
+        "mono": None if not store_mono and derived_mono(sample.disp, sample.provenance) is not None
+        else _f32(sample.mono),
         "provenance": prov,
     }
 
@@ -206,8 +208,19 @@ def decode_bits(data, h: int, w: int, what: str) -> np.ndarray | None:
     return np.unpackbits(packed, count=h * w).reshape(h, w).view(bool)
 
 
+def derived_mono(disp: np.ndarray | None, provenance: Mapping[str, Any]) -> np.ndarray | None:
+    """The mono map of a DiffMFS sample stored without one: its disparity is ``alpha * mono`` by construction
+    (``provenance.alpha``, :func:`booster.generate.scaling.scale_disparity`), so ``mono = disp / alpha`` (to
+    float32 rounding). None for any other sample."""
+    alpha = provenance.get("alpha") if provenance.get("generator") == "diffmfs" else None
+    if disp is None or not isinstance(alpha, (int, float)) or not alpha > 0:
+        return None
+    return (disp / np.float32(alpha)).astype(np.float32)
+
+
 def decode_row(row: Mapping[str, Any], where: str = "store row") -> StereoSample:
-    """One row of :data:`SCHEMA` (bytes or Arrow buffers as values) -> :class:`StereoSample`."""
+    """One row of :data:`SCHEMA` (bytes or Arrow buffers as values) -> :class:`StereoSample`. A DiffMFS row
+    without a mono column gets the mono map its disparity implies (:func:`derived_mono`)."""
     h, w = int(row["height"]), int(row["width"])
     what = f"{where} '{row['id']}'"
     prov = row["provenance"]
@@ -215,14 +228,16 @@ def decode_row(row: Mapping[str, Any], where: str = "store row") -> StereoSample
         provenance = json.loads(prov) if prov else {}
     except json.JSONDecodeError as err:
         raise DataError(f"{what}: provenance is not valid JSON ({err})") from None
+    disp = decode_f32(row.get("disp"), h, w, f"{what} disp")
+    mono = decode_f32(row.get("mono"), h, w, f"{what} mono")
     return StereoSample(
         id=str(row["id"]),
         source=str(row["source"]),
         left=decode_png(row["left"], h, w, f"{what} left"),
         right=decode_png(row["right"], h, w, f"{what} right"),
-        disp=decode_f32(row.get("disp"), h, w, f"{what} disp"),
+        disp=disp,
         valid=decode_bits(row.get("valid"), h, w, f"{what} valid"),
         nonocc=decode_bits(row.get("nonocc"), h, w, f"{what} nonocc"),
-        mono=decode_f32(row.get("mono"), h, w, f"{what} mono"),
+        mono=mono if mono is not None else derived_mono(disp, provenance),
         provenance=provenance,
     )

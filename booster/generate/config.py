@@ -132,8 +132,10 @@ class GenerateConfig(Config):
     max_pixels: int = Field(150_000_000, ge=1, description="images with more pixels (per the file header) are "
                                                           "rejected before decoding (decompression bombs)")
     shard_size: int = Field(64, ge=1)
-    store_mono: bool = Field(True, description="store the mono map (a third of a sample's bytes; for DiffMFS it "
-                                               "equals disp / provenance.alpha, so false loses nothing)")
+    store_mono: bool = Field(False, description="store the mono map as its own column (a third of a sample's "
+                                                "bytes). It equals disp / provenance.alpha, and the store reader "
+                                                "derives it from that when the column is null, so false (the "
+                                                "default) loses nothing; samples in memory always carry it")
     # Ray fan-out
     cpus_per_worker: float = Field(0.5, gt=0.0)
     gpus_per_worker: float | None = Field(None, ge=0.0, description="None: 1 if the cluster has GPUs, else 0")

@@ -82,7 +82,7 @@ def assemble(sample_id: str, image: np.ndarray, wp: Warped, right: np.ndarray, c
         prov.update(extra_prov)
     return StereoSample(id=sample_id, source=config.source, left=np.asarray(image, np.uint8).copy(),
                         right=np.asarray(right, np.uint8), disp=disp, valid=valid, nonocc=wp.nonocc.copy(),
-                        mono=wp.mono.astype(np.float32) if config.store_mono else None,
+                        mono=wp.mono.astype(np.float32),
                         provenance=prov).validate()
 
 

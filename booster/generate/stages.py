@@ -240,7 +240,7 @@ class InpaintStage:
             row = None
             if s is not None and not errs[i]:
                 try:
-                    row = encode_sample(s)
+                    row = encode_sample(s, store_mono=self.cfg.store_mono)
                 except Exception as err:  # noqa: BLE001
                     errs[i] = f"encode failed: {_reason(err)}"
             rows.append(row or _row_placeholder(str(batch["id"][i])))

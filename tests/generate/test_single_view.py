@@ -79,12 +79,20 @@ def test_ea_changes_only_hole_content_not_ground_truth():
     assert (a.sample.right[outside] == b.sample.right[outside]).all()
 
 
-def test_store_mono_off_drops_the_redundant_column():
+def test_store_mono_off_leaves_the_column_null_and_the_reader_derives_it():
+    from booster.data.schema import decode_row, encode_sample
+
     img, mono = _scene()
-    cfg = GenerateConfig(depth="given", inpaint="telea", dmin=10, dmax=20, unit="px", store_mono=False)
+    cfg = GenerateConfig(depth="given", inpaint="telea", dmin=10, dmax=20, unit="px")
+    assert cfg.store_mono is False  # the default: the column would repeat disp / alpha
     s = single_view_to_stereo(img, mono, cfg, "q")
-    assert s.mono is None
-    np.testing.assert_allclose(s.disp / s.provenance["alpha"], mono, rtol=1e-6)
+    assert s.mono is not None  # in memory the sample keeps its mono map
+    np.testing.assert_allclose(s.disp / s.provenance["alpha"], s.mono, rtol=1e-6)
+    row = encode_sample(s, store_mono=False)
+    assert row["mono"] is None and encode_sample(s)["mono"] is not None
+    back = decode_row(row)
+    assert back.mono.dtype == np.float32
+    np.testing.assert_allclose(back.mono, s.mono, rtol=1e-6, atol=1e-7)  # what storing the column would give
 
 
 def test_presets_load():

@@ -65,5 +65,7 @@ def test_columns_are_arrays_and_a_bad_row_carries_its_reason_to_the_writer(tmp_p
         img, depth, _ = load_item(it, cfg, PROC)
         want = single_view_to_stereo(img, depth, cfg, it["id"])
         s = got[it["id"]]
-        for f in ("left", "right", "disp", "nonocc", "mono"):
+        for f in ("left", "right", "disp", "nonocc"):
             assert np.array_equal(getattr(s, f), getattr(want, f)), f
+        # mono is not stored (store_mono: false); the reader derives disp / alpha, equal to float32 rounding
+        np.testing.assert_allclose(s.mono, want.mono, rtol=1e-6, atol=1e-7)
