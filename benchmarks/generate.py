@@ -83,7 +83,7 @@ def plain_loop(items, cfg, out: Path) -> tuple[float, dict]:
         t3 = time.perf_counter()
         sample = assemble(it["id"], img, wp, right, cfg, "given", prov)
         t4 = time.perf_counter()
-        rows.append(encode_sample(sample))
+        rows.append(encode_sample(sample, store_mono=cfg.store_mono))
         t5 = time.perf_counter()
         if len(rows) == cfg.shard_size:
             write_named_shard(out, rows, STORE_HASH)
@@ -123,7 +123,8 @@ def ray_run(items, cfg, out: Path, workers: int) -> dict:
     return stats
 
 
-def bench_size(tmp: Path, n: int, h: int, w: int, repeats: int, cpus_per_worker: float) -> dict:
+def bench_size(tmp: Path, n: int, h: int, w: int, repeats: int, cpus_per_worker: float,
+               shard_size: int = 16) -> dict:
     from booster.generate.config import GenerateConfig
     from booster.generate.inputs import file_items
 
@@ -132,7 +133,7 @@ def bench_size(tmp: Path, n: int, h: int, w: int, repeats: int, cpus_per_worker:
     items = file_items(root)
     # cpus_per_worker equal to the read tasks' 0.25: Ray fuses read -> warp -> fill -> encode into the
     # inpaint actor, so the arrays cross no process boundary before the writer
-    cfg = GenerateConfig(depth="given", inpaint="telea", ea=True, shard_size=16, batch_size=4,
+    cfg = GenerateConfig(depth="given", inpaint="telea", ea=True, shard_size=shard_size, batch_size=4,
                          cpus_per_worker=cpus_per_worker)
     plain_loop(items[:2], cfg, tmp / f"warm{h}")  # compile/load the warp kernel, cv2 and PNG paths once
     print(f"\n== {n} images {w}x{h}, depth given, telea, EA on, shard_size {cfg.shard_size}, "
@@ -272,6 +273,8 @@ def main() -> int:
     ap.add_argument("--sizes", default="240x320,480x640", help="HxW list")
     ap.add_argument("--repeats", type=int, default=1)
     ap.add_argument("--cpus-per-worker", type=float, default=0.25)
+    ap.add_argument("--shard-size", type=int, default=16,
+                    help="rows per shard (GenerateConfig's default is 64; fixed per-shard costs amortise over it)")
     ap.add_argument("--encode", action="store_true", help="also measure the encode choices")
     ap.add_argument("--models", action="store_true",
                     help="also time Depth Anything V2-S and one SD-2 inpainting UNet step on CPU (slow, ~4 GB)")
@@ -286,7 +289,7 @@ def main() -> int:
         summary = {}
         for size in args.sizes.split(","):
             h, w = (int(v) for v in size.split("x"))
-            summary[size] = bench_size(tmp, args.n, h, w, args.repeats, args.cpus_per_worker)
+            summary[size] = bench_size(tmp, args.n, h, w, args.repeats, args.cpus_per_worker, args.shard_size)
         ray.shutdown()
         print("\n== summary (steady-state Ray rate / plain loop rate of the same repeat; goals 0.85 and 1.6; "
               "writing <= 10 %)")

@@ -45,7 +45,7 @@ defaults:
       num_workers: 0
       use_gpu: false
       workers: 1
-      cpus_per_worker: 1.0
+      cpus_per_worker: 2.0  # torch threads of the local training (the 2 cores of the demo machine)
   evaluate:
     benchmarks: [procedural, middlebury-motorcycle]
     benchmark_options: {procedural: {count: 8, height: "${height}", width: "${width}"}}
