@@ -68,3 +68,16 @@ def test_scale_outside_0_1_is_refused(bad):
     left, right = shifted_pair(8)
     with pytest.raises(UserError, match="inference scale"):
         predict_pair(GlobalShift(), left, right, scale=bad)
+
+
+def test_an_evaluation_at_another_scale_is_another_evaluation():
+    from booster.evaluate.predictors import ModulePredictor
+
+    model = torch.nn.Conv2d(3, 1, 1)
+    full, half = ModulePredictor(model), ModulePredictor(model, scale=0.5)
+    assert "scale" not in full.identity()  # full-scale identities are as before: earlier evaluations stay reusable
+    assert half.identity()["scale"] == 0.5 and half.identity() != full.identity()
+    left, right = shifted_pair(16)
+    model = GlobalShift()
+    assert np.allclose(ModulePredictor(model, scale=0.5).predict(left, right), 16.0)
+    assert model.seen == [(48, 96)]

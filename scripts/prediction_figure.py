@@ -1,0 +1,82 @@
+"""Predictions next to SGBM's, on the real motorcycle pair and on DiffMFS pairs (docs/img/predictions_vs_sgbm.png).
+
+    .venv/bin/python scripts/prediction_figure.py --checkpoint demo=CKPT [--checkpoint hour=CKPT2] \\
+        [--out docs/img/predictions_vs_sgbm.png] [--diffmfs 2]
+
+One row per pair: left image | ground truth | SGBM | each checkpoint, all disparities on the ground truth's
+colour scale (invalid = black), each prediction labelled with its EPE and D1 over every finite ground-truth
+pixel (invalid predictions count as errors, as in the benchmarks). The DiffMFS pairs are made the way
+`booster generate` makes them (given depth, edge-aware warp, TELEA fill) from procedural single-view images
+textured with scikit-image's photographs, at seeds no training store uses.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import numpy as np
+
+
+def pairs(n_diffmfs: int) -> list[tuple[str, np.ndarray, np.ndarray, np.ndarray]]:
+    """(name, left, right, gt disparity with non-finite = invalid) for the motorcycle pair and n DiffMFS pairs."""
+    from skimage.data import stereo_motorcycle
+
+    from booster.data.procedural import ProceduralConfig, single_view_image
+    from booster.generate.config import GenerateConfig
+    from booster.generate.single_view import single_view_to_stereo
+
+    left, right, disp = stereo_motorcycle()
+    out = [("motorcycle (real, test set)", left, right, np.asarray(disp, np.float32))]
+    cfg = GenerateConfig(depth="given", inpaint="telea", ea=True, dmin=8.0, dmax=40.0, unit="px", seed=0)
+    pc = ProceduralConfig(height=256, width=384)
+    for k in range(n_diffmfs):
+        seed = 3_000_000 + k
+        img, mono = single_view_image(seed, pc)
+        s = single_view_to_stereo(img, mono, cfg, f"figure-{seed}")
+        out.append((f"DiffMFS from a photo-textured view (seed {seed})", s.left, s.right, s.disp))
+    return out
+
+
+def scores(pred: np.ndarray, gt: np.ndarray) -> str:
+    from booster.evaluate.metrics import aggregate_per_image, eval_mask, image_stats
+
+    m = aggregate_per_image([image_stats(pred, gt, eval_mask(gt)).to_row()])
+    return f"EPE {m['epe']:.2f} D1 {m['d1']:.1f}%"
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--checkpoint", action="append", default=[], metavar="LABEL=DIR",
+                    help="a model to show (repeat); LABEL is its column caption")
+    ap.add_argument("--out", default="docs/img/predictions_vs_sgbm.png")
+    ap.add_argument("--diffmfs", type=int, default=2, help="DiffMFS pairs below the motorcycle pair")
+    args = ap.parse_args()
+
+    from booster.evaluate.predictors import SGBMPredictor
+    from booster.evaluate.protocols import get_protocol
+    from booster.models import load_checkpoint
+    from booster.models.inference import predict_pair
+    from booster.viz import colorize_disparity, image_grid, save_png
+
+    models = []
+    for spec in args.checkpoint:
+        label, _, path = spec.partition("=")
+        models.append((label, load_checkpoint(path)))
+    rows, labels = [], []
+    for name, left, right, gt in pairs(args.diffmfs):
+        valid = np.isfinite(gt) & (gt > 0)
+        lo, hi = np.percentile(gt[valid], [1, 99])
+        sgbm = SGBMPredictor().bind(get_protocol("motorcycle" if name.startswith("motorcycle") else "procedural"))
+        preds = [("SGBM", sgbm.predict(left, right))]
+        preds += [(label, predict_pair(model, left, right)) for label, model in models]
+        rows.append([left, colorize_disparity(np.where(valid, gt, 0), lo, hi)]
+                    + [colorize_disparity(p, lo, hi) for _, p in preds])
+        labels.append(f"{name}: left | ground truth | " + " | ".join(f"{k} ({scores(p, gt)})" for k, p in preds))
+        print(labels[-1], flush=True)
+    out = save_png(Path(args.out), image_grid(rows, labels))
+    print(f"wrote {out}")
+
+
+if __name__ == "__main__":
+    main()
