@@ -38,6 +38,18 @@ def pairs(n_diffmfs: int) -> list[tuple[str, np.ndarray, np.ndarray, np.ndarray]
     return out
 
 
+def caption(tile: np.ndarray, text: str) -> np.ndarray:
+    """A copy of ``tile`` (H, W, 3) uint8 with ``text`` on a dark strip along its top edge."""
+    import cv2
+
+    out = np.ascontiguousarray(tile.copy())
+    scale = max(0.4, tile.shape[1] / 900)
+    (tw, th), _ = cv2.getTextSize(text, cv2.FONT_HERSHEY_SIMPLEX, scale, 1)
+    cv2.rectangle(out, (0, 0), (min(out.shape[1], tw + 8), th + 10), (0, 0, 0), -1)
+    cv2.putText(out, text, (4, th + 4), cv2.FONT_HERSHEY_SIMPLEX, scale, (255, 255, 255), 1, cv2.LINE_AA)
+    return out
+
+
 def scores(pred: np.ndarray, gt: np.ndarray) -> str:
     from booster.evaluate.metrics import aggregate_per_image, eval_mask, image_stats
 
@@ -63,18 +75,17 @@ def main() -> None:
     for spec in args.checkpoint:
         label, _, path = spec.partition("=")
         models.append((label, load_checkpoint(path)))
-    rows, labels = [], []
+    rows = []
     for name, left, right, gt in pairs(args.diffmfs):
         valid = np.isfinite(gt) & (gt > 0)
         lo, hi = np.percentile(gt[valid], [1, 99])
         sgbm = SGBMPredictor().bind(get_protocol("motorcycle" if name.startswith("motorcycle") else "procedural"))
         preds = [("SGBM", sgbm.predict(left, right))]
         preds += [(label, predict_pair(model, left, right)) for label, model in models]
-        rows.append([left, colorize_disparity(np.where(valid, gt, 0), lo, hi)]
-                    + [colorize_disparity(p, lo, hi) for _, p in preds])
-        labels.append(f"{name}: left | ground truth | " + " | ".join(f"{k} ({scores(p, gt)})" for k, p in preds))
-        print(labels[-1], flush=True)
-    out = save_png(Path(args.out), image_grid(rows, labels))
+        rows.append([caption(left, name), caption(colorize_disparity(np.where(valid, gt, 0), lo, hi), "ground truth")]
+                    + [caption(colorize_disparity(p, lo, hi), f"{k}: {scores(p, gt)}") for k, p in preds])
+        print(f"{name}: " + " | ".join(f"{k} {scores(p, gt)}" for k, p in preds), flush=True)
+    out = save_png(Path(args.out), image_grid(rows))
     print(f"wrote {out}")
 
 
