@@ -48,13 +48,18 @@ def test_tiny_model_learns_to_match(name):
         torch.set_num_threads(threads)
 
 
+LEARNING_RATES = {"stereobase": 5e-4, "booster": 1e-3}
+
+
 def _train_and_check(name: str):
     # ~300 steps: the error crosses the best constant after ~150 steps and reaches ~0.66x of it by 300
     # (StereoBase, measured: 1.75 -> 1.17 px), so the bound below leaves a margin.
     torch.manual_seed(0)
     gen = torch.Generator().manual_seed(0)
     model = build_model(name, {"size": "tiny"}).train()
-    opt = torch.optim.AdamW(model.parameters(), lr=5e-4)
+    # the hybrid booster (random VGG/DINOv2 stand-ins + adapters) needs the larger rate to leave the constant
+    # plateau within the budget: measured 1.79 px (1.02x the best constant) at 5e-4 and 0.93 px (0.53x) at 1e-3
+    opt = torch.optim.AdamW(model.parameters(), lr=LEARNING_RATES[name])
     valid = (torch.arange(128) >= 20).view(1, 1, 1, -1).float()  # left border: no partner in the right view
     for _ in range(320):
         left, right, gt = batch(gen, 2)

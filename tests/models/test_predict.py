@@ -29,7 +29,8 @@ def test_predict_folders_of_pairs(tmp_path, capsys):
         pfm = read_pfm(tmp_path / "out" / f"{n}.pfm")
         expect = predict_pair(model, read_image(tmp_path / "L" / f"{n}.png"), read_image(tmp_path / "R" / f"{n}.png"),
                               iters=2)
-        np.testing.assert_allclose(pfm, expect, rtol=0, atol=1e-5)
+        # alone vs batched with the other pair: float32 sums in another order (a few ulp of the value)
+        np.testing.assert_allclose(pfm, expect, rtol=2e-6, atol=1e-5)
         png = read_disparity_png(tmp_path / "out" / f"{n}.png")
         ok = expect > 0
         np.testing.assert_allclose(png[ok], np.minimum(expect[ok], 65535 / 256), atol=1 / 256)
