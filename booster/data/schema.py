@@ -124,8 +124,7 @@ def encode_sample(sample: StereoSample, store_mono: bool = True) -> dict[str, An
         "disp": _f32(sample.disp),
         "valid": _bits(sample.valid),
         "nonocc": _bits(sample.nonocc),
-        "mono": None if not store_mono and derived_mono(sample.disp, sample.provenance) is not None
-        else _f32(sample.mono),
+        "mono": None if not store_mono and mono_derivable(sample.disp, sample.provenance) else _f32(sample.mono),
         "provenance": prov,
     }
 
@@ -208,14 +207,24 @@ def decode_bits(data, h: int, w: int, what: str) -> np.ndarray | None:
     return np.unpackbits(packed, count=h * w).reshape(h, w).view(bool)
 
 
+def _diffmfs_alpha(provenance: Mapping[str, Any]) -> float | None:
+    """``provenance.alpha`` of a DiffMFS sample when it is a positive number, else None."""
+    alpha = provenance.get("alpha") if provenance.get("generator") == "diffmfs" else None
+    return float(alpha) if isinstance(alpha, (int, float)) and alpha > 0 else None
+
+
+def mono_derivable(disp: np.ndarray | None, provenance: Mapping[str, Any]) -> bool:
+    """Whether :func:`derived_mono` gives this sample's mono map (no map is computed to answer)."""
+    return disp is not None and _diffmfs_alpha(provenance) is not None
+
+
 def derived_mono(disp: np.ndarray | None, provenance: Mapping[str, Any]) -> np.ndarray | None:
     """The mono map of a DiffMFS sample stored without one: its disparity is ``alpha * mono`` by construction
     (``provenance.alpha``, :func:`booster.generate.scaling.scale_disparity`), so ``mono = disp / alpha`` (to
     float32 rounding). None for any other sample."""
-    alpha = provenance.get("alpha") if provenance.get("generator") == "diffmfs" else None
-    if disp is None or not isinstance(alpha, (int, float)) or not alpha > 0:
+    if not mono_derivable(disp, provenance):
         return None
-    return (disp / np.float32(alpha)).astype(np.float32)
+    return (disp / np.float32(_diffmfs_alpha(provenance))).astype(np.float32)
 
 
 def decode_row(row: Mapping[str, Any], where: str = "store row") -> StereoSample:

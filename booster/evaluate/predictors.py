@@ -117,6 +117,12 @@ def read_train_run_id(ckpt_dir: str | Path) -> str | None:
     return None
 
 
+def _with_scale(ident: dict, scale: float) -> dict:
+    """A model predictor's identity with its inference scale; full-scale identities stay as they were, so
+    evaluations made before the scale existed are still reused."""
+    return ident if scale == 1.0 else {**ident, "scale": scale}
+
+
 class CheckpointPredictor(Predictor):
     """A checkpoint directory written by ``booster.models.save_checkpoint``."""
 
@@ -156,11 +162,8 @@ class CheckpointPredictor(Predictor):
         return _run_model(self._model, left, right, self.iters, self._device, self.scale)
 
     def identity(self):
-        ident = {"kind": "checkpoint", "model": self.model_name, "weights_sha256": self.weights_sha256,
-                 "iters": self.iters}
-        if self.scale != 1.0:  # full-scale identities stay as they were (earlier evaluations are reused)
-            ident["scale"] = self.scale
-        return ident
+        return _with_scale({"kind": "checkpoint", "model": self.model_name, "weights_sha256": self.weights_sha256,
+                            "iters": self.iters}, self.scale)
 
 
 class ModulePredictor(Predictor):
@@ -184,10 +187,8 @@ class ModulePredictor(Predictor):
         state = sorted(self.model.state_dict().items())
         weights = digest_chunks(b for k, v in state
                                 for b in (k.encode(), v.detach().cpu().contiguous().numpy().tobytes()))
-        ident = {"kind": "module", "name": self.name, "weights_sha256": weights, "iters": self.iters}
-        if self.scale != 1.0:
-            ident["scale"] = self.scale
-        return ident
+        return _with_scale({"kind": "module", "name": self.name, "weights_sha256": weights, "iters": self.iters},
+                           self.scale)
 
 
 _SGBM_MODES = {"sgbm": "STEREO_SGBM_MODE_SGBM", "hh": "STEREO_SGBM_MODE_HH",

@@ -159,16 +159,15 @@ def evaluate_model(predictor: Predictor, benchmark: str | Protocol, cfg: EvalCon
     cfg = cfg or EvalConfig()
     protocol = get_protocol(benchmark)
     bound = predictor.bind(protocol)
-    if cfg.iters is not None and hasattr(bound, "iters"):  # test-time iterations from the config
+    # test-time iterations and inference scale of model predictors from the config, on one copy
+    settings = {k: v for k, v in (("iters", cfg.iters), ("scale", cfg.scale if cfg.scale != 1.0 else None))
+                if v is not None and hasattr(bound, k)}
+    if settings:
         import copy
 
         bound = copy.copy(bound)
-        bound.iters = cfg.iters
-    if cfg.scale != 1.0 and hasattr(bound, "scale"):  # inference scale of model predictors from the config
-        import copy
-
-        bound = copy.copy(bound)
-        bound.scale = cfg.scale
+        for k, v in settings.items():
+            setattr(bound, k, v)
     loader = loader or loader_for(protocol, root)
     ids = loader.ids()[: cfg.limit] if cfg.limit else loader.ids()
     if not ids:
