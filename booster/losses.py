@@ -94,6 +94,38 @@ def gt_mask(gt: torch.Tensor, valid: torch.Tensor | None, max_disp: float) -> to
     return m & (gt > 0)
 
 
+def init_distribution_ce_per_sample(logits: torch.Tensor, gt: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+    """Cross-entropy of the initial disparity distribution against the ground truth, per sample (B,).
+
+    logits: (B,D4,H//4,W//4) matching scores over the 1/4-resolution disparity bins (``init_logits``);
+    gt: (B,1,H,W) px, 0 where not ``mask``; mask: (B,1,H,W) bool. Rows and columns beyond the last whole block
+    are left out.
+
+    1. Each block of ``H/(H/4) x W/(W/4)`` pixels gets the mean of its labelled ground truth, divided by the block
+       width: a target ``t`` in 1/4-resolution disparity bins. Blocks without a label, or with ``t`` beyond the
+       last bin, are left out.
+    2. The target distribution puts ``1 - (t - floor t)`` on bin ``floor t`` and the rest on the next bin: the
+       two-bin distribution whose expectation is ``t``.
+    3. The term is ``-sum_k q_k log softmax(logits)_k``, averaged over the kept blocks of the sample.
+
+    Unlike the smooth-L1 on ``soft_argmin``, whose gradient on a flat distribution points every bin the same
+    way, this one raises the right bin directly: the matching features get a signal from the first step.
+    """
+    d4, h4, w4 = logits.shape[1:]
+    f = gt.shape[-1] // w4
+    gt, mask = gt[..., : f * h4, : f * w4], mask[..., : f * h4, : f * w4]  # whole blocks only
+    m = mask.float()
+    n = F.avg_pool2d(m, f)                                        # (B,1,H/4,W/4) labelled fraction
+    t = F.avg_pool2d(gt * m, f) / n.clamp_min(1e-6) / f           # (B,1,H/4,W/4) target in bins
+    keep = (n > 0) & (t <= d4 - 1)
+    lo = t.floor().clamp(0, d4 - 2)
+    w_hi = (t - lo).clamp(0, 1)
+    logp = F.log_softmax(logits.float(), dim=1)                   # (B,D4,H/4,W/4)
+    lo_i = lo.long()
+    ce = -((1 - w_hi) * logp.gather(1, lo_i) + w_hi * logp.gather(1, lo_i + 1))  # (B,1,H/4,W/4)
+    return _masked_mean_per_sample(torch.where(keep, ce, torch.zeros_like(ce)), keep)[0]
+
+
 # --------------------------------------------------------------------------------- sequence loss
 def sequence_loss_per_sample(
     outputs: Mapping[str, Any],
@@ -102,11 +134,14 @@ def sequence_loss_per_sample(
     gamma: float = DEFAULT_GAMMA,
     max_disp: float = DEFAULT_MAX_DISP,
     init_weight: float = 1.0,
+    init_ce_weight: float = 0.0,
 ) -> dict[str, torch.Tensor]:
     """Per-sample terms, each (B,): ``sequence`` (weighted L1 over ``disp_preds``), ``init`` (smooth L1 of
-    ``init_disp``, 0 if absent), ``epe`` (L1 of the last prediction, for logging), ``valid_px`` (count).
+    ``init_disp``, 0 if absent, plus ``init_ce_weight`` times :func:`init_distribution_ce_per_sample` when
+    the outputs carry ``init_logits``), ``epe`` (L1 of the last prediction, for logging), ``valid_px`` (count).
 
-    outputs: ``disp_preds`` list of (B,1,H,W) (or just ``disp``), optional ``init_disp`` (B,1,H,W).
+    outputs: ``disp_preds`` list of (B,1,H,W) (or just ``disp``), optional ``init_disp`` (B,1,H,W) and
+    ``init_logits`` (B,D4,H/4,W/4).
     gt: (B,1,H,W) px; valid: (B,1,H,W) float/bool or None.
     """
     preds = list(outputs.get("disp_preds") or [outputs["disp"]])
@@ -125,6 +160,8 @@ def sequence_loss_per_sample(
     if outputs.get("init_disp") is not None and init_weight != 0:
         sl1 = F.smooth_l1_loss(outputs["init_disp"].float(), gt, reduction="none")
         init = init_weight * _masked_mean_per_sample(sl1, mask)[0]
+    if outputs.get("init_logits") is not None and init_ce_weight != 0:
+        init = init + init_ce_weight * init_distribution_ce_per_sample(outputs["init_logits"], gt, mask)
     return {"sequence": seq, "init": init, "epe": last, "valid_px": count}
 
 
@@ -257,10 +294,12 @@ def loss_per_sample(outputs: Mapping[str, Any], batch: Mapping[str, Any], cfg: A
     gamma = _cfg_get(cfg, "gamma", DEFAULT_GAMMA)
     max_disp = _cfg_get(cfg, "max_disp", DEFAULT_MAX_DISP)
     init_weight = _cfg_get(cfg, "init_weight", 1.0)
+    init_ce_weight = _cfg_get(cfg, "init_ce_weight", 0.0)
     beta = _cfg_get(cfg, "beta", DEFAULT_DSSI_BETA)
     q = _cfg_get(cfg, "dssi_quantile", DEFAULT_DSSI_QUANTILE)
     units = _cfg_get(cfg, "dssi_units", DEFAULT_DSSI_UNITS)
-    terms = sequence_loss_per_sample(outputs, batch["disp"], batch.get("valid"), gamma, max_disp, init_weight)
+    terms = sequence_loss_per_sample(outputs, batch["disp"], batch.get("valid"), gamma, max_disp, init_weight,
+                                     init_ce_weight)
     total = terms["sequence"] + terms["init"]
     pred = outputs["disp"]
     dssi = torch.zeros_like(total)

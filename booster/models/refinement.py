@@ -72,7 +72,8 @@ class StereoBaseRefinement(nn.Module):
                 volumes.append(concat_volume(self.concat(m_l), self.concat(m_r), d4))  # (B,2Cc,D4,H/4,W/4)
         with record_function("hourglass"):
             geo = self.hourglass(torch.cat(volumes, 1), feats_l[1:])     # (B,Cv,D4,H/4,W/4)
-            disp = soft_argmin(self.classifier(geo).squeeze(1))          # (B,1,H/4,W/4), 1/4-px units
+            init_logits = self.classifier(geo).squeeze(1)                # (B,D4,H/4,W/4)
+            disp = soft_argmin(init_logits)                              # (B,1,H/4,W/4), 1/4-px units
         init_disp4 = disp
 
         with record_function("context"):
@@ -99,5 +100,6 @@ class StereoBaseRefinement(nn.Module):
         with record_function("upsample_init"):
             init_w = self.up_init(self.init_feat(f4_l), stem2_l)
             init_disp = convex_upsample(init_disp4 * 4.0, init_w)
-        out = {"disp": preds[-1] if preds else init_disp, "disp_preds": preds, "init_disp": init_disp}
+        out = {"disp": preds[-1] if preds else init_disp, "disp_preds": preds, "init_disp": init_disp,
+               "init_logits": init_logits}
         return out

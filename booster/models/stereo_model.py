@@ -30,7 +30,8 @@ def pad_to_multiple(x: torch.Tensor, multiple: int = MULTIPLE) -> tuple[torch.Te
 
 class StereoModel(nn.Module):
     """``forward(left, right, iters=None)``: left/right (B,3,H,W) float RGB in [0, 255] ->
-    {"disp": (B,1,H,W), "disp_preds": [(B,1,H,W), ...], "init_disp": (B,1,H,W)}, positive px.
+    {"disp": (B,1,H,W), "disp_preds": [(B,1,H,W), ...], "init_disp": (B,1,H,W)}, positive px, and
+    "init_logits" (B,max_disp/4,H//4,W//4), the initial matching scores over the 1/4-resolution disparity bins.
 
     ``iters`` defaults to refinement.train_iters in training mode, test_iters in eval mode. In eval mode
     only the last iteration is upsampled (``disp_preds`` has one entry) unless ``all_preds=True``.
@@ -76,4 +77,5 @@ class StereoModel(nn.Module):
         out = self.refinement(both[:b], both[b:], feats_l, feats_r, iters=iters, all_preds=all_preds)
         crop = lambda t: t[..., :h, :w]  # noqa: E731
         return {"disp": crop(out["disp"]), "disp_preds": [crop(p) for p in out["disp_preds"]],
-                "init_disp": crop(out["init_disp"])}
+                "init_disp": crop(out["init_disp"]),
+                "init_logits": out["init_logits"][..., : h // 4, : w // 4]}  # (B,D4,H/4,W/4), whole blocks

@@ -37,6 +37,9 @@ class LossConfig(Config):
     gamma: float = Field(DEFAULT_GAMMA, gt=0, le=1, description="sequence weight gamma^(N-i-1)")
     max_disp: float = Field(DEFAULT_MAX_DISP, gt=0, description="ground truth >= this is ignored")
     init_weight: float = Field(1.0, ge=0, description="weight of the smooth-L1 init_disp term")
+    init_ce_weight: float = Field(0.0, ge=0, description="weight of the cross-entropy of the initial disparity "
+                                  "distribution against the ground truth (booster.losses."
+                                  "init_distribution_ce_per_sample); 0 = the paper's loss")
     beta: float = Field(DEFAULT_DSSI_BETA, ge=0, description="DSSI factor: L = L_sparse + beta * L_DSSI (not given "
                         "in the paper; the default is chosen by benchmarks/dssi.py, docs/notes/train.md)")
     dssi_quantile: float = Field(DEFAULT_DSSI_QUANTILE, gt=0, le=1, description="DSSI keep quantile")

@@ -58,11 +58,14 @@ class Resources:
     cpu: float = 0.5
     gpu: float = 0.0
     custom: dict[str, float] = field(default_factory=dict)
+    env: dict[str, str] = field(default_factory=dict)  # environment of the task's worker (Ray runtime_env)
 
     def ray_options(self) -> dict[str, Any]:
         opts: dict[str, Any] = {"num_cpus": self.cpu, "num_gpus": self.gpu}
         if self.custom:
             opts["resources"] = dict(self.custom)
+        if self.env:  # Ray starts a worker with these variables set before anything is imported
+            opts["runtime_env"] = {"env_vars": dict(self.env)}
         return opts
 
 

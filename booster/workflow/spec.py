@@ -47,6 +47,9 @@ class ResourceSpec(Config):
     cpu: float | None = None
     gpu: float | None = None
     custom: dict[str, float] | None = None
+    env: dict[str, str] | None = Field(
+        None, description="environment variables of the stage's Ray worker, set before it imports anything "
+        "(e.g. GOMP_SPINCOUNT for a stage that owns its cores)")
 
 
 class StageSpec(Config):
@@ -229,6 +232,7 @@ def load_workflow(path: str | Path, sets: list[str] | None = None) -> Workflow:
                 cpu=st.resources.cpu if st.resources.cpu is not None else res.cpu,
                 gpu=st.resources.gpu if st.resources.gpu is not None else res.gpu,
                 custom=st.resources.custom if st.resources.custom is not None else res.custom,
+                env=st.resources.env if st.resources.env is not None else res.env,
             )
         resolved[sid] = ResolvedStage(sid, st.kind, defn, cfg, dict(st.inputs), res, dict(st.tags))
 

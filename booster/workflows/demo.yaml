@@ -17,9 +17,10 @@ description: "Embedded demo: procedural + DiffMFS + sparse pseudo-labelled sourc
 output_dir: runs/workflows
 vars:
   scale: demo
-  steps: 300
+  steps: 1100
   height: 128
   width: 256
+  train_cpus: 2.0  # the train stage reserves both cores of the demo machine (nothing runs beside it)
 
 defaults:
   ingest_source: {source: procedural, n: 48, shard_size: 16, procedural: {height: "${height}", width: "${width}", max_disp: 32.0}}
@@ -34,31 +35,38 @@ defaults:
   train:
     local: true
     train:
-      model: {name: booster, config: {size: small}}
-      augment: {crop_size: ["${height}", "${width}"], min_log2_scale: 0.0, max_log2_scale: 0.0, spatial_prob: 0.0}
+      # Chosen on procedural validation scenes (benchmarks/demo_validation.py, seeds 2,000,000+), never on the
+      # motorcycle pair; docs/notes/training-speed.md "Third pass": 96x192 crops, 3 training iterations and
+      # the fast kernels give 2x the steps of 128x256 / 6 iterations in the same time; the cross-entropy on
+      # the initial disparity distribution gets the matching features out of the constant plateau sooner.
+      model: {name: booster, config: {size: small, refinement: {kernels: fast, test_iters: 4}}}
+      augment: {crop_size: [96, 192], min_log2_scale: 0.0, max_log2_scale: 0.0, spatial_prob: 0.0}
       steps: ${steps}
       batch_size: 2
       lr: 4.0e-4
-      iters: 6
-      valid_iters: 8
-      checkpoint_every: 100
+      pct_start: 0.05
+      iters: 3
+      valid_iters: 4
+      loss: {init_ce_weight: 1.0}
+      checkpoint_every: 275
       num_workers: 0
       use_gpu: false
       workers: 1
-      cpus_per_worker: 2.0  # torch threads of the local training (the 2 cores of the demo machine)
+      cpus_per_worker: ${train_cpus}  # torch threads of the local training
   evaluate:
     benchmarks: [procedural, middlebury-motorcycle]
     benchmark_options: {procedural: {count: 8, height: "${height}", width: "${width}"}}
-    eval: {local: true, iters: 8}
+    eval: {local: true, iters: 4}
 
 profiles:
   tiny:
-    vars: {steps: 2, height: 64, width: 128}
+    vars: {steps: 2, height: 64, width: 128, train_cpus: 0.5}
     defaults:
       ingest_source: {n: 4, shard_size: 4}
       generate_diffmfs: {procedural: 4, generate: {shard_size: 4, batch_size: 4}}
       sparse_real: {shard_size: 4}
-      train: {train: {model: {config: {size: tiny}}, iters: 2, valid_iters: 2, checkpoint_every: 2, cpus_per_worker: 0.5}}
+      train: {train: {model: {config: {size: tiny, refinement: {test_iters: 2}}}, augment: {crop_size: [64, 128]},
+                      iters: 2, valid_iters: 2, checkpoint_every: 2}}
       evaluate:
         benchmark_options: {procedural: {count: 2}}
         eval: {iters: 2, figures: false, keep_predictions: false}
@@ -72,8 +80,15 @@ profiles:
       generate_diffmfs: {procedural: 160, generate: {dmax: 60.0}}
       train:
         train:
+          # the recipe the README's hour table was measured with (before the demo's third-pass choices)
+          model: {config: {refinement: {kernels: reference, test_iters: 8}}}
           augment: {crop_size: [128, 256], min_log2_scale: -0.3, max_log2_scale: 0.3, spatial_prob: 1.0}
+          pct_start: 0.01
+          iters: 6
+          valid_iters: 8
+          loss: {init_ce_weight: 0.0}
           checkpoint_every: 250
+      evaluate: {eval: {iters: 8}}
 
 stages:
   synthetic:  {kind: ingest_source, config: {seed: 0}}
@@ -83,6 +98,9 @@ stages:
   train:
     kind: train
     inputs: {data: [synthetic, diffmfs, real]}
+    # both cores, and OpenMP threads that spin briefly before they sleep (2x the step of PASSIVE alone; only
+    # safe because no other task shares the cores: docs/notes/training-speed.md)
+    resources: {cpu: "${train_cpus}", env: {GOMP_SPINCOUNT: "300000"}}
     config: {ratios: {synthetic: 5, diffmfs: 6, real: 1}, dssi: {synthetic: false, diffmfs: false, real: true}}
   eval_booster: {kind: evaluate, inputs: {checkpoint: train}, tags: {group: zero-shot, arm: BooSTer (small), baseline: SGBM}}
   eval_sgbm:    {kind: evaluate, config: {predictor: sgbm}, tags: {group: zero-shot, arm: SGBM, baseline: SGBM}}

@@ -26,6 +26,8 @@ def test_output_shapes_any_size(name, b, h, w):
     assert torch.isfinite(out["disp"]).all()
     # the initial disparity is a soft-argmin over [0, max_disp/4) at 1/4, upsampled by convex weights
     assert out["init_disp"].min() >= 0 and out["init_disp"].max() <= model.config.refinement.max_disp
+    # its matching scores: whole 1/4 blocks of the unpadded image, one score per 1/4 disparity bin
+    assert out["init_logits"].shape == (b, model.config.refinement.max_disp // 4, h // 4, w // 4)
 
 
 def test_iteration_defaults_follow_mode():

@@ -94,3 +94,16 @@ def test_unknown_profile_rejected(tmp_path):
 
 def test_topological_order_ties_keep_declaration_order():
     assert topological_order({"x": [], "y": [], "z": ["x"], "w": []}) == ["x", "y", "w", "z"]
+
+
+def test_stage_env_reaches_the_ray_task_options(tmp_path):
+    doc = toy_doc(tmp_path)
+    doc["vars"]["spin"] = "300000"
+    doc["stages"]["b"]["resources"] = {"cpu": 2, "env": {"GOMP_SPINCOUNT": "${spin}"}}
+    spec = load_workflow(write_doc(tmp_path, doc))
+    opts = spec.stages["b"].resources.ray_options()
+    assert opts["num_cpus"] == 2 and opts["runtime_env"] == {"env_vars": {"GOMP_SPINCOUNT": "300000"}}
+    assert "runtime_env" not in spec.stages["a"].resources.ray_options()  # no env: Ray's shared workers
+    doc["stages"]["b"]["resources"] = {"env": {"GOMP_SPINCOUNT": 3}}  # a value that is not a string
+    with pytest.raises(ConfigError, match="env"):
+        load_workflow(write_doc(tmp_path, doc))
