@@ -1,7 +1,7 @@
 """Predictions next to SGBM's, on the real motorcycle pair and on DiffMFS pairs (docs/img/predictions_vs_sgbm.png).
 
     .venv/bin/python scripts/prediction_figure.py --checkpoint demo=CKPT [--checkpoint hour=CKPT2] \\
-        [--out docs/img/predictions_vs_sgbm.png] [--diffmfs 2]
+        [--out docs/img/predictions_vs_sgbm.png] [--diffmfs 2] [--real-scale 0.5]
 
 One row per pair: left image | ground truth | SGBM | each checkpoint, all disparities on the ground truth's
 colour scale (invalid = black), each prediction labelled with its EPE and D1 over every finite ground-truth
@@ -63,6 +63,8 @@ def main() -> None:
                     help="a model to show (repeat); LABEL is its column caption")
     ap.add_argument("--out", default="docs/img/predictions_vs_sgbm.png")
     ap.add_argument("--diffmfs", type=int, default=2, help="DiffMFS pairs below the motorcycle pair")
+    ap.add_argument("--real-scale", type=float, default=1.0,
+                    help="inference scale of the models on the motorcycle pair (the demo evaluates it at 0.5)")
     args = ap.parse_args()
 
     from booster.evaluate.predictors import SGBMPredictor
@@ -81,7 +83,8 @@ def main() -> None:
         lo, hi = np.percentile(gt[valid], [1, 99])
         sgbm = SGBMPredictor().bind(get_protocol("motorcycle" if name.startswith("motorcycle") else "procedural"))
         preds = [("SGBM", sgbm.predict(left, right))]
-        preds += [(label, predict_pair(model, left, right)) for label, model in models]
+        scale = args.real_scale if name.startswith("motorcycle") else 1.0
+        preds += [(label, predict_pair(model, left, right, scale=scale)) for label, model in models]
         rows.append([caption(left, name), caption(colorize_disparity(np.where(valid, gt, 0), lo, hi), "ground truth")]
                     + [caption(colorize_disparity(p, lo, hi), f"{k}: {scores(p, gt)}") for k, p in preds])
         print(f"{name}: " + " | ".join(f"{k} {scores(p, gt)}" for k, p in preds), flush=True)

@@ -21,6 +21,7 @@ vars:
   height: 128
   width: 256
   train_cpus: 2.0  # the train stage reserves both cores of the demo machine (nothing runs beside it)
+  real_scale: 0.5  # inference scale on the motorcycle pair (see eval_booster_real)
 
 defaults:
   ingest_source: {source: procedural, n: 48, shard_size: 16, procedural: {height: "${height}", width: "${width}", max_disp: 32.0}}
@@ -74,7 +75,7 @@ profiles:
   # Larger scenes with disparities up to 64 px (the motorcycle pair reaches 60 px), random scale/stretch
   # augmentation, 128x256 crops, 2000 steps.
   cpu_hour:
-    vars: {steps: 2000, height: 192, width: 384}
+    vars: {steps: 2000, height: 192, width: 384, real_scale: 1.0}
     defaults:
       ingest_source: {n: 160, procedural: {max_disp: 64.0}}
       generate_diffmfs: {procedural: 160, generate: {dmax: 60.0}}
@@ -102,5 +103,12 @@ stages:
     # safe because no other task shares the cores: docs/notes/training-speed.md)
     resources: {cpu: "${train_cpus}", env: {GOMP_SPINCOUNT: "300000"}}
     config: {ratios: {synthetic: 5, diffmfs: 6, real: 1}, dssi: {synthetic: false, diffmfs: false, real: true}}
-  eval_booster: {kind: evaluate, inputs: {checkpoint: train}, tags: {group: zero-shot, arm: BooSTer (small), baseline: SGBM}}
+  eval_booster: {kind: evaluate, inputs: {checkpoint: train}, config: {benchmarks: [procedural]},
+                 tags: {group: zero-shot, arm: BooSTer (small), baseline: SGBM}}
+  # The real pair reaches 60 px (its protocol's search range is 64), twice the demo's training range: it is
+  # evaluated at half resolution, the scale that was better on EPE and D1 on the wide validation scenes
+  # (<= 64 px; docs/notes/training-speed.md, "Third pass"). In-range scenes are better at full scale.
+  eval_booster_real: {kind: evaluate, inputs: {checkpoint: train},
+                      config: {benchmarks: [middlebury-motorcycle], benchmark_options: {}, eval: {scale: "${real_scale}"}},
+                      tags: {group: zero-shot, arm: BooSTer (small), baseline: SGBM}}
   eval_sgbm:    {kind: evaluate, config: {predictor: sgbm}, tags: {group: zero-shot, arm: SGBM, baseline: SGBM}}

@@ -28,7 +28,7 @@ def assert_table_is_the_evaluations_output(out: str, runs: Path) -> None:
     """Every number of the printed table is the per-image mean the evaluation itself wrote to its
     summary.json (not a copy kept elsewhere, not a rounded re-computation)."""
     table = _printed_table(out)
-    arms = {"eval_booster": "BooSTer (small)", "eval_sgbm": "SGBM"}
+    arms = {"eval_booster": "BooSTer (small)", "eval_booster_real": "BooSTer (small)", "eval_sgbm": "SGBM"}
     checked = 0
     for done in (runs / "workflows" / "stages" / "evaluate").glob("*/DONE.json"):
         meta = json.loads(done.read_text())
@@ -53,7 +53,8 @@ def test_demo_quick_runs_the_whole_workflow_and_reports(tmp_path):
     out = proc.stdout + proc.stderr
     assert proc.returncode == 0, out[-4000:]
     # every stage of the DAG ran, and the results table compares the trained model with SGBM on both benchmarks
-    for stage in ("synthetic", "diffmfs", "real_raw", "real", "train", "eval_booster", "eval_sgbm"):
+    for stage in ("synthetic", "diffmfs", "real_raw", "real", "train", "eval_booster", "eval_booster_real",
+                  "eval_sgbm"):
         assert f"\n{stage} " in out, stage
     table = (tmp_path / "runs" / "demo-report" / "tables.md").read_text()
     assert "SGBM" in table and "BooSTer" in table
@@ -69,4 +70,4 @@ def test_demo_quick_runs_the_whole_workflow_and_reports(tmp_path):
     again = subprocess.run([sys.executable, "-m", "booster.cli", "demo", "--quick"], cwd=tmp_path, env=env,
                            capture_output=True, text=True, timeout=300)
     assert again.returncode == 0, (again.stdout + again.stderr)[-4000:]
-    assert again.stdout.count(" cached ") >= 7
+    assert again.stdout.count(" cached ") >= 8
