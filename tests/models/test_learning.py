@@ -7,6 +7,7 @@ import pytest
 import torch
 import torch.nn.functional as F
 
+from booster.losses import init_distribution_ce_per_sample
 from booster.models import build_model
 
 
@@ -49,6 +50,11 @@ def test_tiny_model_learns_to_match(name):
 
 
 LEARNING_RATES = {"stereobase": 5e-4, "booster": 1e-3}
+# The booster's trajectory at 1e-3 with the L1 terms alone depends on the CPU: 0.53x the best constant on the
+# machine of 17 Dec, 0.92x (1.617 / 1.755 px, above the bound) on the one of 18 Dec, same code and seeds. With the
+# cross-entropy on its initial disparity distribution (booster.losses.init_distribution_ce_per_sample) it leaves
+# the constant plateau early: 0.43x on the 18 Dec machine. StereoBase keeps the L1 terms alone (it passes on both).
+INIT_CE_WEIGHTS = {"stereobase": 0.0, "booster": 1.0}
 
 
 def _train_and_check(name: str):
@@ -65,6 +71,9 @@ def _train_and_check(name: str):
         left, right, gt = batch(gen, 2)
         out = model(left, right, iters=3)
         loss = ((out["init_disp"] - gt).abs() * valid).mean()
+        if INIT_CE_WEIGHTS[name]:
+            ce = init_distribution_ce_per_sample(out["init_logits"], gt * valid, (valid > 0).expand_as(gt))
+            loss = loss + INIT_CE_WEIGHTS[name] * ce.mean()
         loss = loss + sum(0.9 ** (2 - i) * ((p - gt).abs() * valid).mean() for i, p in enumerate(out["disp_preds"]))
         opt.zero_grad()
         loss.backward()
