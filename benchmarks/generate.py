@@ -6,7 +6,9 @@ on the same images:
 
 * the plain single-process loop of the pure per-image path: read (decode PNG + depth), scale + M_e +
   warp + EA, telea fill, assemble, encode (2 PNG + float bytes), write (content-named shards, the same
-  writer the Ray workers use), with the cost of each stage in ms/image;
+  writer the Ray workers use: no fsync), commit (the fsyncs the driver's manifest merge does before it
+  lists a shard), with the cost of each stage in ms/image; and the same loop once more with the writer
+  fsyncing each shard itself (the design before group commit), for its write share;
 * the Ray Data pipeline (``ray.init(num_cpus=2)``) with 1 and with 2 workers: start-up (to the first
   written shard) reported apart from the steady rate (images/s after it), and the writers' time per image;
 * the plain loop again at the end (the shared machine's load drift).
@@ -57,11 +59,13 @@ def store_bytes(path: Path) -> int:
     return sum(p.stat().st_size for p in path.glob("shard-*.parquet"))
 
 
-STAGES = ("read", "scale+EA warp", "fill (telea)", "assemble", "encode", "write")
+STAGES = ("read", "scale+EA warp", "fill (telea)", "assemble", "encode", "write", "commit (fsync)")
 
 
-def plain_loop(items, cfg, out: Path) -> tuple[float, dict]:
-    """The pure per-image path in one process; returns (wall s, {stage: s})."""
+def plain_loop(items, cfg, out: Path, sync_in_writer: bool = False) -> tuple[float, dict]:
+    """The pure per-image path in one process; returns (wall s, {stage: s}). The writer fsyncs each shard
+    itself when ``sync_in_writer``; otherwise it does not and the commit stage does (group commit)."""
+    from booster.data.manifest import fsync_dir, fsync_file
     from booster.data.schema import encode_sample
     from booster.data.shard_sink import write_named_shard
     from booster.generate import backends
@@ -85,16 +89,26 @@ def plain_loop(items, cfg, out: Path) -> tuple[float, dict]:
         t4 = time.perf_counter()
         rows.append(encode_sample(sample, store_mono=cfg.store_mono))
         t5 = time.perf_counter()
+        info = None
         if len(rows) == cfg.shard_size:
-            write_named_shard(out, rows, STORE_HASH)
+            info = write_named_shard(out, rows, STORE_HASH, sync=sync_in_writer)
             rows = []
         t6 = time.perf_counter()
-        for k, a, b in zip(STAGES, (t0, t1, t2, t3, t4, t5), (t1, t2, t3, t4, t5, t6)):
+        if info is not None and not sync_in_writer:
+            fsync_file(out / info.name)
+            fsync_dir(out)
+        t7 = time.perf_counter()
+        for k, a, b in zip(STAGES, (t0, t1, t2, t3, t4, t5, t6), (t1, t2, t3, t4, t5, t6, t7)):
             st[k] += b - a
     if rows:
         t = time.perf_counter()
-        write_named_shard(out, rows, STORE_HASH)
+        info = write_named_shard(out, rows, STORE_HASH, sync=sync_in_writer)
         st["write"] += time.perf_counter() - t
+        if not sync_in_writer:
+            t = time.perf_counter()
+            fsync_file(out / info.name)
+            fsync_dir(out)
+            st["commit (fsync)"] += time.perf_counter() - t
     return time.perf_counter() - t_all, st
 
 
@@ -150,7 +164,12 @@ def bench_size(tmp: Path, n: int, h: int, w: int, repeats: int, cpus_per_worker:
             print(f"  {'total':16s} {total / n * 1000:8.2f}")
             print(f"stored bytes/sample: {store_bytes(tmp / f'plain{h}-{r}') / n / 1e6:.3f} MB")
             res["write_share_loop"] = st["write"] / total
+            res["commit_share_loop"] = st["commit (fsync)"] / total
             res["loop_ms"] = total / n * 1000
+            _, st_sync = plain_loop(items, cfg, tmp / f"plain{h}-sync", sync_in_writer=True)
+            res["write_share_sync"] = st_sync["write"] / sum(st_sync.values())
+            print(f"the same loop, the writer fsyncing each shard itself (before group commit): write "
+                  f"{st_sync['write'] / n * 1000:.2f} ms/image, {res['write_share_sync']:.1%} of the loop")
         loop_rate = n / wall
         print(f"[repeat {r}] plain loop: {wall:6.2f} s  {loop_rate:6.2f} images/s")
         for workers in (1, 2):
@@ -159,7 +178,8 @@ def bench_size(tmp: Path, n: int, h: int, w: int, repeats: int, cpus_per_worker:
             print(f"[repeat {r}] ray, {workers} worker(s): start-up to first shard {s['first_result_s']:5.1f} s, "
                   f"steady {s['steady']:6.2f} images/s = x{s['steady'] / loop_rate:.2f} of the plain loop; "
                   f"end to end {n / s['total_s']:6.2f} images/s; writers {s['write_s'] / n * 1000:.2f} ms/image "
-                  f"({s['write_s'] / n * 1000 / res['loop_ms']:.1%} of the loop's per-image time)")
+                  f"wall, {s['write_cpu_s'] / n * 1000:.2f} CPU ({s['write_s'] / n * 1000 / res['loop_ms']:.1%} "
+                  f"and {s['write_cpu_s'] / n * 1000 / res['loop_ms']:.1%} of the loop's per-image time)")
     wall2, _ = plain_loop(items, cfg, tmp / f"plain{h}-again")
     print(f"plain loop again (load drift): {n / wall2:6.2f} images/s")
     return res
@@ -295,7 +315,8 @@ def main() -> int:
               "writing <= 10 %)")
         for size, r in summary.items():
             print(f"  {size}: 1 worker x{min(r['ray1']):.2f}-{max(r['ray1']):.2f}, 2 workers x{min(r['ray2']):.2f}-"
-                  f"{max(r['ray2']):.2f}, writing {r['write_share_loop']:.1%} of the loop's time")
+                  f"{max(r['ray2']):.2f}, writing {r['write_share_loop']:.1%} of the loop's time (the commit's "
+                  f"fsyncs {r['commit_share_loop']:.1%}; fsyncing in the writer {r['write_share_sync']:.1%})")
         if args.encode:
             encode_choices()
         print(f"load average at the end: {os.getloadavg()}")

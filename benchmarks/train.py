@@ -11,6 +11,14 @@ be at least 3x faster than the fast step, so it never starves the model.
     PYTHONPATH=$PWD .venv/bin/python benchmarks/train.py --size tiny --steps 2 --repeat 1
 
 Models: the ``small`` presets by default (the ``full`` ones are GPU-sized; stated in the output).
+
+``--spin`` measures libgomp's wait policy instead (:data:`SPIN_ARMS`): each arm runs the step in fresh
+processes, since libgomp reads ``OMP_WAIT_POLICY`` and ``GOMP_SPINCOUNT`` once, when it loads. ``passive``
+is what ``booster`` sets for every process (idle threads sleep at once); ``passive+spin`` adds a spin count
+(what the demo's train stage sets, because it owns both cores); the ``2x`` arms run two such trainings at
+once on the same cores, to show what spinning costs when a process does not own its cores.
+
+    PYTHONPATH=$PWD .venv/bin/python benchmarks/train.py --spin --models booster --crop 96 192
 """
 
 from __future__ import annotations
@@ -44,6 +52,15 @@ STEPS: dict[str, dict] = {
     # the demo's step before the thread fix: its train stage is a Ray task with a fractional CPU request, which
     # Ray caps at OMP_NUM_THREADS=1, and local training did not raise it (now: TrainConfig.cpu_threads)
     "reference-1thread": {"model": {"refinement": {"kernels": "reference"}}, "train": {"iters": 6}, "threads": 1},
+}
+
+
+#: ``--spin`` arms: (environment for libgomp, trainings run at once). Ratios are against ``passive``.
+SPIN_ARMS: dict[str, tuple[dict[str, str], int]] = {
+    "passive": ({"OMP_WAIT_POLICY": "PASSIVE"}, 1),
+    "passive+spin": ({"OMP_WAIT_POLICY": "PASSIVE", "GOMP_SPINCOUNT": "300000"}, 1),
+    "2x passive": ({"OMP_WAIT_POLICY": "PASSIVE"}, 2),
+    "2x passive+spin": ({"OMP_WAIT_POLICY": "PASSIVE", "GOMP_SPINCOUNT": "300000"}, 2),
 }
 
 
@@ -102,6 +119,49 @@ def bench_train(cfg, ckpt_root: Path) -> tuple[float, float, int]:
     return sum(dts) / len(dts), sum(cts) / len(cts), nparams["n"]
 
 
+def spin_child(args) -> None:
+    """One measurement in this (fresh) process: prints ``RESULT <wall s/step> <CPU s/step>``."""
+    import torch
+
+    torch.set_num_threads(args.threads)
+    store, out = Path(args.child_store), Path(tempfile.mkdtemp(prefix="bench-train-child-"))
+    cfg = make_config(store, args.models, args.child_step, crop=args.crop, batch=args.batch,
+                      steps=args.steps + 2, out=out / "out", size=args.size, threads=args.threads)
+    wall, cpu, _ = bench_train(cfg, out / "ck")
+    print(f"RESULT {wall:.6f} {cpu:.6f}", flush=True)
+
+
+def bench_spin(args, store: Path) -> None:
+    """Every (model, step) under every :data:`SPIN_ARMS` arm, arms interleaved per repeat; the ``2x`` arms
+    report the mean of their two processes."""
+    import subprocess
+    import sys
+
+    steps = args.spin_steps.split(",")
+    for model in args.models.split(","):
+        for step in steps:
+            walls: dict[str, list[float]] = {a: [] for a in SPIN_ARMS}
+            for r in range(args.repeat):
+                for arm, (env_over, procs) in SPIN_ARMS.items():
+                    env = {k: v for k, v in os.environ.items() if k not in ("OMP_WAIT_POLICY", "GOMP_SPINCOUNT")}
+                    env.update(env_over)
+                    cmd = [sys.executable, __file__, "--child-store", str(store), "--child-step", step,
+                           "--models", model, "--size", args.size, "--crop", *map(str, args.crop),
+                           "--batch", str(args.batch), "--steps", str(args.steps), "--threads", str(args.threads)]
+                    runs = [subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, text=True) for _ in range(procs)]
+                    outs = [p.communicate()[0] for p in runs]
+                    if any(p.returncode for p in runs):
+                        raise SystemExit(f"spin arm {arm} failed: {outs}")
+                    vals = [float(ln.split()[1]) for o in outs for ln in o.splitlines() if ln.startswith("RESULT")]
+                    walls[arm].append(sum(vals) / len(vals))
+                    print(f"  {model:10s} {step:9s} {arm:16s} run {r + 1}: {walls[arm][-1]:7.3f} s/step wall "
+                          f"(each of {procs} at once)", flush=True)
+            base = min(walls["passive"])
+            print(f"spin {model} {step}: " + "; ".join(
+                f"{arm} {min(v):.3f} s/step (passive/{arm} = {base / min(v):.2f}x)" for arm, v in walls.items()),
+                flush=True)
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--size", default="small", choices=["tiny", "small", "full"], help="model preset")
@@ -114,7 +174,13 @@ def main() -> None:
     p.add_argument("--loader-batches", type=int, default=12, help="timed loader batches")
     p.add_argument("--threads", type=int, default=2, help="torch threads for the training step")
     p.add_argument("--models", default="stereobase,booster")
+    p.add_argument("--spin", action="store_true", help="measure libgomp's wait policy (SPIN_ARMS) instead")
+    p.add_argument("--spin-steps", default="fast", help="steps (keys of STEPS) the --spin arms train")
+    p.add_argument("--child-store", help=argparse.SUPPRESS)
+    p.add_argument("--child-step", help=argparse.SUPPRESS)
     args = p.parse_args()
+    if args.child_store:
+        return spin_child(args)
     os.environ.setdefault("MLFLOW_DISABLE_TELEMETRY", "true")
     import torch
 
@@ -128,6 +194,9 @@ def main() -> None:
         print(f"crop {args.crop[0]}x{args.crop[1]}, batch {args.batch}, '{args.size}' presets, {args.threads} torch "
               f"threads, {os.cpu_count()} CPUs; steps: " + "; ".join(f"{k} = {v}" for k, v in STEPS.items()),
               flush=True)
+
+        if args.spin:
+            return bench_spin(args, store)
 
         def config(model: str, step: str, workers: int = 0):
             return make_config(store, model, step, crop=args.crop, batch=args.batch, steps=args.steps + 2,

@@ -51,6 +51,15 @@ def sha256_file(path: str | Path, chunk: int = 1 << 22) -> str:
     return digest_file(path, chunk)
 
 
+def fsync_file(path: str | Path) -> None:
+    """Flush a file's data written by any process on this host to the disk (its page-cache pages are shared)."""
+    fd = os.open(str(path), os.O_RDONLY)
+    try:
+        os.fsync(fd)
+    finally:
+        os.close(fd)
+
+
 def fsync_dir(path: str | Path) -> None:
     try:
         fd = os.open(str(path), os.O_RDONLY)

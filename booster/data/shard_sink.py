@@ -6,8 +6,12 @@ A worker turns a batch of encoded rows into one complete shard with :func:`write
   writers never coordinate, two jobs on disjoint inputs never collide, and a retried task (same rows)
   writes the same name with the same bytes;
 * the Parquet file is written to a hidden temporary name (``.shard-….tmp-<uuid>``), its sha256 taken
-  from the bytes as they are written (no re-read, no second copy in memory), fsynced and renamed: a crash
-  leaves only a hidden temp file, never a half shard that looks whole.
+  from the bytes as they are written (no re-read, no second copy in memory), and renamed: a crash of the
+  writer leaves only a hidden temp file, never a half shard that looks whole;
+* with ``sync=False`` (the Ray workers) the writer does not wait for the disk. Durability is a group
+  commit: before :meth:`ManifestAssembler.merge` lists a shard, it fsyncs the file and the folder. A shard
+  is listed only once its bytes are on disk; one that is renamed but not listed may be torn by a power
+  loss, so adopting it on resume checks every page's CRC, not only its schema.
 
 The driver keeps a :class:`ManifestAssembler`: it opens (or resumes) the store, knows the ids already
 done, takes the :class:`~booster.data.manifest.ShardInfo` and rejects the writers return, and merges
@@ -38,12 +42,14 @@ from booster.data.manifest import (
     Manifest,
     Reject,
     ShardInfo,
+    fsync_dir,
+    fsync_file,
     read_manifest,
     sha256_file,
     write_manifest,
 )
 from booster.data.schema import SCHEMA, SCHEMA_VERSION
-from booster.data.store_writer import read_ids_sources, write_table_durably
+from booster.data.store_writer import read_ids_sources, write_table_atomically
 from booster.errors import DataError
 from booster.runtime.digest import digest_bytes
 from booster.runtime.file_lock import locked
@@ -61,11 +67,12 @@ def named_shard(store_hash: str, ids) -> str:
 
 
 def write_named_shard(out_dir: str | Path, rows: list[dict], store_hash: str,
-                      row_group_size: int = 1) -> ShardInfo:
+                      row_group_size: int = 1, sync: bool = True) -> ShardInfo:
     """Write encoded rows (:data:`~booster.data.schema.SCHEMA`) as one complete shard; returns its entry.
 
-    The rows are written in the order given. Temp name + fsync + rename + directory fsync; the sha256
-    is that of the bytes written. Raises DataError for no rows or rows that do not fit the schema.
+    The rows are written in the order given. Temp name + rename, with the fsyncs when ``sync`` (else the
+    assembler's merge does them, see the module docstring); the sha256 is that of the bytes written.
+    Raises DataError for no rows or rows that do not fit the schema.
     """
     if not rows:
         raise DataError("write_named_shard: no rows to write")
@@ -76,7 +83,7 @@ def write_named_shard(out_dir: str | Path, rows: list[dict], store_hash: str,
     except (pa.ArrowException, TypeError, ValueError) as err:
         raise DataError(f"shard {name}: rows do not fit the store schema ({err})") from None
     tmp = out_dir / f".{name}{TMP_MARK}{uuid.uuid4().hex[:12]}"
-    sha, size = write_table_durably(table, tmp, out_dir / name, row_group_size)
+    sha, size = write_table_atomically(table, tmp, out_dir / name, row_group_size, sync=sync)
     return ShardInfo(name=name, rows=len(rows), sha256=sha, size_bytes=size)
 
 
@@ -158,6 +165,7 @@ class ManifestAssembler:
                     raise DataError("foreign or overlapping shard")
                 if named_shard(self.store_hash, ids) != path.name:
                     raise DataError("its name does not match its ids and this store's hash")
+                pq.read_table(path, page_checksum_verification=True)  # never fsynced: may be torn
             except (DataError, OSError, pa.ArrowException) as err:
                 warnings.warn(f"resume: leaving {path.name} out of the manifest ({err})", stacklevel=3)
                 continue
@@ -195,11 +203,18 @@ class ManifestAssembler:
         self._pending = True
 
     def merge(self, force: bool = False, complete: bool = False) -> Manifest:
-        """Merge what was added since the last merge into ``manifest.json`` (locked, atomic replace)."""
+        """Merge what was added since the last merge into ``manifest.json`` (locked, atomic replace).
+
+        Group commit: the new shards' files and the folder are fsynced first, so the manifest never lists
+        a shard whose bytes a power loss could still take (writers with ``sync=False`` did not wait)."""
         wait = max(self.min_interval_s, 20 * self._merge_cost)
         if not force and not complete and (not self._pending or time.monotonic() - self._last_merge < wait):
             return self.manifest
         t0 = time.monotonic()
+        for info in self._new_shards:
+            fsync_file(self.out_dir / info.name)
+        if self._new_shards:
+            fsync_dir(self.out_dir)
         with locked(self.out_dir / LOCK_NAME):
             cur = read_manifest(self.out_dir) if (self.out_dir / MANIFEST_NAME).exists() else self.manifest
             if cur.config_hash != self.store_hash:

@@ -65,26 +65,35 @@ class _HashingWriter:
         self.closed = True
 
 
-def write_table_durably(table: pa.Table, tmp: Path, path: Path, row_group_size: int) -> tuple[str, int]:
-    """Write ``table`` as Parquet to ``tmp``, fsync it, rename it to ``path`` and fsync the folder: a crash
-    leaves only ``tmp``, never a partial file under ``path``. Returns (sha256 hex, size in bytes) of the
-    bytes written, hashed as they are written."""
+def write_table_atomically(table: pa.Table, tmp: Path, path: Path, row_group_size: int,
+                           sync: bool = True) -> tuple[str, int]:
+    """Write ``table`` as Parquet to ``tmp`` and rename it to ``path``: a crash of the process leaves only
+    ``tmp``, never a partial file under ``path``. Returns (sha256 hex, size in bytes) of the bytes written,
+    hashed as they are written.
+
+    ``sync=True`` also fsyncs the file before the rename and the folder after it, so the shard survives a
+    power loss. ``sync=False`` leaves that to whoever lists the file in a manifest (group commit, see
+    :meth:`booster.data.shard_sink.ManifestAssembler.merge`): the kernel writes the pages back while the
+    worker goes on computing, instead of the worker waiting on the disk for each shard."""
     with open(tmp, "wb", buffering=0) as raw:
         out = _HashingWriter(raw)
         pq.write_table(
             table, out, row_group_size=max(1, int(row_group_size)), compression=COMPRESSION,
             use_dictionary=["source"], write_page_checksum=True, write_statistics=["id", "source", "height", "width"],
         )
-        os.fsync(raw.fileno())
+        if sync:
+            os.fsync(raw.fileno())
     os.replace(tmp, path)
-    fsync_dir(path.parent)
+    if sync:
+        fsync_dir(path.parent)
     return out.sha.hexdigest(), out.size
 
 
 def write_shard(path: Path, rows: list[dict], row_group_size: int) -> tuple[str, int]:
-    """Write rows to ``path`` via ``path.tmp`` (see :func:`write_table_durably`); returns (sha256, size)."""
+    """Write rows to ``path`` via ``path.tmp``, durably (see :func:`write_table_atomically`); returns
+    (sha256, size)."""
     table = pa.Table.from_pylist(rows, schema=SCHEMA)
-    return write_table_durably(table, path.with_name(path.name + TMP_SUFFIX), path, row_group_size)
+    return write_table_atomically(table, path.with_name(path.name + TMP_SUFFIX), path, row_group_size)
 
 
 def read_ids_sources(path: Path) -> tuple[list[str], list[str]]:

@@ -176,8 +176,8 @@ def run_generate(items: list[dict], out: str | Path, cfg: GenerateConfig, inputs
 
     Other jobs on disjoint items may write into the same store at the same time. ``fail_after``: raise
     after that many new inputs were written or rejected (crash tests). ``stats``: filled with n, wall_s,
-    first_result_s (start-up), steady_rate (images/s after the first result), write_s (seconds the
-    writers spent writing) and progress ([(seconds since start, inputs done)] per result).
+    first_result_s (start-up), steady_rate (images/s after the first result), write_s and write_cpu_s
+    (wall and CPU seconds the writers spent writing) and progress ([(seconds since start, inputs done)] per result).
     """
     import ray
     from tqdm import tqdm
@@ -206,7 +206,7 @@ def run_generate(items: list[dict], out: str | Path, cfg: GenerateConfig, inputs
             donor_ref = ray.put(items) if cfg.inpaint.method == "background" else None
             ds = build_dataset(todo, cfg, donor_ref, out, store_hash, proc_shape)
             bar = tqdm(total=len(todo), unit="img", desc="generate", disable=not progress, smoothing=0.1)
-            t0, n, t_first, n_first, write_s = time.perf_counter(), 0, None, 0, 0.0
+            t0, n, t_first, n_first, write_s, write_cpu_s = time.perf_counter(), 0, None, 0, 0.0, 0.0
             progress_log: list[tuple[float, int]] = []  # (seconds since start, inputs done)
             try:
                 for res in ds.iter_batches(batch_size=None, batch_format="numpy", prefetch_batches=1):
@@ -221,6 +221,7 @@ def run_generate(items: list[dict], out: str | Path, cfg: GenerateConfig, inputs
                             asm.reject(str(res["name"][i]), str(res["reason"][i]))
                             k += 1
                         write_s += float(res["write_s"][i])
+                        write_cpu_s += float(res["write_cpu_s"][i])
                     if t_first is None:
                         t_first, n_first = time.perf_counter(), k
                     n += k
@@ -237,7 +238,7 @@ def run_generate(items: list[dict], out: str | Path, cfg: GenerateConfig, inputs
         steady = (n - n_first) / max(t_end - t_first, 1e-9) if t_first is not None and n > n_first else rate
         if stats is not None:
             stats.update(n=n, wall_s=t_end - t0, first_result_s=(t_first or t_end) - t0, steady_rate=steady,
-                         write_s=write_s, progress=progress_log)
+                         write_s=write_s, write_cpu_s=write_cpu_s, progress=progress_log)
         if progress:
             print(f"generated {n} inputs at {rate:.2f} images/s ({steady:.2f} images/s after start-up)")
     return asm.close()

@@ -126,3 +126,54 @@ def test_duplicate_ids_are_refused(tmp_path):
     asm.add_shard(write_named_shard(tmp_path, rows, H), ["s000"], ["src"])
     with pytest.raises(DataError, match="repeats stored ids"):
         asm.add_shard(write_named_shard(tmp_path, rows + [_row(1)], H), ["s000", "s001"], ["src", "src"])
+
+
+def _record_fsyncs(monkeypatch, events: list) -> None:
+    """Log every os.fsync as ("fsync", path) and every manifest write as ("manifest", None), in order."""
+    import booster.data.shard_sink as sink
+
+    real_fsync, real_write = os.fsync, sink.write_manifest
+
+    def fsync(fd):
+        events.append(("fsync", os.readlink(f"/proc/self/fd/{fd}")))
+        return real_fsync(fd)
+
+    def write_manifest(*a, **k):
+        events.append(("manifest", None))
+        return real_write(*a, **k)
+
+    monkeypatch.setattr(os, "fsync", fsync)
+    monkeypatch.setattr(sink, "write_manifest", write_manifest)
+
+
+def test_workers_do_not_wait_for_the_disk_and_the_merge_commits_before_listing(tmp_path, monkeypatch):
+    asm = ManifestAssembler(tmp_path, H, min_interval_s=0)
+    events: list = []
+    _record_fsyncs(monkeypatch, events)
+    rows = [_row(0), _row(1)]
+    info = write_named_shard(tmp_path, rows, H, sync=False)
+    assert events == []  # the worker wrote and renamed without one fsync
+    asm.add_shard(info, ["s000", "s001"], ["src", "src"])
+    asm.merge()
+    shard, folder = str(tmp_path / info.name), str(tmp_path)
+    assert ("fsync", shard) in events and ("fsync", folder) in events
+    first_manifest = events.index(("manifest", None))
+    assert events.index(("fsync", shard)) < first_manifest and events.index(("fsync", folder)) < first_manifest
+    assert [s.name for s in read_manifest(tmp_path).shards] == [info.name]
+    events.clear()
+    write_named_shard(tmp_path, [_row(2)], H)  # the default (StoreWriter, the plain loop) stays durable alone
+    assert [e[0] for e in events].count("fsync") == 2 and any(p == folder for _, p in events)
+
+
+def test_an_unlisted_shard_with_a_torn_page_is_not_adopted(tmp_path):
+    rows = [_row(0), _row(1)]
+    info = write_named_shard(tmp_path, rows, H, sync=False)  # renamed, never fsynced nor listed
+    p = tmp_path / info.name
+    data = bytearray(p.read_bytes())
+    data[bytes(data).index(rows[1]["left"][16:48]) + 8] ^= 0xFF  # schema and id column still read fine
+    p.write_bytes(bytes(data))
+    with pytest.warns(UserWarning, match=f"leaving {info.name} out"):
+        asm = ManifestAssembler(tmp_path, H)
+    assert asm.done_ids == set() and asm.manifest.shards == []
+    again = write_named_shard(tmp_path, rows, H)  # the redone shard replaces it under the same name
+    assert again.name == info.name and ManifestAssembler(tmp_path, H).stored_ids == {"s000", "s001"}

@@ -53,7 +53,7 @@ def test_columns_are_arrays_and_a_bad_row_carries_its_reason_to_the_writer(tmp_p
     assert [res["name"][i] for i in rej] == ["missing.png"] and "cannot open" in res["reason"][rej[0]]
     sh = kinds.index("shard")
     assert json.loads(res["ids"][sh]) == [i["id"] for i in items[:3]] and res["rows"][sh] == 3
-    assert res["write_s"].sum() > 0
+    assert res["write_s"].sum() > 0 and 0 < res["write_cpu_s"].sum() <= res["write_s"].sum() * 1.05
     # the stored samples equal the pure per-image function on the same inputs
     from booster.data.manifest import Manifest, ShardInfo, write_manifest
 
