@@ -8,7 +8,11 @@
   and the accumulation each need one pass (same output, checked here).
 * ``forward_warp_loop``: the straightforward loop over columns and, inside, over pixels (same output).
 
-Usage: OMP_NUM_THREADS=1 .venv/bin/python benchmarks/warp.py [--repeats 10]
+Usage: OMP_NUM_THREADS=1 .venv/bin/python benchmarks/warp.py [--repeats 10] [--sfm-repo DIR]
+
+``--sfm-repo`` (a checkout of github.com/nianticlabs/stereo-from-mono) also times stereo-from-mono's own
+plain warp and sharpen-and-warp on the same scene in this process, for issue 14's > 150x ratios; without it
+the ratios use the figures measured on issue 14's machine.
 Prints ms per image and the speed-up ratios; exits 1 if the default backend is < 20x the per-column loop
 or < 20x the per-pixel loop. The candidates are timed interleaved (the shared machine's load hits all
 alike); the ratio of the medians and of the best times are both printed, the pass check uses the ratio
@@ -18,7 +22,9 @@ of the best times (the least disturbed run of each). Everything runs on one thre
 from __future__ import annotations
 
 import argparse
+import os
 import time
+from pathlib import Path
 
 import numpy as np
 
@@ -77,6 +83,7 @@ def timeit(fn, repeats):
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=10)
+    ap.add_argument("--sfm-repo", type=Path, help="a stereo-from-mono checkout: time its warps in this run too")
     args = ap.parse_args()
     from booster.generate import warp_kernel
 
@@ -122,16 +129,87 @@ def main() -> int:
     print("PASS" if ok_loop else "FAIL", f"(default backend '{default}' >= 20x against the per-pixel loop)")
     if default != "kernel":
         print("note: numba is not installed, so the default backend is the numpy path")
-    ok_ea = edge_aware_warp(img, disp, backends, args.repeats)
+    sfm = sfm_times(args.sfm_repo, img, disp, min(args.repeats, 3)) if args.sfm_repo else None
+    if sfm:
+        print(f"stereo-from-mono, in this process: sharpen-and-warp {sfm[0]:.0f} ms, plain warp {sfm[1]:.0f} ms (best)")
+    ok_ea = edge_aware_warp(img, disp, backends, args.repeats, sfm)
     return 0 if ok_col and ok_loop and ok_ea else 1
 
 
-# stereo-from-mono (Watson et al. 2020), measured side by side with booster in one process (issue 14):
-# its sharpen-and-warp and its plain warp at 640x480. Not reproducible here; used as fixed references.
+# stereo-from-mono (Watson et al. 2020), measured side by side with booster in one process on the machine
+# of issue 14: its sharpen-and-warp and its plain warp at 640x480. The references when --sfm-repo is not given.
 SFM_EA_MS, SFM_PLAIN_MS = 672.0, 444.0
 
 
-def edge_aware_warp(img, disp, backends, repeats) -> bool:
+def load_sfm_warp(repo: Path, h: int, w: int):
+    """stereo-from-mono's ``WarpDataset`` from a checkout of github.com/nianticlabs/stereo-from-mono: its
+    code runs from that checkout (nothing of it is copied here), with stand-ins for the imports its two
+    warp methods do not use (torchvision, its base dataset, its colour transfer). Returns an instance set up
+    for h x w images: ``process_disparity`` (normalise, random scale, sobel sharpening + nearest-neighbour
+    fill) and ``project_image`` (occlusion mask + column-by-column splatting + background fill)."""
+    import importlib.util
+    import sys
+    import types
+
+    import skimage.color
+
+    path = Path(repo) / "datasets" / "warp_dataset.py"
+    if not path.is_file():
+        raise SystemExit(f"--sfm-repo {repo}: no datasets/warp_dataset.py there (a stereo-from-mono checkout?)")
+    pkg = types.ModuleType("sfm_datasets")
+    pkg.__path__ = [str(path.parent)]
+    base = types.ModuleType("sfm_datasets.base_dataset")
+    base.BaseDataset = object
+    stand_ins = {"sfm_datasets": pkg, "sfm_datasets.base_dataset": base,
+                 "torchvision": types.SimpleNamespace(transforms=None),
+                 "utils": types.SimpleNamespace(transfer_color=None)}
+    if not hasattr(skimage.color, "rgb2grey"):  # renamed rgb2gray in scikit-image 0.19
+        skimage.color.rgb2grey = skimage.color.rgb2gray
+    env = {k: os.environ.get(k) for k in ("MKL_NUM_THREADS", "NUMEXPR_NUM_THREADS", "OMP_NUM_THREADS")}
+    saved = {k: sys.modules.get(k) for k in stand_ins}
+    sys.modules.update(stand_ins)
+    try:
+        spec = importlib.util.spec_from_file_location("sfm_datasets.warp_dataset", path)
+        mod = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(mod)
+    finally:
+        for k, v in saved.items():
+            if v is None:
+                sys.modules.pop(k, None)
+            else:
+                sys.modules[k] = v
+        for k, v in env.items():  # the module sets these at import; this process keeps its own
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
+    ds = mod.WarpDataset.__new__(mod.WarpDataset)
+    ds.feed_height, ds.process_width, ds.max_disparity = h, w, 192
+    ds.disable_sharpening, ds.disable_background = False, False
+    ds.xs, ds.ys = np.meshgrid(np.arange(w), np.arange(h))
+    return ds
+
+
+def sfm_times(repo: Path, img, disp, repeats: int) -> tuple[float, float]:
+    """Best ms of stereo-from-mono's plain warp (``project_image``) and of its sharpen-and-warp
+    (``process_disparity`` then ``project_image``) on our scene, in this process."""
+    import random
+
+    h, w = disp.shape
+    ds = load_sfm_warp(repo, h, w)
+    random.seed(0)
+    plain, sharp = [], []
+    for _ in range(max(1, repeats)):
+        t = time.perf_counter()
+        ds.project_image(img, disp.astype(np.float64), img)
+        plain.append(time.perf_counter() - t)
+        t = time.perf_counter()
+        ds.project_image(img, ds.process_disparity(disp.astype(np.float64)), img)
+        sharp.append(time.perf_counter() - t)
+    return min(sharp) * 1000, min(plain) * 1000
+
+
+def edge_aware_warp(img, disp, backends, repeats, sfm: tuple[float, float] | None = None) -> bool:
     """warp_with_edges (plain warp + M_e + EA carry) against the plain warp, interleaved, per backend."""
     from booster.generate.edge_aware import warp_with_edges
 
@@ -144,17 +222,23 @@ def edge_aware_warp(img, disp, backends, repeats) -> bool:
             times[(b, "ea")].append(timeit(lambda b=b: warp_with_edges(img, disp, 1.0, 3, backend=b), 1)[0])
     print(f"edge-aware warp (tau 1 px, width 3), {repeats} interleaved runs; EA/plain as the median of the "
           "ratios of adjacent runs (robust to the load drifting between runs)")
+    sfm_ea, sfm_plain = sfm or (SFM_EA_MS, SFM_PLAIN_MS)
+    where = "measured in this run" if sfm else "issue 14's figures from another machine (give --sfm-repo to measure)"
     ok = True
     for b in backends:
         p, e = min(times[(b, "plain")]), min(times[(b, "ea")])
         paired = np.array(times[(b, "ea")]) / np.array(times[(b, "plain")])
         q25, med, q75 = np.percentile(paired, [25, 50, 75])
         print(f"  {b:6s}: best plain {p:7.2f} ms, EA {e:7.2f} ms; EA/plain {med:.2f} (quartiles {q25:.2f}-{q75:.2f}); "
-              f"stereo-from-mono's {SFM_EA_MS:.0f} / {SFM_PLAIN_MS:.0f} ms -> {SFM_EA_MS / e:.0f}x (EA), "
-              f"{SFM_PLAIN_MS / p:.0f}x (plain), best times")
+              f"stereo-from-mono's {sfm_ea:.0f} / {sfm_plain:.0f} ms ({where}) -> {sfm_ea / e:.0f}x (EA), "
+              f"{sfm_plain / p:.0f}x (plain), best times")
         if b == "kernel":
             ok = med <= 1.5
             print("PASS" if ok else "FAIL", "(kernel EA warp <= 1.5x the plain warp, median paired ratio)")
+            if sfm:
+                fast = sfm_ea / e > 150 and sfm_plain / p > 150
+                print("PASS" if fast else "FAIL", "(both ratios to stereo-from-mono > 150x, measured in this run)")
+                ok = ok and fast
     return ok
 
 
