@@ -212,7 +212,12 @@ class ManifestAssembler:
             return self.manifest
         t0 = time.monotonic()
         for info in self._new_shards:
-            fsync_file(self.out_dir / info.name)
+            try:
+                fsync_file(self.out_dir / info.name)
+            except FileNotFoundError:
+                raise DataError(f"{self.out_dir}: shard {info.name}, reported written by a worker, is not there "
+                                "(is the store on storage every node sees?); rerun the same command to redo "
+                                "its samples") from None
         if self._new_shards:
             fsync_dir(self.out_dir)
         with locked(self.out_dir / LOCK_NAME):

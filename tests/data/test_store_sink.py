@@ -177,3 +177,17 @@ def test_an_unlisted_shard_with_a_torn_page_is_not_adopted(tmp_path):
     assert asm.done_ids == set() and asm.manifest.shards == []
     again = write_named_shard(tmp_path, rows, H)  # the redone shard replaces it under the same name
     assert again.name == info.name and ManifestAssembler(tmp_path, H).stored_ids == {"s000", "s001"}
+
+
+def test_a_reported_shard_that_is_not_there_is_a_clear_error_and_nothing_listed_is_lost(tmp_path):
+    asm = ManifestAssembler(tmp_path, H, min_interval_s=0)
+    kept = write_named_shard(tmp_path, [_row(0)], H, sync=False)
+    asm.add_shard(kept, ["s000"], ["src"])
+    asm.merge()
+    gone = write_named_shard(tmp_path, [_row(1)], H, sync=False)
+    (tmp_path / gone.name).unlink()  # e.g. written to a node-local disk the driver does not see
+    asm.add_shard(gone, ["s001"], ["src"])
+    with pytest.raises(DataError, match=f"shard {gone.name}, reported written by a worker, is not there"):
+        asm.merge(force=True)
+    assert [s.name for s in read_manifest(tmp_path).shards] == [kept.name]
+    assert ManifestAssembler(tmp_path, H).stored_ids == {"s000"}
