@@ -1,7 +1,7 @@
 """Predictions next to SGBM's, on the real motorcycle pair and on DiffMFS pairs (docs/img/predictions_vs_sgbm.png).
 
-    .venv/bin/python scripts/prediction_figure.py --checkpoint demo=CKPT [--checkpoint hour=CKPT2] \\
-        [--out docs/img/predictions_vs_sgbm.png] [--diffmfs 2] [--real-scale 0.5]
+    .venv/bin/python scripts/prediction_figure.py --checkpoint demo=CKPT@0.5 [--checkpoint hour=CKPT2] \\
+        [--out docs/img/predictions_vs_sgbm.png] [--diffmfs 2] [--real-scale 1]
 
 One row per pair: left image | ground truth | SGBM | each checkpoint, all disparities on the ground truth's
 colour scale (invalid = black), each prediction labelled with its EPE and D1 over every finite ground-truth
@@ -59,12 +59,14 @@ def scores(pred: np.ndarray, gt: np.ndarray) -> str:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--checkpoint", action="append", default=[], metavar="LABEL=DIR",
-                    help="a model to show (repeat); LABEL is its column caption")
+    ap.add_argument("--checkpoint", action="append", default=[], metavar="LABEL=DIR[@SCALE]",
+                    help="a model to show (repeat); LABEL is its column caption, SCALE its inference scale on the "
+                         "motorcycle pair (default --real-scale)")
     ap.add_argument("--out", default="docs/img/predictions_vs_sgbm.png")
     ap.add_argument("--diffmfs", type=int, default=2, help="DiffMFS pairs below the motorcycle pair")
     ap.add_argument("--real-scale", type=float, default=1.0,
-                    help="inference scale of the models on the motorcycle pair (the demo evaluates it at 0.5)")
+                    help="inference scale of the models on the motorcycle pair where a --checkpoint gives none "
+                         "(the demo evaluates it at 0.5, the hour recipe at 1)")
     args = ap.parse_args()
 
     from booster.evaluate.predictors import SGBMPredictor
@@ -76,15 +78,17 @@ def main() -> None:
     models = []
     for spec in args.checkpoint:
         label, _, path = spec.partition("=")
-        models.append((label, load_checkpoint(path)))
+        path, _, scale = path.partition("@")
+        models.append((label, load_checkpoint(path), float(scale) if scale else args.real_scale))
     rows = []
     for name, left, right, gt in pairs(args.diffmfs):
         valid = np.isfinite(gt) & (gt > 0)
         lo, hi = np.percentile(gt[valid], [1, 99])
         sgbm = SGBMPredictor().bind(get_protocol("motorcycle" if name.startswith("motorcycle") else "procedural"))
         preds = [("SGBM", sgbm.predict(left, right))]
-        scale = args.real_scale if name.startswith("motorcycle") else 1.0
-        preds += [(label, predict_pair(model, left, right, scale=scale)) for label, model in models]
+        real = name.startswith("motorcycle")
+        preds += [(label, predict_pair(model, left, right, scale=scale if real else 1.0))
+                  for label, model, scale in models]
         rows.append([caption(left, name), caption(colorize_disparity(np.where(valid, gt, 0), lo, hi), "ground truth")]
                     + [caption(colorize_disparity(p, lo, hi), f"{k}: {scores(p, gt)}") for k, p in preds])
         print(f"{name}: " + " | ".join(f"{k} {scores(p, gt)}" for k, p in preds), flush=True)

@@ -71,25 +71,21 @@ profiles:
       evaluate:
         benchmark_options: {procedural: {count: 2}}
         eval: {iters: 2, figures: false, keep_predictions: false}
-  # The longer CPU recipe (about an hour on 2 cores): `booster demo --set scale=cpu_hour`.
-  # Larger scenes with disparities up to 64 px (the motorcycle pair reaches 60 px), random scale/stretch
-  # augmentation, 128x256 crops, 2000 steps.
+  # The longer CPU recipe (about 36 min on 2 cores): `booster demo --set scale=cpu_hour`.
+  # The demo's step (fast kernels, 3 training iterations, cross-entropy on the initial distribution, 4 test
+  # iterations) on larger scenes with disparities up to 64 px (the motorcycle pair reaches 60 px, so it is
+  # evaluated at full scale), random scale/stretch augmentation, 96x192 crops, 4000 steps. Chosen on the
+  # procedural validation scenes (docs/notes/training-speed.md, "Fourth pass"); it replaced the 2000-step
+  # recipe of reference kernels and 6 iterations.
   cpu_hour:
-    vars: {steps: 2000, height: 192, width: 384, real_scale: 1.0}
+    vars: {steps: 4000, height: 192, width: 384, real_scale: 1.0}
     defaults:
       ingest_source: {n: 160, procedural: {max_disp: 64.0}}
       generate_diffmfs: {procedural: 160, generate: {dmax: 60.0}}
       train:
         train:
-          # the recipe the README's hour table was measured with (before the demo's third-pass choices)
-          model: {config: {refinement: {kernels: reference, test_iters: 8}}}
-          augment: {crop_size: [128, 256], min_log2_scale: -0.3, max_log2_scale: 0.3, spatial_prob: 1.0}
-          pct_start: 0.01
-          iters: 6
-          valid_iters: 8
-          loss: {init_ce_weight: 0.0}
-          checkpoint_every: 250
-      evaluate: {eval: {iters: 8}}
+          augment: {crop_size: [96, 192], min_log2_scale: -0.3, max_log2_scale: 0.3, spatial_prob: 1.0}
+          checkpoint_every: 500
 
 stages:
   synthetic:  {kind: ingest_source, config: {seed: 0}}
