@@ -75,6 +75,17 @@ def plain_loop(items, cfg, out: Path, sync_in_writer: bool = False) -> tuple[flo
     out.mkdir(parents=True)
     inp = backends.inpainter(cfg)
     st = dict.fromkeys(STAGES, 0.0)
+
+    def write_and_commit(rows: list[dict]) -> None:
+        t = time.perf_counter()
+        info = write_named_shard(out, rows, STORE_HASH, sync=sync_in_writer)
+        st["write"] += time.perf_counter() - t
+        if not sync_in_writer:  # what the driver's merge does before it lists the shard
+            t = time.perf_counter()
+            fsync_file(out / info.name)
+            fsync_dir(out)
+            st["commit (fsync)"] += time.perf_counter() - t
+
     rows: list[dict] = []
     t_all = time.perf_counter()
     for it in items:
@@ -89,26 +100,13 @@ def plain_loop(items, cfg, out: Path, sync_in_writer: bool = False) -> tuple[flo
         t4 = time.perf_counter()
         rows.append(encode_sample(sample, store_mono=cfg.store_mono))
         t5 = time.perf_counter()
-        info = None
-        if len(rows) == cfg.shard_size:
-            info = write_named_shard(out, rows, STORE_HASH, sync=sync_in_writer)
-            rows = []
-        t6 = time.perf_counter()
-        if info is not None and not sync_in_writer:
-            fsync_file(out / info.name)
-            fsync_dir(out)
-        t7 = time.perf_counter()
-        for k, a, b in zip(STAGES, (t0, t1, t2, t3, t4, t5, t6), (t1, t2, t3, t4, t5, t6, t7)):
+        for k, a, b in zip(STAGES, (t0, t1, t2, t3, t4), (t1, t2, t3, t4, t5)):
             st[k] += b - a
+        if len(rows) == cfg.shard_size:
+            write_and_commit(rows)
+            rows = []
     if rows:
-        t = time.perf_counter()
-        info = write_named_shard(out, rows, STORE_HASH, sync=sync_in_writer)
-        st["write"] += time.perf_counter() - t
-        if not sync_in_writer:
-            t = time.perf_counter()
-            fsync_file(out / info.name)
-            fsync_dir(out)
-            st["commit (fsync)"] += time.perf_counter() - t
+        write_and_commit(rows)
     return time.perf_counter() - t_all, st
 
 

@@ -150,6 +150,7 @@ def load_sfm_warp(repo: Path, h: int, w: int):
     import importlib.util
     import sys
     import types
+    from unittest import mock
 
     import skimage.color
 
@@ -165,24 +166,11 @@ def load_sfm_warp(repo: Path, h: int, w: int):
                  "utils": types.SimpleNamespace(transfer_color=None)}
     if not hasattr(skimage.color, "rgb2grey"):  # renamed rgb2gray in scikit-image 0.19
         skimage.color.rgb2grey = skimage.color.rgb2gray
-    env = {k: os.environ.get(k) for k in ("MKL_NUM_THREADS", "NUMEXPR_NUM_THREADS", "OMP_NUM_THREADS")}
-    saved = {k: sys.modules.get(k) for k in stand_ins}
-    sys.modules.update(stand_ins)
-    try:
+    # the module sets thread variables at import; this process keeps its own (patch.dict restores both)
+    with mock.patch.dict(sys.modules, stand_ins), mock.patch.dict(os.environ):
         spec = importlib.util.spec_from_file_location("sfm_datasets.warp_dataset", path)
         mod = importlib.util.module_from_spec(spec)
         spec.loader.exec_module(mod)
-    finally:
-        for k, v in saved.items():
-            if v is None:
-                sys.modules.pop(k, None)
-            else:
-                sys.modules[k] = v
-        for k, v in env.items():  # the module sets these at import; this process keeps its own
-            if v is None:
-                os.environ.pop(k, None)
-            else:
-                os.environ[k] = v
     ds = mod.WarpDataset.__new__(mod.WarpDataset)
     ds.feed_height, ds.process_width, ds.max_disparity = h, w, 192
     ds.disable_sharpening, ds.disable_background = False, False
