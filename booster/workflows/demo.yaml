@@ -8,7 +8,7 @@
 #   evaluation           held-out procedural scenes + scikit-image's real Middlebury motorcycle pair,
 #                        against OpenCV SGBM
 #
-#   booster workflow run workflows/demo.yaml                 (the demo, ~15 min on 2 CPU cores)
+#   booster workflow run workflows/demo.yaml                 (the demo, ~12 min on 2 CPU cores)
 #   booster workflow run workflows/demo.yaml --set scale=tiny  (seconds-scale smoke version, tests)
 #   booster compare booster-demo --out runs/demo-report
 name: demo
@@ -18,18 +18,20 @@ output_dir: runs/workflows
 vars:
   scale: demo
   steps: 1100
-  height: 128
-  width: 256
+  height: 192
+  width: 384
   train_cpus: 2.0  # the train stage reserves both cores of the demo machine (nothing runs beside it)
-  real_scale: 0.5  # inference scale on the motorcycle pair (see eval_booster_real)
+  real_scale: 0.9  # inference scale on the motorcycle pair (see eval_booster_real)
 
 defaults:
-  ingest_source: {source: procedural, n: 48, shard_size: 16, procedural: {height: "${height}", width: "${width}", max_disp: 32.0}}
+  # Scenes up to 52 px (DiffMFS dmax 48): with the random scale of up to 2^0.3 below, training disparities stay
+  # within the small preset's 64 px cost volume (docs/notes/training-speed.md, "Fifth pass")
+  ingest_source: {source: procedural, n: 160, shard_size: 16, procedural: {height: "${height}", width: "${width}", max_disp: 52.0}}
   generate_diffmfs:
-    procedural: 48
+    procedural: 160
     procedural_height: ${height}
     procedural_width: ${width}
-    generate: {depth: {backend: given}, ea: true, inpaint: {method: telea}, dmin: 2.0, dmax: 28.0, unit: px, shard_size: 16,
+    generate: {depth: {backend: given}, ea: true, inpaint: {method: telea}, dmin: 2.0, dmax: 48.0, unit: px, shard_size: 16,
                batch_size: 8,
                gpus_per_worker: 0.0}
   sparse_real: {mono: given, sparsify: {density: 0.05, row_spacing: 4}, source_name: sparse_real, shard_size: 16}
@@ -40,8 +42,9 @@ defaults:
       # motorcycle pair; docs/notes/training-speed.md "Third pass": 96x192 crops, 3 training iterations and
       # the fast kernels give 2x the steps of 128x256 / 6 iterations in the same time; the cross-entropy on
       # the initial disparity distribution gets the matching features out of the constant plateau sooner.
+      # "Fifth pass": the 52 px data with random scale/stretch beat the 32 px data on the wide scenes.
       model: {name: booster, config: {size: small, refinement: {kernels: fast, test_iters: 4}}}
-      augment: {crop_size: [96, 192], min_log2_scale: 0.0, max_log2_scale: 0.0, spatial_prob: 0.0}
+      augment: {crop_size: [96, 192], min_log2_scale: -0.3, max_log2_scale: 0.3, spatial_prob: 1.0}
       steps: ${steps}
       batch_size: 2
       lr: 4.0e-4
@@ -72,20 +75,16 @@ profiles:
         benchmark_options: {procedural: {count: 2}}
         eval: {iters: 2, figures: false, keep_predictions: false}
   # The longer CPU recipe (about 36 min on 2 cores): `booster demo --set scale=cpu_hour`.
-  # The demo's step (fast kernels, 3 training iterations, cross-entropy on the initial distribution, 4 test
-  # iterations) on larger scenes with disparities up to 64 px (the motorcycle pair reaches 60 px, so it is
-  # evaluated at full scale), random scale/stretch augmentation, 96x192 crops, 4000 steps. Chosen on the
-  # procedural validation scenes (docs/notes/training-speed.md, "Fourth pass"); it replaced the 2000-step
-  # recipe of reference kernels and 6 iterations.
+  # The demo's step and data layout with disparities up to 64 px (DiffMFS dmax 60) and 4000 steps. Chosen on
+  # the procedural validation scenes (docs/notes/training-speed.md, "Fourth pass"; its inference scale on the
+  # motorcycle pair, 0.9, in "Fifth pass"); it replaced the 2000-step recipe of reference kernels and 6
+  # iterations.
   cpu_hour:
-    vars: {steps: 4000, height: 192, width: 384, real_scale: 1.0}
+    vars: {steps: 4000}
     defaults:
-      ingest_source: {n: 160, procedural: {max_disp: 64.0}}
-      generate_diffmfs: {procedural: 160, generate: {dmax: 60.0}}
-      train:
-        train:
-          augment: {crop_size: [96, 192], min_log2_scale: -0.3, max_log2_scale: 0.3, spatial_prob: 1.0}
-          checkpoint_every: 500
+      ingest_source: {procedural: {max_disp: 64.0}}
+      generate_diffmfs: {generate: {dmax: 60.0}}
+      train: {train: {checkpoint_every: 500}}
 
 stages:
   synthetic:  {kind: ingest_source, config: {seed: 0}}
@@ -101,9 +100,9 @@ stages:
     config: {ratios: {synthetic: 5, diffmfs: 6, real: 1}, dssi: {synthetic: false, diffmfs: false, real: true}}
   eval_booster: {kind: evaluate, inputs: {checkpoint: train}, config: {benchmarks: [procedural]},
                  tags: {group: zero-shot, arm: BooSTer (small), baseline: SGBM}}
-  # The real pair reaches 60 px (its protocol's search range is 64), twice the demo's training range: it is
-  # evaluated at half resolution, the scale that was better on EPE and D1 on the wide validation scenes
-  # (<= 64 px; docs/notes/training-speed.md, "Third pass"). In-range scenes are better at full scale.
+  # The real pair reaches 60 px (its protocol's search range is 64), the top of the small preset's 64 px cost
+  # volume: it is evaluated at scale 0.9, the best of 0.7 .. 1 on EPE, D1 and >2px on the 16 wide validation
+  # scenes (<= 64 px) for both profiles' models (docs/notes/training-speed.md, "Fifth pass").
   eval_booster_real: {kind: evaluate, inputs: {checkpoint: train},
                       config: {benchmarks: [middlebury-motorcycle], benchmark_options: {}, eval: {scale: "${real_scale}"}},
                       tags: {group: zero-shot, arm: BooSTer (small), baseline: SGBM}}
