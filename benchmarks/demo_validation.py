@@ -4,17 +4,17 @@ The demo's choices (training data, step budget, test-time iterations, inference 
 procedural scenes from a seed range that no training store and no benchmark uses (2,000,000 ..), never on
 the motorcycle pair (the test set). Two validation sets:
 
-* ``in-range``: scenes like the demo's training scenes (``--height/--width``, disparities up to
-  ``--train-max-disp``);
+* ``in-range``: small, low-disparity scenes (``--height/--width``, disparities up to ``--train-max-disp``;
+  the defaults, 128x256 and 32 px, are the first demo's training scenes, kept so figures stay comparable);
 * ``wide``: 256x384 scenes with disparities up to ``--wide-max-disp`` (64 px by default): the range a
-  real close-range pair can reach, beyond the demo's training range.
+  real close-range pair can reach (the motorcycle pair: 60 px), the set the inference scale is chosen on.
 
 For each checkpoint, each validation set, each test-time iteration count and each inference scale it prints
 EPE px, D1 % and >2px % (per-image means, every pixel scored, as the benchmarks do). ``--sgbm`` adds OpenCV
 SGBM (the benchmarks' settings; search range: the set's largest disparity, rounded up to 16) on the same
 scenes, the baseline every choice is compared against.
 
-    PYTHONPATH=$PWD .venv/bin/python benchmarks/demo_validation.py CKPT [CKPT ...] --iters 4,8,12 --scales 1,0.5
+    PYTHONPATH=$PWD .venv/bin/python benchmarks/demo_validation.py [CKPT ...] [--sgbm] --iters 4,8,12 --scales 1,0.9
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """Predictions next to SGBM's, on the real motorcycle pair and on DiffMFS pairs (docs/img/predictions_vs_sgbm.png).
 
-    .venv/bin/python scripts/prediction_figure.py --checkpoint demo=CKPT@0.5 [--checkpoint hour=CKPT2] \\
+    .venv/bin/python scripts/prediction_figure.py --checkpoint demo=CKPT@0.9 [--checkpoint hour=CKPT2] \\
         [--out docs/img/predictions_vs_sgbm.png] [--diffmfs 2] [--real-scale 1]
 
 One row per pair: left image | ground truth | SGBM | each checkpoint, all disparities on the ground truth's
@@ -66,7 +66,7 @@ def main() -> None:
     ap.add_argument("--diffmfs", type=int, default=2, help="DiffMFS pairs below the motorcycle pair")
     ap.add_argument("--real-scale", type=float, default=1.0,
                     help="inference scale of the models on the motorcycle pair where a --checkpoint gives none "
-                         "(the demo evaluates it at 0.5, the hour recipe at 1)")
+                         "(both demo profiles evaluate it at 0.9)")
     args = ap.parse_args()
 
     from booster.evaluate.predictors import SGBMPredictor
