@@ -9,6 +9,7 @@ import torch.nn.functional as F
 
 from booster.losses import init_distribution_ce_per_sample
 from booster.models import build_model
+from tests.parallel import map_in_processes
 
 
 def random_dot_pair(gen: torch.Generator, h: int = 64, w: int = 128):
@@ -37,16 +38,19 @@ def batch(gen, n):
     return torch.stack(ls), torch.stack(rs), torch.stack(ds)
 
 
+@pytest.fixture(scope="module")
+def learned_errors():
+    """{name: (held-out EPE, best constant's EPE)} for both models, trained side by side (one thread each)."""
+    names = ["stereobase", "booster"]
+    return dict(zip(names, map_in_processes(train_and_score, [(n,) for n in names]), strict=True))
+
+
 @pytest.mark.slow
 @pytest.mark.timeout(900)
 @pytest.mark.parametrize("name", ["stereobase", "booster"])
-def test_tiny_model_learns_to_match(name):
-    threads = torch.get_num_threads()
-    torch.set_num_threads(1)  # deterministic and polite on the shared cores
-    try:
-        _train_and_check(name)
-    finally:
-        torch.set_num_threads(threads)
+def test_tiny_model_learns_to_match(name, learned_errors):
+    epe, best_constant = learned_errors[name]
+    assert epe < 0.85 * best_constant, (name, epe, best_constant)
 
 
 LEARNING_RATES = {"stereobase": 5e-4, "booster": 1e-3}
@@ -57,7 +61,9 @@ LEARNING_RATES = {"stereobase": 5e-4, "booster": 1e-3}
 INIT_CE_WEIGHTS = {"stereobase": 0.0, "booster": 1.0}
 
 
-def _train_and_check(name: str):
+def train_and_score(name: str) -> tuple[float, float]:
+    """Train the tiny ``name`` model 320 steps (one torch thread: deterministic); returns its EPE on 6 held-out
+    scenes and the EPE of the best constant prediction (each scene's median ground truth) on them."""
     # ~300 steps: the error crosses the best constant after ~150 steps and reaches ~0.66x of it by 300
     # (StereoBase, measured: 1.75 -> 1.17 px), so the bound below leaves a margin.
     torch.manual_seed(0)
@@ -85,4 +91,4 @@ def _train_and_check(name: str):
         pred = model(left, right, iters=3)["disp"]
     epe = (pred - gt).abs()[..., 20:].mean().item()
     best_constant = (gt - gt[..., 20:].median()).abs()[..., 20:].mean().item()
-    assert epe < 0.85 * best_constant, (epe, best_constant)
+    return epe, best_constant

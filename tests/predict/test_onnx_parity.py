@@ -1,8 +1,10 @@
 """ONNX export of both models, run by onnxruntime on the motorcycle pair, against `booster predict` (torch).
 
 Parity bound from the issue: 0.05 px max abs difference. Each export takes about a minute on 2 shared cores,
-so the models are exported once per module and the tests are marked slow.
+so the two models are exported once per module, side by side, and the tests are marked slow.
 """
+
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -11,6 +13,7 @@ import torch
 from booster.cli import main
 from booster.io import read_pfm, write_image
 from booster.models import build_model, save_checkpoint
+from tests.parallel import map_in_processes
 from tests.predict import motorcycle as moto
 
 PARITY_PX = 0.05
@@ -27,13 +30,27 @@ def motorcycle_dir(tmp_path_factory):
     return d
 
 
-@pytest.fixture(scope="module", params=["booster", "stereobase"])
-def exported(request, tmp_path_factory):
-    d = tmp_path_factory.mktemp(request.param)
+def export_small(name: str, d: str) -> str:
+    """A seeded ``small`` ``name`` checkpoint in ``d``/ck, exported by ``booster export`` to ``d``/model.onnx."""
+    d = Path(d)
     torch.manual_seed(0)
-    save_checkpoint(build_model(request.param, {"size": "small"}), d / "ck")
+    save_checkpoint(build_model(name, {"size": "small"}), d / "ck")
     assert main(["export", "--checkpoint", str(d / "ck"), "--out", str(d / "model.onnx"), "--iters", str(ITERS),
                  "--height", "128", "--width", "160"]) == 0
+    return str(d)
+
+
+@pytest.fixture(scope="module")
+def exports(tmp_path_factory):
+    """{name: folder} for both models, exported side by side (one process and one torch thread each)."""
+    names = ["booster", "stereobase"]
+    dirs = [str(tmp_path_factory.mktemp(n)) for n in names]
+    return {n: Path(d) for n, d in zip(names, map_in_processes(export_small, list(zip(names, dirs))), strict=True)}
+
+
+@pytest.fixture(params=["booster", "stereobase"])
+def exported(request, exports):
+    d = exports[request.param]
     assert not (d / "model.onnx.data").exists()  # one self-contained file
     return d
 

@@ -9,6 +9,8 @@ from pathlib import Path
 
 import pytest
 
+from tests.parallel import map_in_processes
+
 BENCH = Path(__file__).resolve().parents[2] / "benchmarks" / "dssi.py"
 
 
@@ -20,17 +22,23 @@ def load_bench():
     return mod
 
 
-@pytest.mark.slow
-def test_sparse_plus_dssi_beats_sparse_only_on_held_out_dense_epe_for_both_seeds():
-    import torch
-
+def dense_epe_per_arm(seed: int) -> dict[float, float]:
+    """{beta: held-out dense EPE} of the sparse-only arm (beta 0) and the sparse + DSSI arm at the default beta,
+    both trained from ``seed`` for the ablation's step budget."""
     from booster.train.config import LossConfig
 
     bench = load_bench()
-    torch.set_num_threads(1)
     beta = LossConfig().beta  # the default the ablation chose
     arms = [bench.Arm("disparity", 0.0), bench.Arm(LossConfig().dssi_units, beta)]
-    rows = bench.run_ablation(arms, seeds=[0, 1], steps=bench.ABLATION_STEPS, size="tiny", log=lambda *_: None)
-    for seed in (0, 1):
-        sparse, dssi = (next(r for r in rows if r["seed"] == seed and r["beta"] == b) for b in (0.0, beta))
-        assert dssi["epe"] < sparse["epe"], (seed, sparse["epe"], dssi["epe"])
+    rows = bench.run_ablation(arms, seeds=[seed], steps=bench.ABLATION_STEPS, size="tiny", log=lambda *_: None)
+    return {r["beta"]: r["epe"] for r in rows}
+
+
+@pytest.mark.slow
+def test_sparse_plus_dssi_beats_sparse_only_on_held_out_dense_epe_for_both_seeds():
+    from booster.train.config import LossConfig
+
+    beta = LossConfig().beta
+    seeds = (0, 1)  # one process each, one torch thread each: the runs are independent and seeded
+    for seed, epe in zip(seeds, map_in_processes(dense_epe_per_arm, [(s,) for s in seeds]), strict=True):
+        assert epe[beta] < epe[0.0], (seed, epe)
