@@ -72,9 +72,16 @@ class TrainState:
     history: list[dict[str, float]] = field(default_factory=list)
 
 
+#: Devices whose AdamW has a fused kernel (one pass over all parameters instead of one op per tensor per
+#: update term): on the demo's CPU, 4.7 ms per step against 23 ms for the per-tensor loop (300 tensors, 2.6 M
+#: parameters; docs/notes/training-speed.md, "Sixth pass"). Same update rule, rounding aside.
+FUSED_ADAMW_DEVICES = ("cpu", "cuda")
+
+
 def build_optimizer(model: torch.nn.Module, cfg: TrainConfig):
     params = [p for p in model.parameters() if p.requires_grad]
-    opt = torch.optim.AdamW(params, lr=cfg.lr, weight_decay=cfg.weight_decay, eps=1e-8)
+    fused = bool(params) and all(p.device.type in FUSED_ADAMW_DEVICES and p.is_floating_point() for p in params)
+    opt = torch.optim.AdamW(params, lr=cfg.lr, weight_decay=cfg.weight_decay, eps=1e-8, fused=fused or None)
     total = cfg.steps + 100  # as IGEV/RAFT-Stereo: the schedule ends a little after the last step
     pct = min(max(cfg.pct_start, 2.0 / total), 0.5)  # >= 2 warm-up steps (OneCycle divides by it)
     sched = torch.optim.lr_scheduler.OneCycleLR(

@@ -91,3 +91,34 @@ def test_resume_with_wrong_worker_count_is_refused(stores, tmp_path):
     assert rs(ck)["extra"]["samplers"][0]["world_size"] == 1
     with pytest.raises(ConfigError, match="workers"):
         train_worker(cfg, WorkerContext(rank=0, world_size=2, restore_dir=str(ck), checkpoint_root=str(tmp_path)))
+
+
+def test_the_optimizer_is_fused_adamw_with_the_configured_update(stores, tmp_path):
+    """On CPU the AdamW of the loop is the fused kernel, and one step of it moves the weights as torch's
+    per-tensor AdamW with the configured lr, weight decay and eps does (within float rounding)."""
+    from booster.models import build_model
+    from booster.train.loop import build_optimizer
+
+    cfg = tiny_config(stores, tmp_path, lr=3e-3, weight_decay=0.05)
+    torch.manual_seed(0)
+    model = build_model("booster", {"size": "tiny"})
+    reference = build_model("booster", {"size": "tiny"})
+    reference.load_state_dict(model.state_dict())
+    opt, _ = build_optimizer(model, cfg)
+    assert opt.defaults["fused"] is True
+    ref_params = [p for p in reference.parameters() if p.requires_grad]
+    ref_opt = torch.optim.AdamW(ref_params, lr=opt.param_groups[0]["lr"], weight_decay=0.05, eps=1e-8,
+                                foreach=False)
+    start = [p.detach().clone() for p in model.parameters()]
+    gen = torch.Generator().manual_seed(1)
+    for _ in range(3):  # three steps: the moment estimates and the bias correction enter
+        for p, q in zip(model.parameters(), reference.parameters(), strict=True):
+            g = torch.randn(p.shape, generator=gen) * 1e-2
+            p.grad, q.grad = g.clone(), g.clone()
+        opt.step()
+        ref_opt.step()
+    moved = max(float((p - p0).abs().max()) for p, p0 in zip(model.parameters(), start, strict=True))
+    # Adam moves a weight by about lr per step; some weight got three gradients of one sign
+    assert moved > 2 * opt.param_groups[0]["lr"]
+    for p, q in zip(model.parameters(), reference.parameters(), strict=True):
+        torch.testing.assert_close(p, q, rtol=1e-5, atol=1e-6)
