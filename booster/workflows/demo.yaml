@@ -74,17 +74,18 @@ profiles:
       evaluate:
         benchmark_options: {procedural: {count: 2}}
         eval: {iters: 2, figures: false, keep_predictions: false}
-  # The longer CPU recipe (about 36 min on 2 cores): `booster demo --set scale=cpu_hour`.
-  # The demo's step and data layout with disparities up to 64 px (DiffMFS dmax 60) and 4000 steps. Chosen on
-  # the procedural validation scenes (docs/notes/training-speed.md, "Fourth pass"; its inference scale on the
-  # motorcycle pair, 0.9, in "Fifth pass"); it replaced the 2000-step recipe of reference kernels and 6
-  # iterations.
+  # The longer CPU recipe (about 40 min on 2 cores): `booster demo --set scale=cpu_hour`.
+  # The demo's step and data layout with disparities up to 64 px (DiffMFS dmax 60) and 4000 steps, on a 96 px
+  # cost volume (the small preset's 64 px one cut off the scaled training disparities, up to 79 px, and the
+  # pair's 60 px top), so the pair is scored at full scale. Chosen on the procedural validation scenes
+  # (docs/notes/training-speed.md, "Fourth pass", "Fifth pass" and "Sixth pass"); it replaced the 2000-step
+  # recipe of reference kernels and 6 iterations.
   cpu_hour:
-    vars: {steps: 4000}
+    vars: {steps: 4000, real_scale: 1.0}
     defaults:
       ingest_source: {procedural: {max_disp: 64.0}}
       generate_diffmfs: {generate: {dmax: 60.0}}
-      train: {train: {checkpoint_every: 500}}
+      train: {train: {checkpoint_every: 500, model: {config: {refinement: {max_disp: 96}}}}}
 
 stages:
   synthetic:  {kind: ingest_source, config: {seed: 0}}
@@ -101,8 +102,9 @@ stages:
   eval_booster: {kind: evaluate, inputs: {checkpoint: train}, config: {benchmarks: [procedural]},
                  tags: {group: zero-shot, arm: BooSTer (small), baseline: SGBM}}
   # The real pair reaches 60 px (its protocol's search range is 64), the top of the small preset's 64 px cost
-  # volume: it is evaluated at scale 0.9, the best of 0.7 .. 1 on EPE, D1 and >2px on the 16 wide validation
-  # scenes (<= 64 px) for both profiles' models (docs/notes/training-speed.md, "Fifth pass").
+  # volume: the demo evaluates it at scale 0.9, the best of 0.7 .. 1 on EPE, D1 and >2px on the 16 wide
+  # validation scenes (<= 64 px; docs/notes/training-speed.md, "Fifth pass"). cpu_hour's 96 px volume is best at
+  # full scale there ("Sixth pass").
   eval_booster_real: {kind: evaluate, inputs: {checkpoint: train},
                       config: {benchmarks: [middlebury-motorcycle], benchmark_options: {}, eval: {scale: "${real_scale}"}},
                       tags: {group: zero-shot, arm: BooSTer (small), baseline: SGBM}}
