@@ -117,7 +117,7 @@ def test_the_optimizer_is_fused_adamw_with_the_configured_update(stores, tmp_pat
             p.grad, q.grad = g.clone(), g.clone()
         opt.step()
         ref_opt.step()
-    moved = max(float((p - p0).abs().max()) for p, p0 in zip(model.parameters(), start, strict=True))
+    moved = max(float((p.detach() - p0).abs().max()) for p, p0 in zip(model.parameters(), start, strict=True))
     # Adam moves a weight by about lr per step; some weight got three gradients of one sign
     assert moved > 2 * opt.param_groups[0]["lr"]
     for p, q in zip(model.parameters(), reference.parameters(), strict=True):
