@@ -80,7 +80,7 @@ FUSED_ADAMW_DEVICES = ("cpu", "cuda")
 
 def build_optimizer(model: torch.nn.Module, cfg: TrainConfig):
     params = [p for p in model.parameters() if p.requires_grad]
-    fused = bool(params) and all(p.device.type in FUSED_ADAMW_DEVICES and p.is_floating_point() for p in params)
+    fused = all(p.device.type in FUSED_ADAMW_DEVICES and p.is_floating_point() for p in params)
     opt = torch.optim.AdamW(params, lr=cfg.lr, weight_decay=cfg.weight_decay, eps=1e-8, fused=fused or None)
     total = cfg.steps + 100  # as IGEV/RAFT-Stereo: the schedule ends a little after the last step
     pct = min(max(cfg.pct_start, 2.0 / total), 0.5)  # >= 2 warm-up steps (OneCycle divides by it)

@@ -30,22 +30,22 @@ def motorcycle_dir(tmp_path_factory):
     return d
 
 
-def export_small(name: str, d: str) -> str:
+def export_small(name: str, d: str) -> None:
     """A seeded ``small`` ``name`` checkpoint in ``d``/ck, exported by ``booster export`` to ``d``/model.onnx."""
     d = Path(d)
     torch.manual_seed(0)
     save_checkpoint(build_model(name, {"size": "small"}), d / "ck")
     assert main(["export", "--checkpoint", str(d / "ck"), "--out", str(d / "model.onnx"), "--iters", str(ITERS),
                  "--height", "128", "--width", "160"]) == 0
-    return str(d)
 
 
 @pytest.fixture(scope="module")
 def exports(tmp_path_factory):
     """{name: folder} for both models, exported side by side (one process and one torch thread each)."""
     names = ["booster", "stereobase"]
-    dirs = [str(tmp_path_factory.mktemp(n)) for n in names]
-    return {n: Path(d) for n, d in zip(names, map_in_processes(export_small, list(zip(names, dirs))), strict=True)}
+    dirs = [tmp_path_factory.mktemp(n) for n in names]
+    map_in_processes(export_small, [(n, str(d)) for n, d in zip(names, dirs, strict=True)])
+    return dict(zip(names, dirs, strict=True))
 
 
 @pytest.fixture(params=["booster", "stereobase"])

@@ -94,7 +94,7 @@ def test_resume_with_wrong_worker_count_is_refused(stores, tmp_path):
 
 
 def test_the_optimizer_is_fused_adamw_with_the_configured_update(stores, tmp_path):
-    """On CPU the AdamW of the loop is the fused kernel, and one step of it moves the weights as torch's
+    """On CPU the AdamW of the loop is the fused kernel, and three steps of it move the weights as torch's
     per-tensor AdamW with the configured lr, weight decay and eps does (within float rounding)."""
     from booster.models import build_model
     from booster.train.loop import build_optimizer
