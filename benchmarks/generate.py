@@ -11,6 +11,8 @@ on the same images:
   fsyncing each shard itself (the design before group commit), for its write share;
 * the Ray Data pipeline (``ray.init(num_cpus=2)``) with 1 and with 2 workers: start-up (to the first
   written shard) reported apart from the steady rate (images/s after it), and the writers' time per image;
+  each with the fill actors writing their own shards (``writer: fill_worker``, the default after a classical
+  fill) and with writer tasks after them (``writer: tasks``, the design before);
 * the plain loop again at the end (the shared machine's load drift).
 
 Ratios are against the first plain loop of the same run. ``--encode`` also measures the store's encode
@@ -33,6 +35,7 @@ import numpy as np
 
 os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
 STORE_HASH = "benchbenchbench0"
+WRITERS = ("fill_worker", "tasks")  # GenerateConfig.writer: the fill actors write (default), or tasks after them
 
 
 def make_inputs(root: Path, n: int, h: int, w: int) -> None:
@@ -118,13 +121,13 @@ def steady_rate(progress: list[tuple[float, int]], n: int) -> float:
     return (b[1] - a[1]) / max(b[0] - a[0], 1e-9) if b[1] > a[1] else float("nan")
 
 
-def ray_run(items, cfg, out: Path, workers: int) -> dict:
+def ray_run(items, cfg, out: Path, workers: int, writer: str) -> dict:
     """One Ray job after a small warm-up job (so that task workers are started and have imported
     booster; the actors still start in the measured job, and that start-up is reported apart)."""
     from booster.generate.fanout import run_generate
 
     c = cfg.model_copy(update={"inpaint": cfg.inpaint.model_copy(update={"workers": workers}),
-                               "depth": cfg.depth.model_copy(update={"workers": workers})})
+                               "depth": cfg.depth.model_copy(update={"workers": workers}), "writer": writer})
     run_generate(items[:8], out.with_name(out.name + "-warm"), c, {"bench": "warm"}, progress=False)
     stats: dict = {}
     t = time.perf_counter()
@@ -150,7 +153,7 @@ def bench_size(tmp: Path, n: int, h: int, w: int, repeats: int, cpus_per_worker:
     plain_loop(items[:2], cfg, tmp / f"warm{h}")  # compile/load the warp kernel, cv2 and PNG paths once
     print(f"\n== {n} images {w}x{h}, depth given, telea, EA on, shard_size {cfg.shard_size}, "
           f"batch_size {cfg.batch_size}")
-    res = {"loops": [], "ray1": [], "ray2": []}
+    res = {"loops": [], **{f"ray{k}{wr}": [] for k in (1, 2) for wr in WRITERS}}
     for r in range(repeats):
         wall, st = plain_loop(items, cfg, tmp / f"plain{h}-{r}")
         res["loops"].append(n / wall)
@@ -171,13 +174,17 @@ def bench_size(tmp: Path, n: int, h: int, w: int, repeats: int, cpus_per_worker:
         loop_rate = n / wall
         print(f"[repeat {r}] plain loop: {wall:6.2f} s  {loop_rate:6.2f} images/s")
         for workers in (1, 2):
-            s = ray_run(items, cfg, tmp / f"ray{h}-{workers}-{r}", workers)
-            res[f"ray{workers}"].append(s["steady"] / loop_rate)
-            print(f"[repeat {r}] ray, {workers} worker(s): start-up to first shard {s['first_result_s']:5.1f} s, "
-                  f"steady {s['steady']:6.2f} images/s = x{s['steady'] / loop_rate:.2f} of the plain loop; "
-                  f"end to end {n / s['total_s']:6.2f} images/s; writers {s['write_s'] / n * 1000:.2f} ms/image "
-                  f"wall, {s['write_cpu_s'] / n * 1000:.2f} CPU ({s['write_s'] / n * 1000 / res['loop_ms']:.1%} "
-                  f"and {s['write_cpu_s'] / n * 1000 / res['loop_ms']:.1%} of the loop's per-image time)")
+            for wr in WRITERS:
+                s = ray_run(items, cfg, tmp / f"ray{h}-{workers}-{wr}-{r}", workers, wr)
+                res[f"ray{workers}{wr}"].append(s["steady"] / loop_rate)
+                res.setdefault(f"write{workers}{wr}", []).append(s["write_s"] / n * 1000 / res["loop_ms"])
+                print(f"[repeat {r}] ray, {workers} worker(s), writer {wr:11s}: start-up to first shard "
+                      f"{s['first_result_s']:5.1f} s, "
+                      f"steady {s['steady']:6.2f} images/s = x{s['steady'] / loop_rate:.2f} of the plain loop; "
+                      f"end to end {n / s['total_s']:6.2f} images/s; writing {s['write_s'] / n * 1000:.2f} ms/image "
+                      f"wall, {s['write_cpu_s'] / n * 1000:.2f} CPU "
+                      f"({s['write_s'] / n * 1000 / res['loop_ms']:.1%} and "
+                      f"{s['write_cpu_s'] / n * 1000 / res['loop_ms']:.1%} of the loop's per-image time)")
     wall2, _ = plain_loop(items, cfg, tmp / f"plain{h}-again")
     print(f"plain loop again (load drift): {n / wall2:6.2f} images/s")
     return res
@@ -312,9 +319,12 @@ def main() -> int:
         print("\n== summary (steady-state Ray rate / plain loop rate of the same repeat; goals 0.85 and 1.6; "
               "writing <= 10 %)")
         for size, r in summary.items():
-            print(f"  {size}: 1 worker x{min(r['ray1']):.2f}-{max(r['ray1']):.2f}, 2 workers x{min(r['ray2']):.2f}-"
-                  f"{max(r['ray2']):.2f}, writing {r['write_share_loop']:.1%} of the loop's time (the commit's "
-                  f"fsyncs {r['commit_share_loop']:.1%}; fsyncing in the writer {r['write_share_sync']:.1%})")
+            print(f"  {size}: plain loop writing {r['write_share_loop']:.1%} of its time (the commit's fsyncs "
+                  f"{r['commit_share_loop']:.1%}; fsyncing in the writer {r['write_share_sync']:.1%})")
+            for wr in WRITERS:
+                print(f"    writer {wr:11s}: " + ", ".join(
+                    f"{k} worker{'s' * (k > 1)} x{min(r[f'ray{k}{wr}']):.2f}-{max(r[f'ray{k}{wr}']):.2f} "
+                    f"(writing {min(r[f'write{k}{wr}']):.1%}-{max(r[f'write{k}{wr}']):.1%} wall)" for k in (1, 2)))
         if args.encode:
             encode_choices()
         print(f"load average at the end: {os.getloadavg()}")

@@ -144,10 +144,15 @@ class GenerateConfig(Config):
                                              "Depth Anything / SD actors (infra/ray/cluster.yaml: gpu_generate)")
     cpu_resource: str | None = Field(None, description="custom Ray resource of the nodes that run the CPU stages "
                                      "(read, warp, classical inpainting, writing; infra/ray/cluster.yaml: cpu_warp)")
+    writer: Literal["auto", "fill_worker", "tasks"] = Field(
+        "auto", description="where shards are written: 'fill_worker' (each classical-fill actor writes the shards "
+        "of the rows it has just encoded: no hand-off of the encoded bytes, the write on the worker's own core), "
+        "'tasks' (separate CPU tasks after the fill), 'auto' (tasks after SD, so an accelerator never waits on "
+        "a disk; the fill worker otherwise)")
 
     #: worker counts and batch sizes of depth/inpaint live (and are listed) in those sub-configs
     EXECUTION_FIELDS: ClassVar[tuple[str, ...]] = ("cpus_per_worker", "gpus_per_worker", "batch_size",
-                                                   "accelerator_resource", "cpu_resource")
+                                                   "accelerator_resource", "cpu_resource", "writer")
 
     def content_hash(self, length: int = 16) -> str:
         """Hash of the fields that decide the samples (:meth:`result_dump`: no worker counts or batch sizes

@@ -10,6 +10,11 @@
                                                                        their ids (booster.data.shard_sink)
                      -> driver: ManifestAssembler                      merges the writers' returns
 
+After a classical fill (telea, ns, background, none) the fill actor writes its own shards instead
+(``writer: auto``, :func:`fill_worker_writes`): it takes ``shard_size`` rows per call, and the encoded bytes
+never leave its process. After SD, writer tasks on the CPU nodes do it, so the accelerator never waits on
+a disk.
+
 Arrays travel as tensor columns (booster.generate.stages), blocks are sized by Ray's byte target, and
 the order is not preserved: every sample depends only on (config, seed, id), and a shard's name and
 bytes only on its ids. Resumable: the assembler reopens the store (same store hash), ``done_ids`` are
@@ -92,6 +97,13 @@ def preflight_models(cfg: GenerateConfig) -> None:
 _MARKER = 0.001  # amount of a custom resource a stage asks for: it only says which nodes may run the stage
 
 
+def fill_worker_writes(cfg: GenerateConfig) -> bool:
+    """Whether the inpaint actors write the shards themselves (``writer``; ``auto``: unless the fill is SD)."""
+    if cfg.writer == "auto":
+        return cfg.inpaint.method != "sd"
+    return cfg.writer == "fill_worker"
+
+
 def placement(cfg: GenerateConfig, accelerator: bool) -> dict:
     """Ray remote args that put a stage on the nodes the cluster config names: ``accelerator_resource``
     for the Depth Anything / SD actors, ``cpu_resource`` for the CPU stages (none when unset)."""
@@ -140,12 +152,16 @@ def build_dataset(todo: list[dict], cfg: GenerateConfig, donor_ref, out: str | P
     ds = ds.map_batches(warp_batch_fn, batch_size=bs, num_cpus=cfg.cpus_per_worker, fn_kwargs={"cfg_json": cj},
                         **cpu_at)
     sd = cfg.inpaint.method == "sd"
-    ds = ds.map_batches(InpaintStage, batch_size=bs, compute=ray.data.ActorPoolStrategy(size=cfg.inpaint.workers),
+    writes = fill_worker_writes(cfg)
+    write_to = {"out_dir": str(out), "store_hash": store_hash}
+    ds = ds.map_batches(InpaintStage, batch_size=cfg.shard_size if writes else bs,
+                        compute=ray.data.ActorPoolStrategy(size=cfg.inpaint.workers),
                         num_cpus=cfg.cpus_per_worker, num_gpus=gpus if sd else 0.0,
-                        fn_constructor_kwargs={"cfg_json": cj, "proc_shape": proc_shape, "donor_items": donor_ref},
+                        fn_constructor_kwargs={"cfg_json": cj, "proc_shape": proc_shape, "donor_items": donor_ref,
+                                               "write_to": write_to if writes else None},
                         **(acc_at if sd else cpu_at))
-    ds = ds.map_batches(write_batch_fn, batch_size=cfg.shard_size, num_cpus=light,
-                        fn_kwargs={"out_dir": str(out), "store_hash": store_hash}, **cpu_at)
+    if not writes:
+        ds = ds.map_batches(write_batch_fn, batch_size=cfg.shard_size, num_cpus=light, fn_kwargs=write_to, **cpu_at)
     return ds
 
 

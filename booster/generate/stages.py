@@ -11,7 +11,8 @@ after          columns besides id, error
 read_batch     image (H, W, 3) uint8, depth (H, W) float32 (empty when a model computes it), prov (JSON)
 DepthStage     the same, depth filled
 warp_batch     image, prov, and ``w_<field>`` for every field of :class:`~booster.generate.single_view.Warped`
-InpaintStage   the store row (:data:`~booster.data.schema.SCHEMA` columns, encoded here, in the worker)
+InpaintStage   the store row (:data:`~booster.data.schema.SCHEMA` columns, encoded here, in the worker);
+               with ``write_to``, the classical fills' actors also write it (write_batch's columns)
 write_batch    what was written: one row per shard (kind="shard") or reject (kind="reject")
 ============== ===================================================================================
 
@@ -175,8 +176,9 @@ class InpaintStage:
     :func:`donor_index` from (seed, id), skipping itself and unreadable inputs.
     """
 
-    def __init__(self, cfg_json: str, donor_items=None, proc_shape=(256, 512)):
+    def __init__(self, cfg_json: str, donor_items=None, proc_shape=(256, 512), write_to: dict | None = None):
         self.cfg = GenerateConfig.model_validate_json(cfg_json)
+        self.write_to = write_to  # {out_dir, store_hash}: this actor writes its rows' shard (write_batch)
         self.inpainter = backends.inpainter(self.cfg)
         if donor_items is not None and not isinstance(donor_items, list):  # an ObjectRef
             import ray
@@ -234,6 +236,11 @@ class InpaintStage:
         return out, errs
 
     def __call__(self, batch: dict) -> dict:
+        """-> the encoded store rows, or, with ``write_to``, what :func:`write_batch` wrote of them."""
+        rows = self.encoded_rows(batch)
+        return write_batch(rows, **self.write_to) if self.write_to else rows
+
+    def encoded_rows(self, batch: dict) -> dict:
         samples, errs = self.samples(batch)
         rows = []
         for i, s in enumerate(samples):

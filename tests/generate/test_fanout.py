@@ -60,8 +60,9 @@ def test_generate_procedural_resume_after_crash_equals_uninterrupted(ray_session
     assert not part.complete and 0 < part.rows < 7
     # the worst moment of a kill: shards renamed, manifest never written; the resume adopts the shards
     (tmp_path / "crash" / "manifest.json").unlink()
-    # resume with other batching / worker settings: they are not part of the store's hash nor of the samples
-    resumed_cfg = _cfg(batch_size=3, inpaint={"method": "telea", "workers": 2})
+    # resume with other batching / worker / writer settings: they are not part of the store's hash nor of the
+    # samples (the uninterrupted run's fill actors write their shards; here writer tasks after them do)
+    resumed_cfg = _cfg(batch_size=3, inpaint={"method": "telea", "workers": 2}, writer="tasks")
     resumed = run_generate(items, tmp_path / "crash", resumed_cfg, desc, proc_shape=PROC, progress=False)
     assert resumed.complete and resumed.rows == 7
     ra, rb = _rows_by_id(tmp_path / "full"), _rows_by_id(tmp_path / "crash")
@@ -167,6 +168,16 @@ def test_preflight_names_missing_models(tmp_path, monkeypatch):
     with pytest.raises(ConfigError, match="does not exist"):
         preflight_models(_cfg(depth={"backend": "depth_anything", "model": str(tmp_path / "nope")}))
     preflight_models(_cfg())  # given depth + telea need no model
+
+
+def test_fill_actors_write_their_shards_unless_the_fill_is_sd():
+    from booster.generate.fanout import fill_worker_writes
+
+    assert fill_worker_writes(_cfg()) and fill_worker_writes(_cfg(inpaint="background"))
+    assert not fill_worker_writes(_cfg(inpaint="sd"))  # the accelerator does not wait on a disk
+    assert fill_worker_writes(_cfg(inpaint="sd", writer="fill_worker"))
+    assert not fill_worker_writes(_cfg(writer="tasks"))
+    assert _cfg(writer="tasks").content_hash() == _cfg().content_hash()
 
 
 def test_placement_names_the_configured_resources():

@@ -54,6 +54,13 @@ def test_columns_are_arrays_and_a_bad_row_carries_its_reason_to_the_writer(tmp_p
     sh = kinds.index("shard")
     assert json.loads(res["ids"][sh]) == [i["id"] for i in items[:3]] and res["rows"][sh] == 3
     assert res["write_s"].sum() > 0 and 0 < res["write_cpu_s"].sum() <= res["write_s"].sum() * 1.05
+    # a fill actor that writes its rows itself (writer: fill_worker) writes the same shard and the same reject
+    (tmp_path / "own").mkdir()
+    own_dir = {"out_dir": str(tmp_path / "own"), "store_hash": "0123456789abcdef"}
+    own = InpaintStage(cj, items, PROC, write_to=own_dir)(b)
+    for col in ("kind", "name", "sha256", "size_bytes", "ids", "reason"):
+        assert list(own[col]) == list(res[col]), col
+    assert (tmp_path / "own" / str(res["name"][sh])).read_bytes() == (tmp_path / str(res["name"][sh])).read_bytes()
     # the stored samples equal the pure per-image function on the same inputs
     from booster.data.manifest import Manifest, ShardInfo, write_manifest
 
