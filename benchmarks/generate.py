@@ -18,7 +18,7 @@ on the same images:
 Ratios are against the first plain loop of the same run. ``--encode`` also measures the store's encode
 choices: PNG level and filter for the images, and the float32 maps raw or compressed.
 
-Usage: OMP_NUM_THREADS=1 .venv/bin/python benchmarks/generate.py [--n 48] [--sizes 240x320,480x640]
+Usage: OMP_NUM_THREADS=1 .venv/bin/python benchmarks/generate.py [--n 256] [--sizes 240x320,480x640]
        [--repeats 1] [--cpus-per-worker 0.25] [--encode] [--models]
 """
 
@@ -294,7 +294,9 @@ def model_costs() -> None:
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--n", type=int, default=48)
+    ap.add_argument("--n", type=int, default=256,
+                    help="images per size; with few shards (96 inputs = six 16-row shards) work already under way "
+                         "at the first counted result inflates the steady rate")
     ap.add_argument("--sizes", default="240x320,480x640", help="HxW list")
     ap.add_argument("--repeats", type=int, default=1)
     ap.add_argument("--cpus-per-worker", type=float, default=0.25)
