@@ -153,7 +153,7 @@ def bench_size(tmp: Path, n: int, h: int, w: int, repeats: int, cpus_per_worker:
     plain_loop(items[:2], cfg, tmp / f"warm{h}")  # compile/load the warp kernel, cv2 and PNG paths once
     print(f"\n== {n} images {w}x{h}, depth given, telea, EA on, shard_size {cfg.shard_size}, "
           f"batch_size {cfg.batch_size}")
-    res = {"loops": [], **{f"ray{k}{wr}": [] for k in (1, 2) for wr in WRITERS}}
+    res = {"loops": [], **{f"{m}{k}{wr}": [] for m in ("ray", "write") for k in (1, 2) for wr in WRITERS}}
     for r in range(repeats):
         wall, st = plain_loop(items, cfg, tmp / f"plain{h}-{r}")
         res["loops"].append(n / wall)
@@ -177,7 +177,7 @@ def bench_size(tmp: Path, n: int, h: int, w: int, repeats: int, cpus_per_worker:
             for wr in WRITERS:
                 s = ray_run(items, cfg, tmp / f"ray{h}-{workers}-{wr}-{r}", workers, wr)
                 res[f"ray{workers}{wr}"].append(s["steady"] / loop_rate)
-                res.setdefault(f"write{workers}{wr}", []).append(s["write_s"] / n * 1000 / res["loop_ms"])
+                res[f"write{workers}{wr}"].append(s["write_s"] / n * 1000 / res["loop_ms"])
                 print(f"[repeat {r}] ray, {workers} worker(s), writer {wr:11s}: start-up to first shard "
                       f"{s['first_result_s']:5.1f} s, "
                       f"steady {s['steady']:6.2f} images/s = x{s['steady'] / loop_rate:.2f} of the plain loop; "

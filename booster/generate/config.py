@@ -145,8 +145,8 @@ class GenerateConfig(Config):
     cpu_resource: str | None = Field(None, description="custom Ray resource of the nodes that run the CPU stages "
                                      "(read, warp, classical inpainting, writing; infra/ray/cluster.yaml: cpu_warp)")
     writer: Literal["auto", "fill_worker", "tasks"] = Field(
-        "auto", description="where shards are written: 'fill_worker' (each classical-fill actor writes the shards "
-        "of the rows it has just encoded: no hand-off of the encoded bytes, the write on the worker's own core), "
+        "auto", description="where shards are written: 'fill_worker' (each inpaint actor writes the shard of the "
+        "rows it has just encoded: no hand-off of the encoded bytes, the write on the worker's own core), "
         "'tasks' (separate CPU tasks after the fill), 'auto' (tasks after SD, so an accelerator never waits on "
         "a disk; the fill worker otherwise)")
 
