@@ -7,9 +7,13 @@ oracle makes them, so holes and the non-occlusion mask are identical; colours ar
 
 Why a kernel: the numpy path needs eight random-access passes (two scatter-max for the z-buffer, two
 gathers for acceptance, four complex scatter-adds) over 2 contributions per pixel, about 0.3-0.5 ms each
-at 640x480 here, plus elementwise work: 10-11 ms per image. The kernel runs each row in three passes over
-row-sized scratch that stays in L1 (z-buffer; acceptance and weights; one pass per channel), about
-3.5 ms per 640x480 RGB image on this machine.
+at 640x480 here, plus elementwise work: 10-11 ms per image. The kernel runs each row in two sweeps over
+row-sized scratch that stays in L1: the z-buffer, then acceptance, weights and the colour sums (RGB in one
+sweep, other channel counts one sweep per channel), then a normalisation. Neighbouring sources share a
+slot (the second slot of one is the first of the next), so each sweep keeps that shared slot's update in
+registers instead of storing it and loading it back in the next iteration. Removing that dependency
+through memory took a fifth off the time (docs/notes/generate.md, "sixth pass"). Sums keep the order of one addition per
+contribution, so the output is bit for bit that of the plain per-contribution loops.
 
 The edge-aware warp (:func:`ea_warp_rows`, used by :func:`booster.generate.edge_aware.warp_with_edges`)
 runs in the same row loop: after a row's plain warp, M_e and the carried disparity of that row are computed
@@ -30,7 +34,10 @@ import numpy as np
 _kernel = None
 _ea_kernel = None
 _import_error: str | None = None
-_plain_row = None  # the compiled row helpers, set by _load (the kernels call them by these names)
+_zbuffer_row = None  # the compiled row helpers, set by _load (the kernels call them by these names)
+_rgb_row = None
+_channels_row = None
+_plain_row = None
 _carry_row = None
 
 
@@ -40,7 +47,7 @@ def available() -> bool:
 
 
 def _load():
-    global _kernel, _ea_kernel, _import_error, _plain_row, _carry_row
+    global _kernel, _ea_kernel, _import_error
     if _kernel is not None or _import_error is not None:
         return _kernel
     try:
@@ -50,14 +57,18 @@ def _load():
         return None
     opts = {"nogil": True, "error_model": "numpy"}
     try:  # cached on disk next to this file; a read-only install compiles once per process instead
-        jit = numba.njit(cache=True, **opts)
-        _plain_row, _carry_row = jit(_plain_row_py), jit(_carry_row_py)
-        _kernel, _ea_kernel = jit(_warp_rows_py), jit(_warp_rows_ea_py)
+        _kernel, _ea_kernel = _compile(numba.njit(cache=True, **opts))
     except RuntimeError:
-        jit = numba.njit(**opts)
-        _plain_row, _carry_row = jit(_plain_row_py), jit(_carry_row_py)
-        _kernel, _ea_kernel = jit(_warp_rows_py), jit(_warp_rows_ea_py)
+        _kernel, _ea_kernel = _compile(numba.njit(**opts))
     return _kernel
+
+
+def _compile(jit):
+    """Jit the row helpers first (the kernels resolve them as globals by name), then the two kernels."""
+    global _zbuffer_row, _rgb_row, _channels_row, _plain_row, _carry_row
+    _zbuffer_row, _rgb_row, _channels_row = jit(_zbuffer_row_py), jit(_rgb_row_py), jit(_channels_row_py)
+    _plain_row, _carry_row = jit(_plain_row_py), jit(_carry_row_py)
+    return jit(_warp_rows_py), jit(_warp_rows_ea_py)
 
 
 def _need_kernel():
@@ -89,17 +100,23 @@ def ea_warp_rows(img: np.ndarray, d: np.ndarray, eps: float, tau: float, width: 
                edge, carried)
 
 
-def _plain_row_py(img, d, ok, y, eps, round_out, out, wsum, holes, nonocc, thr, ps, fs, wa0, wa1, ws, acc,
-                  inv):  # pragma: no cover - compiled by numba
-    """One row of the plain warp; thr .. inv are the row scratch arrays (see _warp_rows_py)."""
+def _zbuffer_row_py(d, ok, y, eps, thr, ps, fs):  # pragma: no cover - compiled by numba
+    """Pass 1 of row y: the largest disparity that reaches each padded slot (weights <= 1e-6 do not count),
+    turned into the acceptance threshold winner - eps (float32, as the oracle computes it); the pads never
+    accept. Also each source's first slot ps (0 for unusable sources: a pad) and frac(x_t) fs.
+
+    Slot p + 1 of a source is usually slot p of the next one (smooth disparity: x_t advances by about one),
+    so that update is held in a register (q, qv) and merged with the next source's, instead of a store the
+    next iteration must load again; it goes to memory when the next source lands elsewhere. max is exact
+    in any order, so this gives what one update per contribution gives."""
     w = d.shape[1]
-    c = img.shape[2]
     min_w = np.float32(1e-6)
     one = np.float32(1.0)
-    half = np.float32(0.5)
-    # pass 1: the largest disparity that reaches each right pixel (weights <= 1e-6 do not count)
+    ninf = np.float32(-np.inf)
     for p in range(w + 4):
-        thr[p] = -np.inf
+        thr[p] = ninf
+    q = 0  # the pending slot and its value
+    qv = ninf
     for x in range(w):
         if not ok[y, x]:
             ps[x] = 0
@@ -113,19 +130,112 @@ def _plain_row_py(img, d, ok, y, eps, round_out, out, wsum, holes, nonocc, thr, 
         p = int(x0f) + 2
         ps[x] = p
         fs[x] = f
-        if one - f > min_w and dv > thr[p]:
-            thr[p] = dv
-        if f > min_w and dv > thr[p + 1]:
-            thr[p + 1] = dv
-    thr[0] = np.inf  # the pads never accept
+        m0 = dv if one - f > min_w else ninf
+        if p == q:
+            if qv > m0:
+                m0 = qv
+        elif qv > thr[q]:
+            thr[q] = qv
+        if m0 > thr[p]:
+            thr[p] = m0
+        q = p + 1
+        qv = dv if f > min_w else ninf
+    if qv > thr[q]:
+        thr[q] = qv
+    thr[0] = np.inf
     thr[1] = np.inf
     thr[w + 2] = np.inf
     thr[w + 3] = np.inf
     for p in range(w + 4):
-        thr[p] = thr[p] - eps  # float32, as the oracle computes it
+        thr[p] = thr[p] - eps
+
+
+def _rgb_row_py(img, d, ok, y, round_out, out, wsum, holes, nonocc, thr, ps, fs,
+                acc4):  # pragma: no cover - compiled by numba
+    """Passes 2-3 of row y for 3 channels in one sweep: acceptance of each contribution (a source is visible,
+    nonocc, when its nearer contribution is accepted), then its weight and its weighted colours added to
+    the slot's four float64 sums acc4 (weight, r, g, b), normalised at the end (rounded for integer images).
+    The pending slot p + 1 is held in registers as in the z-buffer pass; the sums of a slot are still
+    formed in source order ((earlier + previous source) + this source), so they are bit for bit those of
+    one addition per contribution."""
+    w = d.shape[1]
+    min_w = np.float32(1e-6)
+    one = np.float32(1.0)
+    half = np.float32(0.5)
+    for p in range(w + 4):
+        for k in range(4):
+            acc4[p, k] = 0.0
+    q = 0  # the pending slot and its four sums
+    qw = 0.0
+    qr = 0.0
+    qg = 0.0
+    qb = 0.0
+    for x in range(w):
+        p = ps[x]
+        dv = d[y, x]
+        f = fs[x]
+        w0 = one - f
+        okv = ok[y, x]
+        a0 = okv and w0 > min_w and dv >= thr[p]
+        a1 = okv and f > min_w and dv >= thr[p + 1]
+        v0 = np.float64(w0) if a0 else 0.0
+        v1 = np.float64(f) if a1 else 0.0
+        nonocc[y, x] = a1 if f >= half else a0
+        r = np.float64(img[y, x, 0])
+        g = np.float64(img[y, x, 1])
+        b = np.float64(img[y, x, 2])
+        if p == q:
+            sw = acc4[p, 0] + qw
+            sr = acc4[p, 1] + qr
+            sg = acc4[p, 2] + qg
+            sb = acc4[p, 3] + qb
+        else:
+            acc4[q, 0] += qw
+            acc4[q, 1] += qr
+            acc4[q, 2] += qg
+            acc4[q, 3] += qb
+            sw = acc4[p, 0]
+            sr = acc4[p, 1]
+            sg = acc4[p, 2]
+            sb = acc4[p, 3]
+        acc4[p, 0] = sw + v0
+        acc4[p, 1] = sr + v0 * r
+        acc4[p, 2] = sg + v0 * g
+        acc4[p, 3] = sb + v0 * b
+        q = p + 1
+        qw = v1
+        qr = v1 * r
+        qg = v1 * g
+        qb = v1 * b
+    acc4[q, 0] += qw
+    acc4[q, 1] += qr
+    acc4[q, 2] += qg
+    acc4[q, 3] += qb
+    for x in range(w):
+        s = acc4[x + 2, 0]
+        wsum[y, x] = s
+        hole = s <= 1e-6  # a hole has no accepted contribution: its sums are exactly 0
+        holes[y, x] = hole
+        iv = 0.0 if hole else 1.0 / s
+        for ch in range(3):
+            v = acc4[x + 2, ch + 1] * iv
+            out[y, x, ch] = np.rint(v) if round_out else v
+
+
+def _channels_row_py(img, d, ok, y, round_out, out, wsum, holes, nonocc, thr, ps, fs, wa0, wa1, ws, acc,
+                     inv):  # pragma: no cover - compiled by numba
+    """Passes 2-3 of row y for any number of channels: acceptance and weights (wa0, wa1 per source, ws per
+    slot), then one sweep per channel; same rules, same pending slot and same summation order as
+    :func:`_rgb_row_py`, so a 3-channel image gives the same bits either way."""
+    w = d.shape[1]
+    c = img.shape[2]
+    min_w = np.float32(1e-6)
+    one = np.float32(1.0)
+    half = np.float32(0.5)
+    for p in range(w + 4):
         ws[p] = 0.0
-    # pass 2: accept the contributions within eps of the winner; a source is visible (nonocc) when its
-    # nearer contribution is accepted
+    q = 0
+    qw = 0.0
     for x in range(w):
         p = ps[x]
         dv = d[y, x]
@@ -137,27 +247,50 @@ def _plain_row_py(img, d, ok, y, eps, round_out, out, wsum, holes, nonocc, thr, 
         v1 = np.float64(f) if a1 else 0.0
         wa0[x] = v0
         wa1[x] = v1
-        ws[p] += v0
-        ws[p + 1] += v1
         nonocc[y, x] = a1 if f >= half else a0
+        if p == q:
+            ws[p] = (ws[p] + qw) + v0
+        else:
+            ws[q] += qw
+            ws[p] += v0
+        q = p + 1
+        qw = v1
+    ws[q] += qw
     for x in range(w):
         s = ws[x + 2]
         wsum[y, x] = s
-        hole = s <= 1e-6  # a hole has no accepted contribution: its sums are exactly 0
+        hole = s <= 1e-6
         holes[y, x] = hole
         inv[x] = 0.0 if hole else 1.0 / s
-    # pass 3, per channel: weighted sums, normalised (and rounded for integer images)
     for ch in range(c):
         for p in range(w + 4):
             acc[p] = 0.0
+        q = 0
+        qa = 0.0
         for x in range(w):
             v = np.float64(img[y, x, ch])
             p = ps[x]
-            acc[p] += wa0[x] * v
-            acc[p + 1] += wa1[x] * v
+            if p == q:
+                acc[p] = (acc[p] + qa) + wa0[x] * v
+            else:
+                acc[q] += qa
+                acc[p] += wa0[x] * v
+            q = p + 1
+            qa = wa1[x] * v
+        acc[q] += qa
         for x in range(w):
             r = acc[x + 2] * inv[x]
             out[y, x, ch] = np.rint(r) if round_out else r
+
+
+def _plain_row_py(img, d, ok, y, eps, round_out, out, wsum, holes, nonocc, thr, ps, fs, wa0, wa1, ws, acc,
+                  inv, acc4):  # pragma: no cover - compiled by numba
+    """One row of the plain warp; thr .. acc4 are the row scratch arrays (see _warp_rows_py)."""
+    _zbuffer_row(d, ok, y, eps, thr, ps, fs)
+    if img.shape[2] == 3:
+        _rgb_row(img, d, ok, y, round_out, out, wsum, holes, nonocc, thr, ps, fs, acc4)
+    else:
+        _channels_row(img, d, ok, y, round_out, out, wsum, holes, nonocc, thr, ps, fs, wa0, wa1, ws, acc, inv)
 
 
 def _warp_rows_py(img, d, ok, eps, round_out, out, wsum, holes, nonocc):  # pragma: no cover - compiled by numba
@@ -172,8 +305,10 @@ def _warp_rows_py(img, d, ok, eps, round_out, out, wsum, holes, nonocc):  # prag
     ws = np.empty(w + 4, np.float64)  # accepted weight per slot
     acc = np.empty(w + 4, np.float64)  # weighted sum of one channel per slot
     inv = np.empty(w, np.float64)  # 1 / weight, 0 in holes
+    acc4 = np.empty((w + 4, 4), np.float64)  # weight and 3 colour sums per slot (the 3-channel sweep)
     for y in range(h):
-        _plain_row(img, d, ok, y, eps, round_out, out, wsum, holes, nonocc, thr, ps, fs, wa0, wa1, ws, acc, inv)
+        _plain_row(img, d, ok, y, eps, round_out, out, wsum, holes, nonocc, thr, ps, fs, wa0, wa1, ws, acc, inv,
+                   acc4)
 
 
 def _carry_row_py(img, d, y, eps, tau, width, round_out, out, holes, edge, carried, cd, xs, ps, fs, thr, ws, acc,
@@ -291,6 +426,7 @@ def _warp_rows_ea_py(img, d, eps, tau, width, round_out, out, holes, holes_plain
     ws = np.empty(w + 4, np.float64)
     acc = np.empty(w + 4, np.float64)
     inv = np.empty(w, np.float64)
+    acc4 = np.empty((w + 4, 4), np.float64)
     wsum = np.empty((1, w), np.float32)  # the plain weights are not an output here
     cd = np.empty(w, np.float32)  # carried disparity of the row (0 = not carried)
     xs = np.empty(w, np.int64)  # columns of the carried sources
@@ -299,7 +435,7 @@ def _warp_rows_ea_py(img, d, eps, tau, width, round_out, out, holes, holes_plain
         for x in range(w):
             ok[0, x] = np.isfinite(d[y, x])
         _plain_row(img[y:y + 1], d[y:y + 1], ok, 0, eps, round_out, out[y:y + 1], wsum, holes[y:y + 1],
-                   nonocc[y:y + 1], thr, ps, fs, wa0, wa1, ws, acc, inv)
+                   nonocc[y:y + 1], thr, ps, fs, wa0, wa1, ws, acc, inv, acc4)
         for x in range(w):
             holes_plain[y, x] = holes[y, x]
         if width > 0:

@@ -170,6 +170,26 @@ def test_kernel_and_numpy_agree_on_a_full_size_scene_with_extreme_disparities():
     assert 0.01 < a.holes.mean() < 0.5
 
 
+def test_kernel_rgb_sweep_and_per_channel_sweeps_give_the_same_bits():
+    """The kernel sums 3-channel images in one fused sweep and other channel counts one channel at a time;
+    both keep the summation order of one addition per contribution, so the same colours warped as RGB and
+    as the first 3 channels of an RGBA image agree bit for bit (float64 images: no rounding hides a change)."""
+    pytest.importorskip("numba")
+    from booster.data.procedural import ProceduralConfig, single_view_image
+
+    img, mono = single_view_image(5, ProceduralConfig(height=48, width=160))
+    d = (mono * 40).astype(np.float32)
+    d[::7, ::5] += 3.3  # isolated near pixels: slots left, revisited and shared out of order
+    rng = np.random.default_rng(3)
+    for rgb in (img, rng.random(img.shape)):
+        rgba = np.concatenate([rgb, rgb[..., :1]], axis=2)
+        a = forward_warp(rgb, d, backend="kernel")
+        b = forward_warp(rgba, d, backend="kernel")
+        assert (a.right == b.right[..., :3]).all() and (a.weight == b.weight).all()
+        assert (a.holes == b.holes).all() and (a.nonocc == b.nonocc).all()
+        assert a.holes.any() and not a.holes.all()
+
+
 def test_auto_backend_falls_back_to_numpy_without_numba(monkeypatch):
     from booster.generate import warp_kernel
 
