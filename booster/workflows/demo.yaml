@@ -43,11 +43,13 @@ defaults:
       # the fast kernels give 2x the steps of 128x256 / 6 iterations in the same time; the cross-entropy on
       # the initial disparity distribution gets the matching features out of the constant plateau sooner.
       # "Fifth pass": the 52 px data with random scale/stretch beat the 32 px data on the wide scenes.
+      # "Eighth pass": lr 8e-4 instead of 4e-4, over three seeds on the wide scenes: mean D1 20.6 % against
+      # 23.7 %, the worst seed 21.4 % against 28.6 %.
       model: {name: booster, config: {size: small, refinement: {kernels: fast, test_iters: 4}}}
       augment: {crop_size: [96, 192], min_log2_scale: -0.3, max_log2_scale: 0.3, spatial_prob: 1.0}
       steps: ${steps}
       batch_size: 2
-      lr: 4.0e-4
+      lr: 8.0e-4
       pct_start: 0.05
       iters: 3
       valid_iters: 4
@@ -85,7 +87,8 @@ profiles:
     defaults:
       ingest_source: {procedural: {max_disp: 64.0}}
       generate_diffmfs: {generate: {dmax: 60.0}}
-      train: {train: {checkpoint_every: 500, model: {config: {refinement: {max_disp: 96}}}}}
+      # lr stays at the 4e-4 this recipe was chosen with (the demo's 8e-4 was measured at 1,100 steps only)
+      train: {train: {checkpoint_every: 500, lr: 4.0e-4, model: {config: {refinement: {max_disp: 96}}}}}
 
 stages:
   synthetic:  {kind: ingest_source, config: {seed: 0}}
