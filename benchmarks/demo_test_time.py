@@ -9,10 +9,10 @@ never touched. For each checkpoint and each variant it prints EPE px / D1 % / >2
   flip keeps every epipolar line a row);
 * ``median3``, ``median5``: a 3x3 / 5x5 median filter of ``base``;
 * ``scales``: the per-pixel median of the predictions at 0.8, 0.9 and 1.0;
-* ``lr1``, ``lr2``: the classical left-right check and background fill. The right view's disparity comes
-  from the mirrored pair (fliplr right, fliplr left), whose left view is the right one; a left pixel whose
-  disparity differs by more than 1 (2) px from the right view's at x - d is replaced by the smaller of the
-  nearest consistent disparities to its left and right in the row (occlusions belong to the background).
+* ``lr1``, ``lr2``: the classical left-right check and background fill at 1 and 2 px, through the shipped path
+  (``predict_pair(..., left_right_check=px)``, :mod:`booster.models.left_right`): the right view's disparity
+  comes from the mirrored pair; a left pixel whose disparity differs by more than 1 (2) px from the right
+  view's at x - d takes the smaller of the nearest consistent disparities to its left and right in the row.
 
     PYTHONPATH=$PWD .venv/bin/python benchmarks/demo_test_time.py CKPT [CKPT ...] --count 16 --scale 0.9
 """
@@ -26,54 +26,25 @@ import numpy as np
 import torch
 
 
-def right_view_disparity(predict, left: np.ndarray, right: np.ndarray) -> np.ndarray:
-    """(H, W) px disparity of the right view: the model on the mirrored pair, mirrored back."""
-    return predict(np.ascontiguousarray(right[:, ::-1]), np.ascontiguousarray(left[:, ::-1]))[:, ::-1]
-
-
-def left_right_inconsistent(disp_left: np.ndarray, disp_right: np.ndarray, threshold: float) -> np.ndarray:
-    """(H, W) bool: |d_L(x) - d_R(round(x - d_L(x)))| > threshold, or x - d_L(x) outside the image."""
-    w = disp_left.shape[1]
-    x_right = np.arange(w)[None, :] - disp_left  # (H, W) px
-    column = np.clip(np.rint(x_right).astype(np.int64), 0, w - 1)
-    seen = np.take_along_axis(disp_right, column, axis=1)
-    return (np.abs(disp_left - seen) > threshold) | (x_right < 0)
-
-
-def background_fill(disp: np.ndarray, bad: np.ndarray) -> np.ndarray:
-    """Each bad pixel takes the smaller of the nearest good disparities to its left and right in its row
-    (only one side where the other has none; unchanged where the row has no good pixel)."""
-    w = disp.shape[1]
-    cols = np.arange(w)[None, :]
-    left = np.maximum.accumulate(np.where(bad, -1, cols), axis=1)  # (H, W) nearest good column <= x, or -1
-    right = np.minimum.accumulate(np.where(bad, w, cols)[:, ::-1], axis=1)[:, ::-1]  # nearest >= x, or w
-    far = np.float32(np.inf)
-    from_left = np.where(left >= 0, np.take_along_axis(disp, np.clip(left, 0, w - 1), axis=1), far)
-    from_right = np.where(right < w, np.take_along_axis(disp, np.clip(right, 0, w - 1), axis=1), far)
-    fill = np.minimum(from_left, from_right)
-    return np.where(bad & np.isfinite(fill), fill, disp)
-
-
 def variants(model, left: np.ndarray, right: np.ndarray, iters: int, scale: float) -> dict[str, np.ndarray]:
     from scipy.ndimage import median_filter
 
     from booster.models.inference import predict_pair
 
-    def predict(a, b, s=scale):
-        return predict_pair(model, a, b, iters=iters, scale=s)
+    def predict(a, b, s=scale, check=None):
+        return predict_pair(model, a, b, iters=iters, scale=s, left_right_check=check)
 
     base = predict(left, right)
     upside_down = predict(np.ascontiguousarray(left[::-1]), np.ascontiguousarray(right[::-1]))[::-1]
     by_scale = np.stack([predict(left, right, s) for s in (0.8, 0.9, 1.0)])
-    disp_right = right_view_disparity(predict, left, right)
     return {
         "base": base,
         "vflip": 0.5 * (base + upside_down),
         "median3": median_filter(base, size=3),
         "median5": median_filter(base, size=5),
         "scales": np.median(by_scale, axis=0),
-        "lr1": background_fill(base, left_right_inconsistent(base, disp_right, 1.0)),
-        "lr2": background_fill(base, left_right_inconsistent(base, disp_right, 2.0)),
+        "lr1": predict(left, right, check=1.0),
+        "lr2": predict(left, right, check=2.0),
     }
 
 

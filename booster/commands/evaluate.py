@@ -30,6 +30,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--iters", type=int, default=None, help="test-time refinement iterations (model default if unset)")
     p.add_argument("--scale", type=float, default=None,
                    help="inference scale of checkpoint models in (0, 1]: pairs resized by it (default 1)")
+    p.add_argument("--left-right-check", type=float, default=None, metavar="PX",
+                   help="checkpoint models: pixels whose disparity disagrees with the right view's by more than PX "
+                        "take the background's (twice the inference; default off)")
     p.add_argument("--local", action="store_true", help="plain loop in this process instead of Ray actors")
     p.add_argument("--workers", type=int, default=None, help="number of Ray actors")
     p.add_argument("--limit", type=int, default=None, help="only the first N pairs of each benchmark")
@@ -44,10 +47,11 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 def build_config(args: argparse.Namespace):
     from booster.config import load_config
     from booster.evaluate.config import EvalConfig
+    from booster.models.inference import check_left_right
 
     cfg = load_config(EvalConfig, args.config, args.sets)
     updates = {"iters": args.iters, "scale": args.scale, "num_workers": args.workers, "limit": args.limit,
-               "aggregation": args.aggregation}
+               "aggregation": args.aggregation, "left_right_check": check_left_right(args.left_right_check)}
     updates = {k: v for k, v in updates.items() if v is not None}
     if args.local:
         updates["local"] = True
@@ -64,7 +68,8 @@ def build_predictors(args: argparse.Namespace, cfg) -> list:
     from booster.errors import UserError
     from booster.evaluate.predictors import CheckpointPredictor, SGBMPredictor
 
-    preds = [CheckpointPredictor(c, iters=cfg.iters, device=cfg.device, scale=cfg.scale) for c in args.checkpoint]
+    preds = [CheckpointPredictor(c, iters=cfg.iters, device=cfg.device, scale=cfg.scale,
+                                 left_right_check=cfg.left_right_check) for c in args.checkpoint]
     preds += [SGBMPredictor(cfg.sgbm) for b in dict.fromkeys(args.baseline) if b == "sgbm"]
     if not preds:
         raise UserError("nothing to evaluate: pass --checkpoint CKPT and/or --baseline sgbm")

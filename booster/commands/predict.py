@@ -36,6 +36,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--scale", type=float, default=1.0,
                    help="inference scale in (0, 1]: run the model on the pair resized by it and return the disparity "
                         "at full size, in full-size pixels (for disparities beyond the model's training range)")
+    p.add_argument("--left-right-check", type=float, default=None, metavar="PX",
+                   help="also predict the right view's disparity (the mirrored pair) and give left pixels that "
+                        "disagree with it by more than PX the background's disparity (occlusions; twice the "
+                        "inference; default off)")
     p.add_argument("--device", default="cpu",
                    help="torch device (default cpu); with --onnx, cuda picks onnxruntime's CUDA provider")
     p.add_argument("--half", action="store_true",
@@ -101,20 +105,23 @@ def make_predictor(args: argparse.Namespace):
             providers = ["CUDAExecutionProvider", "CPUExecutionProvider"]
         if args.scale != 1.0:
             raise UserError("--scale applies to --checkpoint models; an ONNX graph runs at the size it is given")
+        if args.left_right_check is not None:
+            raise UserError("--left-right-check applies to --checkpoint models, not to --onnx graphs")
         onnx = OnnxPredictor(args.onnx, providers=providers)
         baked = onnx.metadata.get("booster.iters")
         if args.iters is not None and baked is not None and int(baked) != args.iters:
             raise UserError(f"{args.onnx} was exported with {baked} iterations; re-export with --iters {args.iters}")
         return onnx.predict_batch, f"onnx {Path(args.onnx).name}"
     from booster.models import load_checkpoint
-    from booster.models.inference import half_dtype, predict_batch
+    from booster.models.inference import check_left_right, half_dtype, predict_batch
 
+    threshold = check_left_right(args.left_right_check)
     label = "torch"
     if args.half:
         label += f" {str(half_dtype(args.device)).replace('torch.', '')}"
     model = load_checkpoint(args.checkpoint, map_location=args.device)
     return (lambda lefts, rights: predict_batch(model, lefts, rights, iters=args.iters, device=args.device,
-                                                half=args.half, scale=args.scale)), label
+                                                half=args.half, scale=args.scale, left_right_check=threshold)), label
 
 
 def run(args: argparse.Namespace) -> int:

@@ -43,6 +43,10 @@ class EvalConfig(Config):
     iters: int | None = Field(None, description="test-time refinement iterations of the model (None = model default)")
     scale: float = Field(1.0, gt=0, le=1, description="inference scale of checkpoint models: each pair is resized "
                          "by it, and the disparity back (booster.models.inference); 1 = full resolution")
+    left_right_check: float | None = Field(
+        None, gt=0, description="checkpoint models: check the left view's disparity against the right view's "
+                                "(the model on the mirrored pair) and give pixels inconsistent by more than this "
+                                "many px the background's disparity (booster.models.left_right); None = off")
     local: bool = Field(False, description="plain loop in this process instead of Ray actors")
     num_workers: int = Field(2, ge=1, description="Ray actors (each takes a shard of pairs at a time)")
     shard_size: int = Field(4, ge=1, description="pairs per Ray task")

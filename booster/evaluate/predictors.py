@@ -67,12 +67,14 @@ def _torch_device(device: str | None) -> str:
 
 
 def _run_model(model, left: np.ndarray, right: np.ndarray, iters: int | None, device: str,
-               scale: float = 1.0) -> np.ndarray:
+               scale: float = 1.0, left_right_check: float | None = None) -> np.ndarray:
     """(H, W) float32 disparity of one pair: the one inference path, :func:`booster.models.inference.predict_pair`
-    (eval mode for the call, the model's test-time iterations unless ``iters``, at inference ``scale``)."""
+    (eval mode for the call, the model's test-time iterations unless ``iters``, at inference ``scale``, with the
+    left-right check when ``left_right_check`` px is given)."""
     from booster.models.inference import predict_pair
 
-    return predict_pair(model, left, right, iters=iters, device=device, scale=scale).astype(np.float32)
+    return predict_pair(model, left, right, iters=iters, device=device, scale=scale,
+                        left_right_check=left_right_check).astype(np.float32)
 
 
 TRAIN_RUN_KEYS = ("train_run_id", "mlflow_run_id", "run_id")
@@ -117,17 +119,21 @@ def read_train_run_id(ckpt_dir: str | Path) -> str | None:
     return None
 
 
-def _with_scale(ident: dict, scale: float) -> dict:
-    """A model predictor's identity with its inference scale; full-scale identities stay as they were, so
-    evaluations made before the scale existed are still reused."""
-    return ident if scale == 1.0 else {**ident, "scale": scale}
+def _with_settings(ident: dict, scale: float, left_right_check: float | None) -> dict:
+    """A model predictor's identity with its inference scale and left-right check; identities at full scale
+    without the check stay as they were, so evaluations made before either existed are still reused."""
+    if scale != 1.0:
+        ident = {**ident, "scale": scale}
+    if left_right_check is not None:
+        ident = {**ident, "left_right_check": left_right_check}
+    return ident
 
 
 class CheckpointPredictor(Predictor):
     """A checkpoint directory written by ``booster.models.save_checkpoint``."""
 
     def __init__(self, ckpt_dir: str | Path, iters: int | None = None, device: str | None = None,
-                 name: str | None = None, scale: float = 1.0):
+                 name: str | None = None, scale: float = 1.0, left_right_check: float | None = None):
         d = Path(ckpt_dir)
         weights = d / "model.safetensors"
         if not weights.is_file() or not (d / "model.json").is_file():
@@ -136,6 +142,7 @@ class CheckpointPredictor(Predictor):
         self.ckpt_dir = str(d)
         self.iters = iters
         self.scale = float(scale)
+        self.left_right_check = left_right_check
         self.device = device
         self.weights_sha256 = sha256_file(weights)
         self.train_run_id = read_train_run_id(d)
@@ -159,19 +166,20 @@ class CheckpointPredictor(Predictor):
 
     def predict(self, left, right):
         self.setup()
-        return _run_model(self._model, left, right, self.iters, self._device, self.scale)
+        return _run_model(self._model, left, right, self.iters, self._device, self.scale, self.left_right_check)
 
     def identity(self):
-        return _with_scale({"kind": "checkpoint", "model": self.model_name, "weights_sha256": self.weights_sha256,
-                            "iters": self.iters}, self.scale)
+        return _with_settings({"kind": "checkpoint", "model": self.model_name, "weights_sha256": self.weights_sha256,
+                               "iters": self.iters}, self.scale, self.left_right_check)
 
 
 class ModulePredictor(Predictor):
     """An in-memory model (``model(left, right, iters) -> {"disp": (B,1,H,W)}``), e.g. a tiny test model."""
 
     def __init__(self, model, name: str = "module", iters: int | None = None, device: str | None = None,
-                 scale: float = 1.0):
+                 scale: float = 1.0, left_right_check: float | None = None):
         self.model, self.name, self.iters, self.device, self.scale = model, name, iters, device, float(scale)
+        self.left_right_check = left_right_check
         self.uses_gpu = True
 
     def setup(self):
@@ -181,14 +189,14 @@ class ModulePredictor(Predictor):
     def predict(self, left, right):
         if not hasattr(self, "_device"):
             self.setup()
-        return _run_model(self.model, left, right, self.iters, self._device, self.scale)
+        return _run_model(self.model, left, right, self.iters, self._device, self.scale, self.left_right_check)
 
     def identity(self):
         state = sorted(self.model.state_dict().items())
         weights = digest_chunks(b for k, v in state
                                 for b in (k.encode(), v.detach().cpu().contiguous().numpy().tobytes()))
-        return _with_scale({"kind": "module", "name": self.name, "weights_sha256": weights, "iters": self.iters},
-                           self.scale)
+        return _with_settings({"kind": "module", "name": self.name, "weights_sha256": weights, "iters": self.iters},
+                              self.scale, self.left_right_check)
 
 
 _SGBM_MODES = {"sgbm": "STEREO_SGBM_MODE_SGBM", "hh": "STEREO_SGBM_MODE_HH",

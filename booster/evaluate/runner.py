@@ -160,7 +160,8 @@ def evaluate_model(predictor: Predictor, benchmark: str | Protocol, cfg: EvalCon
     protocol = get_protocol(benchmark)
     bound = predictor.bind(protocol)
     # test-time iterations and inference scale of model predictors from the config, on one copy
-    settings = {k: v for k, v in (("iters", cfg.iters), ("scale", cfg.scale if cfg.scale != 1.0 else None))
+    settings = {k: v for k, v in (("iters", cfg.iters), ("scale", cfg.scale if cfg.scale != 1.0 else None),
+                                  ("left_right_check", cfg.left_right_check))
                 if v is not None and hasattr(bound, k)}
     if settings:
         import copy

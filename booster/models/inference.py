@@ -7,6 +7,9 @@
   returns the disparity resized back to the input size and divided by ``scale``: pixels of the input. A pair
   whose disparities exceed what a model was trained on (a close-range scene, a high-resolution camera) is
   brought into its range; each output pixel then carries the error of a 1/scale coarser grid.
+* ``left_right_check`` (px) also runs the model on the mirrored pairs, in the same forward pass, for the right
+  view's disparity; left pixels inconsistent with it by more than that many px take the background's
+  disparity (:mod:`booster.models.left_right`). Twice the inference; off (None) by default.
 """
 
 from __future__ import annotations
@@ -18,6 +21,7 @@ import torch
 import torch.nn.functional as F
 
 from booster.errors import DataError, UserError
+from booster.models.left_right import left_right_fill, mirrored_pairs
 
 
 def to_tensor(image: np.ndarray) -> torch.Tensor:
@@ -86,18 +90,42 @@ def upsample_disparity(disp: torch.Tensor, size: tuple[int, int], scale: float) 
     return F.interpolate(disp, size=size, mode="bilinear", align_corners=False) / scale
 
 
+def check_left_right(threshold: float | None) -> float | None:
+    """The left-right check's threshold as a float > 0 px, or None (off); a UserError naming the value otherwise."""
+    if threshold is None:
+        return None
+    if not float(threshold) > 0.0:
+        raise UserError(f"left-right check threshold must be > 0 px (or off), got {threshold}")
+    return float(threshold)
+
+
 @torch.inference_mode()
 def predict_batch(model: torch.nn.Module, lefts: np.ndarray, rights: np.ndarray, iters: int | None = None,
-                  device: str | torch.device = "cpu", half: bool = False, scale: float = 1.0) -> np.ndarray:
+                  device: str | torch.device = "cpu", half: bool = False, scale: float = 1.0,
+                  left_right_check: float | None = None) -> np.ndarray:
     """Disparities (B, H, W) float32 px of the left views, for uint8 RGB ``lefts``/``rights`` (B, H, W, 3).
 
-    ``scale`` in (0, 1]: run the model at that fraction of the resolution (see the module docstring).
+    ``scale`` in (0, 1]: run the model at that fraction of the resolution; ``left_right_check`` (px): check the
+    left view's disparity against the right view's and fill the inconsistent pixels (see the module docstring).
     The model is put in eval mode for the call and restored afterwards.
     """
     _check_pair(lefts, rights)
     if lefts.ndim != 4:
         raise DataError(f"expected a batch (B, H, W, 3), got {lefts.shape}")
     scale = check_scale(scale)
+    threshold = check_left_right(left_right_check)
+    if threshold is None:
+        return _disparities(model, lefts, rights, iters, device, half, scale)
+    b = lefts.shape[0]
+    mirrored_lefts, mirrored_rights = mirrored_pairs(lefts, rights)
+    both = _disparities(model, np.concatenate([lefts, mirrored_lefts]), np.concatenate([rights, mirrored_rights]),
+                        iters, device, half, scale)  # (2B, H, W): the left views', then the mirrored right views'
+    return left_right_fill(both[:b], both[b:, :, ::-1], threshold)
+
+
+def _disparities(model: torch.nn.Module, lefts: np.ndarray, rights: np.ndarray, iters: int | None,
+                 device: str | torch.device, half: bool, scale: float) -> np.ndarray:
+    """One forward pass: (B, H, W, 3) uint8 pairs -> (B, H, W) float32 px of the input pairs."""
     left, right = to_batch(lefts).to(device), to_batch(rights).to(device)  # (B,3,H,W)
     size = tuple(left.shape[-2:])
     if scale != 1.0:
@@ -116,9 +144,11 @@ def predict_batch(model: torch.nn.Module, lefts: np.ndarray, rights: np.ndarray,
 
 
 def predict_pair(model: torch.nn.Module, left: np.ndarray, right: np.ndarray, iters: int | None = None,
-                 device: str | torch.device = "cpu", half: bool = False, scale: float = 1.0) -> np.ndarray:
+                 device: str | torch.device = "cpu", half: bool = False, scale: float = 1.0,
+                 left_right_check: float | None = None) -> np.ndarray:
     """Disparity of the left view, (H, W) float32 px, for uint8 RGB ``left``/``right`` (H, W, 3)."""
     _check_pair(left, right)
     if left.ndim != 3:
         raise DataError(f"expected (H, W, 3) RGB images, got {left.shape}")
-    return predict_batch(model, left[None], right[None], iters=iters, device=device, half=half, scale=scale)[0]
+    return predict_batch(model, left[None], right[None], iters=iters, device=device, half=half, scale=scale,
+                         left_right_check=left_right_check)[0]

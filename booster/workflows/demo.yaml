@@ -22,6 +22,10 @@ vars:
   width: 384
   train_cpus: 2.0  # the train stage reserves both cores of the demo machine (nothing runs beside it)
   real_scale: 0.9  # inference scale on the motorcycle pair (see eval_booster_real)
+  # left-right check of the booster evaluations, px (booster.models.left_right; null = off): on the wide validation
+  # scenes it lowered D1 in all six demo models measured, by 1.4-2.3 points, and raised EPE by 0.1-0.7 px
+  # (docs/notes/training-speed.md, "Eighth pass")
+  left_right_check: 2.0
 
 defaults:
   # Scenes up to 52 px (DiffMFS dmax 48): with the random scale of up to 2^0.3 below, training disparities stay
@@ -83,7 +87,7 @@ profiles:
   # (docs/notes/training-speed.md, "Fourth pass", "Fifth pass" and "Sixth pass"); it replaced the 2000-step
   # recipe of reference kernels and 6 iterations.
   cpu_hour:
-    vars: {steps: 4000, real_scale: 1.0}
+    vars: {steps: 4000, real_scale: 1.0, left_right_check: null}  # the hour recipe was chosen without the check
     defaults:
       ingest_source: {procedural: {max_disp: 64.0}}
       generate_diffmfs: {generate: {dmax: 60.0}}
@@ -102,13 +106,15 @@ stages:
     # safe because no other task shares the cores: docs/notes/training-speed.md)
     resources: {cpu: "${train_cpus}", env: {GOMP_SPINCOUNT: "300000"}}
     config: {ratios: {synthetic: 5, diffmfs: 6, real: 1}, dssi: {synthetic: false, diffmfs: false, real: true}}
-  eval_booster: {kind: evaluate, inputs: {checkpoint: train}, config: {benchmarks: [procedural]},
+  eval_booster: {kind: evaluate, inputs: {checkpoint: train},
+                 config: {benchmarks: [procedural], eval: {left_right_check: "${left_right_check}"}},
                  tags: {group: zero-shot, arm: BooSTer (small), baseline: SGBM}}
   # The real pair reaches 60 px (its protocol's search range is 64), the top of the small preset's 64 px cost
   # volume: the demo evaluates it at scale 0.9, the best of 0.7 .. 1 on EPE, D1 and >2px on the 16 wide
   # validation scenes (<= 64 px; docs/notes/training-speed.md, "Fifth pass"). cpu_hour's 96 px volume is best at
   # full scale there ("Sixth pass").
   eval_booster_real: {kind: evaluate, inputs: {checkpoint: train},
-                      config: {benchmarks: [middlebury-motorcycle], benchmark_options: {}, eval: {scale: "${real_scale}"}},
+                      config: {benchmarks: [middlebury-motorcycle], benchmark_options: {},
+                               eval: {scale: "${real_scale}", left_right_check: "${left_right_check}"}},
                       tags: {group: zero-shot, arm: BooSTer (small), baseline: SGBM}}
   eval_sgbm:    {kind: evaluate, config: {predictor: sgbm}, tags: {group: zero-shot, arm: SGBM, baseline: SGBM}}

@@ -53,7 +53,7 @@ def evaluate(cfg: EvaluateStageConfig, inputs, ctx):
         o = inputs["checkpoint"]
         ckpt = o.path / o.result["checkpoint"]
         predictor = CheckpointPredictor(ckpt, iters=cfg.eval.iters, device=cfg.eval.device, name=f"{o.stage_id}",
-                                        scale=cfg.eval.scale)
+                                        scale=cfg.eval.scale, left_right_check=cfg.eval.left_right_check)
     else:
         predictor = SGBMPredictor(cfg.eval.sgbm)
     ecfg = cfg.eval if ctx.tracking_uri else cfg.eval.model_copy(update={"mlflow": False})
