@@ -1,7 +1,7 @@
 """Predictions next to SGBM's, on the real motorcycle pair and on DiffMFS pairs (docs/img/predictions_vs_sgbm.png).
 
     .venv/bin/python scripts/prediction_figure.py --checkpoint demo=CKPT@0.9 [--checkpoint hour=CKPT2] \\
-        [--out docs/img/predictions_vs_sgbm.png] [--diffmfs 2] [--real-scale 1]
+        [--left-right-check demo=2] [--out docs/img/predictions_vs_sgbm.png] [--diffmfs 2] [--real-scale 1]
 
 One row per pair: left image | ground truth | SGBM | each checkpoint, all disparities on the ground truth's
 colour scale (invalid = black), each prediction labelled with its EPE and D1 over every finite ground-truth
@@ -67,6 +67,9 @@ def main() -> None:
     ap.add_argument("--real-scale", type=float, default=1.0,
                     help="inference scale of the models on the motorcycle pair where a --checkpoint gives none "
                          "(both demo profiles evaluate it at 0.9)")
+    ap.add_argument("--left-right-check", action="append", default=[], metavar="LABEL=PX",
+                    help="predict that model with the left-right check at PX (booster.models.left_right), as the "
+                         "demo's evaluations do")
     args = ap.parse_args()
 
     from booster.evaluate.predictors import SGBMPredictor
@@ -75,11 +78,12 @@ def main() -> None:
     from booster.models.inference import predict_pair
     from booster.viz import colorize_disparity, image_grid, save_png
 
+    checks = {label: float(px) for label, _, px in (spec.partition("=") for spec in args.left_right_check)}
     models = []
     for spec in args.checkpoint:
         label, _, path = spec.partition("=")
         path, _, scale = path.partition("@")
-        models.append((label, load_checkpoint(path), float(scale) if scale else args.real_scale))
+        models.append((label, load_checkpoint(path), float(scale) if scale else args.real_scale, checks.get(label)))
     rows = []
     for name, left, right, gt in pairs(args.diffmfs):
         valid = np.isfinite(gt) & (gt > 0)
@@ -87,8 +91,8 @@ def main() -> None:
         sgbm = SGBMPredictor().bind(get_protocol("motorcycle" if name.startswith("motorcycle") else "procedural"))
         preds = [("SGBM", sgbm.predict(left, right))]
         real = name.startswith("motorcycle")
-        preds += [(label, predict_pair(model, left, right, scale=scale if real else 1.0))
-                  for label, model, scale in models]
+        preds += [(label, predict_pair(model, left, right, scale=scale if real else 1.0, left_right_check=check))
+                  for label, model, scale, check in models]
         rows.append([caption(left, name), caption(colorize_disparity(np.where(valid, gt, 0), lo, hi), "ground truth")]
                     + [caption(colorize_disparity(p, lo, hi), f"{k}: {scores(p, gt)}") for k, p in preds])
         print(f"{name}: " + " | ".join(f"{k} {scores(p, gt)}" for k, p in preds), flush=True)
