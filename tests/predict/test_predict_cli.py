@@ -101,3 +101,23 @@ def test_half_runs_bf16_on_cpu_close_to_fp32(ckpt):
     # bf16 keeps 8 significant bits (relative step 2^-8); the network's mean output may not drift by more than
     # a few such steps of the disparity range
     assert abs(half.mean() - full.mean()) < 8 * 2**-8 * max(1.0, float(np.abs(full).max()))
+
+
+def test_left_right_check_flag(ckpt, tmp_path, capsys):
+    """--left-right-check PX writes what predict_pair(..., left_right_check=PX) gives; a bad value or an ONNX
+    graph is refused with the flag named."""
+    rng = np.random.default_rng(5)
+    left, right = _scene(rng)
+    write_image(tmp_path / "l.png", left)
+    write_image(tmp_path / "r.png", right)
+    base = ["predict", str(tmp_path / "l.png"), str(tmp_path / "r.png"), "--out", str(tmp_path / "o"), "--iters", "2"]
+    rc = main(base + ["--checkpoint", str(ckpt), "--left-right-check", "2"])
+    assert rc == 0, capsys.readouterr().err
+    model = load_checkpoint(ckpt)
+    want = predict_pair(model, left, right, iters=2, left_right_check=2.0)
+    np.testing.assert_allclose(read_pfm(tmp_path / "o" / "l.pfm"), want, rtol=0, atol=1e-4)
+    capsys.readouterr()
+    assert main(base + ["--checkpoint", str(ckpt), "--left-right-check", "0"]) == 2
+    assert "left-right check threshold must be > 0 px" in capsys.readouterr().err
+    assert main(base + ["--onnx", str(tmp_path / "m.onnx"), "--left-right-check", "2"]) == 2
+    assert "--left-right-check applies to --checkpoint models" in capsys.readouterr().err
