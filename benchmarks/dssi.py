@@ -9,12 +9,14 @@
    the model after the sparse-only arm of the ablation.
 2. **Ablation** on the same kind of data: the ``small`` booster model trained from scratch with sparse
    labels only (beta = 0) against sparse + DSSI (each unit, each beta), two seeds each, scored on held-out
-   scenes over **all** pixels (labelled in training or not): dense EPE and the > 1 px / > 3 px rates. The arm
-   ``dense`` trains on the dense ground truth instead: the upper bound of any label completion.
+   scenes over **all** pixels (labelled in training or not): dense EPE and the > 1 px / > 3 px rates, and the
+   EPE of the top rows (above the LiDAR's field of view: no label there in training) and of the rows below,
+   apart. The arm ``dense`` trains on the dense ground truth instead: the upper bound of any label completion.
 
 The ablation arms share everything but the loss (same scenes, same model init and batch order per seed),
-so the EPE ratio against the sparse-only arm of the same seed is the measure; absolute figures depend on
-the (shared, 2-core) machine only through time, not value.
+so the EPE ratio against the sparse-only arm of the same seed is the measure. A run is deterministic on one
+machine, but not across CPUs: their float kernels differ in the last bits, and 200 steps from scratch turn
+that into different models (docs/notes/train.md, "20 Dec").
 
     PYTHONPATH=$PWD .venv/bin/python benchmarks/dssi.py --arms sparse,dense,disparity:1,disparity:4 --threads 2
     PYTHONPATH=$PWD .venv/bin/python benchmarks/dssi.py --size tiny --arms sparse,dense,disparity:1,disparity:0.5
@@ -166,11 +168,16 @@ def predict(model, batch: dict[str, torch.Tensor], iters: int = 6, chunk: int = 
     return torch.cat(preds)
 
 
-def dense_scores(pred: torch.Tensor, gt: torch.Tensor) -> dict[str, float]:
-    """Over every pixel of every scene (procedural ground truth is dense): EPE px, > 1 px and > 3 px rates %."""
-    err = (pred - gt).abs()
+def dense_scores(pred: torch.Tensor, gt: torch.Tensor, top_gap: float = 0.0) -> dict[str, float]:
+    """Over every pixel of every scene (procedural ground truth is dense): EPE px, > 1 px and > 3 px rates %;
+    and the EPE of the rows above the LiDAR's field of view (``epe_gap``: the top ``top_gap`` of the rows, as
+    ``lidar_mask`` cuts them; NaN without a gap) and of the rows inside it (``epe_fov``)."""
+    err = (pred - gt).abs()  # (B, 1, H, W)
+    first = int(np.ceil(top_gap * gt.shape[-2]))  # lidar_mask's first row inside the field of view
     return {"epe": float(err.mean()), "d1": 100 * float((err > 1).float().mean()),
-            "d3": 100 * float((err > 3).float().mean())}
+            "d3": 100 * float((err > 3).float().mean()),
+            "epe_gap": float(err[..., :first, :].mean()) if first else float("nan"),
+            "epe_fov": float(err[..., first:, :].mean())}
 
 
 def run_ablation(arms: list[Arm], seeds: list[int], steps: int, n_train: int = 24, n_test: int = 8,
@@ -193,7 +200,7 @@ def run_ablation(arms: list[Arm], seeds: list[int], steps: int, n_train: int = 2
         dense["dssi"] = torch.zeros_like(dense["dssi"])
     rows = []
     for seed in seeds:
-        base, init = None, None
+        base, base_gap, init = None, None, None
         if warm_start:
             t = time.perf_counter()
             init = copy.deepcopy(train_arm(Arm("disparity", 0.0), dense, seed, warm_start, size=size).state_dict())
@@ -201,13 +208,16 @@ def run_ablation(arms: list[Arm], seeds: list[int], steps: int, n_train: int = 2
         for arm in arms:
             t = time.perf_counter()
             model = train_arm(arm, train, seed, steps, size=size, init_state=init)
-            scores = dense_scores(predict(model, test), test["gt"])
-            base = scores["epe"] if arm.beta == 0 and arm.units != "dense" and base is None else base
+            scores = dense_scores(predict(model, test), test["gt"], top_gap)
+            if arm.beta == 0 and arm.units != "dense" and base is None:
+                base, base_gap = scores["epe"], scores["epe_gap"]
             row = {"arm": arm.name, "units": arm.units, "beta": arm.beta, "seed": seed, **scores,
                    "epe_ratio": scores["epe"] / base if base else float("nan"),
+                   "gap_ratio": scores["epe_gap"] / base_gap if base else float("nan"),
                    "seconds": time.perf_counter() - t, "model": model}
             log(f"  seed {seed}  {arm.name:<28} dense EPE {scores['epe']:.3f} px  >1px {scores['d1']:5.1f} %  "
-                f">3px {scores['d3']:5.1f} %  ({row['seconds']:.0f} s)")
+                f">3px {scores['d3']:5.1f} %  EPE above / inside the LiDAR's view {scores['epe_gap']:.3f} / "
+                f"{scores['epe_fov']:.3f} px  ({row['seconds']:.0f} s)")
             rows.append(row)
     return rows
 
@@ -263,6 +273,16 @@ def main(argv: list[str] | None = None) -> int:
         rs = [r for r in rows if r["arm"] == arm.name]
         cells = " | ".join(f"{r['epe']:>11.3f} | {r['epe_ratio']:.3f}" for r in rs)
         print(f"| {arm.name:<28} | {cells} | {np.mean([r['d3'] for r in rs]):>11.1f} |")
+
+    if args.top_gap > 0:
+        print(f"\nthe same runs, EPE of the top {args.top_gap:.0%} of the rows (no LiDAR label there in training) / "
+              "of the rows below; ratio = top-rows EPE / sparse-only top-rows EPE of the same seed")
+        print(f"| {'arm':<28} | " + " | ".join(f"seed {s} top / below | ratio" for s in seeds) + " |")
+        print(f"|{'-' * 30}|" + "".join(f"{'-' * 21}|{'-' * 7}|" for _ in seeds))
+        for arm in arms:
+            rs = [r for r in rows if r["arm"] == arm.name]
+            cells = " | ".join(f"{r['epe_gap']:>8.3f} / {r['epe_fov']:>8.3f} | {r['gap_ratio']:.3f}" for r in rs)
+            print(f"| {arm.name:<28} | {cells} |")
     return 0
 
 

@@ -2,6 +2,7 @@
 # Set up BooSTer in ./.venv.  Usage: bash scripts/setup.sh [--test]
 #  * The venv sees the system site-packages, so a torch you already have (e.g. a CUDA build) is kept.
 #  * Without any torch, installs torch==2.13.0 (on the reference machine: the CPU wheel on local disk).
+#  * Everything else at the versions of constraints/tested.txt.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PY=${PYTHON:-python3}
@@ -18,6 +19,11 @@ fi
 # extras: fast = numba (compiled warp kernel), sd = diffusers (SD inpainting); see pyproject.toml
 EXTRA="[fast,sd]"
 if [ "${1:-}" = "--test" ]; then EXTRA="[fast,sd,test]"; fi
-echo "[setup] installing booster${EXTRA} and its dependencies"
-"$VPY" -m pip install -q -e ".${EXTRA}" 2>&1 | quiet
+# at the versions the test suite passed with (constraints/tested.txt): a new release on the index changes nothing
+# here until it is tested and pinned. torch is left out of the pins, so a torch you already have is kept.
+PINS=$(mktemp)
+trap 'rm -f "$PINS"' EXIT
+grep -v -E '^torch==' constraints/tested.txt > "$PINS"
+echo "[setup] installing booster${EXTRA} and its dependencies (pinned by constraints/tested.txt)"
+"$VPY" -m pip install -q -c "$PINS" -e ".${EXTRA}" 2>&1 | quiet
 "$VPY" -c "import booster, torch; print('[setup] booster', booster.__version__, '| torch', torch.__version__)"

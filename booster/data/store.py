@@ -13,10 +13,10 @@ See ``docs/notes/store-procedural.md`` for the schema table.
 
 from booster.data.manifest import MANIFEST_NAME, Manifest, Reject, ShardInfo, read_manifest, write_manifest
 from booster.data.schema import SCHEMA, SCHEMA_VERSION, decode_row, encode_sample
-from booster.data.store_reader import StereoStore, read_ray_dataset
+from booster.data.store_reader import IdOrderedStore, StereoStore, read_ray_dataset
 from booster.data.store_writer import StoreWriter, shard_name
 
 __all__ = [
-    "MANIFEST_NAME", "Manifest", "Reject", "SCHEMA", "SCHEMA_VERSION", "ShardInfo", "StereoStore", "StoreWriter",
-    "decode_row", "encode_sample", "read_manifest", "read_ray_dataset", "shard_name", "write_manifest",
+    "IdOrderedStore", "MANIFEST_NAME", "Manifest", "Reject", "SCHEMA", "SCHEMA_VERSION", "ShardInfo", "StereoStore",
+    "StoreWriter", "decode_row", "encode_sample", "read_manifest", "read_ray_dataset", "shard_name", "write_manifest",
 ]

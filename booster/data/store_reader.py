@@ -198,6 +198,42 @@ class StereoStore:
         return bad
 
 
+class IdOrderedStore:
+    """A store's rows in ascending id order: row ``i`` is the sample with the ``i``-th smallest id.
+
+    A store's physical order (which shard holds a row, and where in it) is the order its rows were
+    written in. A Ray generation job writes them as its workers finish, so two runs of one job store the
+    same rows, bit for bit, in different layouts (different shard names, rows in a different order).
+    Training indexes its stores through this view, so which sample a draw reads, and so the trained
+    model, depends on a store's contents only. Ids are unique within a store (the writers refuse
+    duplicates). Opening reads the ``id`` column of every shard, one small read per shard, never the
+    images. Safe to pickle, like the store.
+    """
+
+    def __init__(self, store: StereoStore):
+        self.store = store
+        self.path = store.path
+        ids = store.ids
+        self._rows = sorted(range(len(ids)), key=ids.__getitem__)  # view row -> physical row
+
+    def __len__(self) -> int:
+        return len(self._rows)
+
+    def physical_row(self, index: int) -> int:
+        """View row ``index`` -> the store's own row number."""
+        n = len(self._rows)
+        if not -n <= index < n:
+            raise IndexError(f"row {index} out of range for store {self.path} with {n} rows")
+        return self._rows[index]
+
+    def __getitem__(self, index: int) -> StereoSample:
+        return self.store[self.physical_row(index)]
+
+    def __iter__(self) -> Iterator[StereoSample]:
+        for i in range(len(self)):
+            yield self[i]
+
+
 def read_ray_dataset(path: str | Path, **read_kwargs):
     """The complete shards listed in the manifest as a ``ray.data.Dataset`` of encoded rows
     (decode with :func:`booster.data.schema.decode_row`)."""

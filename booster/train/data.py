@@ -44,9 +44,11 @@ def _no_mono(name: str, path: str, sample_id: str) -> str:
 
 
 def open_store(path: str):
-    from booster.data.store import StereoStore
+    """A training or validation store, indexed in id order: the draws read the same samples whatever
+    layout (shard grouping, row order) the job that wrote the store gave it."""
+    from booster.data.store import IdOrderedStore, StereoStore
 
-    return StereoStore(path)
+    return IdOrderedStore(StereoStore(path))
 
 
 class _DrawItem:
@@ -127,7 +129,8 @@ class BatchStream:
 
 
 def validation_items(path: str, n: int, crop: tuple[int, int] | None) -> list[dict[str, Any]]:
-    """The first ``n`` samples of a validation store as single-sample items (centre-cropped if asked)."""
+    """The first ``n`` samples of a validation store, in id order, as single-sample items (centre-cropped if
+    asked)."""
     from booster.data.torch_dataset import sample_to_item
 
     store = open_store(path)
