@@ -8,7 +8,7 @@
 #   evaluation           held-out procedural scenes + scikit-image's real Middlebury motorcycle pair,
 #                        against OpenCV SGBM
 #
-#   booster workflow run workflows/demo.yaml                 (the demo, 11-14 min on 2 CPU cores)
+#   booster workflow run workflows/demo.yaml                 (the demo, 9-14 min on 2 CPU cores)
 #   booster workflow run workflows/demo.yaml --set scale=tiny  (seconds-scale smoke version, tests)
 #   booster compare booster-demo --out runs/demo-report
 name: demo
@@ -17,7 +17,7 @@ description: "Embedded demo: procedural + DiffMFS + sparse pseudo-labelled sourc
 output_dir: runs/workflows
 vars:
   scale: demo
-  steps: 1400  # 1,100 until 20 Dec; 1,400 over three seeds on the wide validation scenes (training-speed.md, "Ninth pass")
+  steps: 1100  # 1,400 was better on validation but took 17 min in a slow hour of this machine (training-speed.md, "Ninth pass")
   height: 192
   width: 384
   train_cpus: 2.0  # the train stage reserves both cores of the demo machine (nothing runs beside it)
@@ -48,9 +48,7 @@ defaults:
       # the initial disparity distribution gets the matching features out of the constant plateau sooner.
       # "Fifth pass": the 52 px data with random scale/stretch beat the 32 px data on the wide scenes.
       # "Eighth pass": lr 8e-4 instead of 4e-4, over three seeds on the wide scenes: mean D1 20.6 % against
-      # 23.7 %, the worst seed 21.4 % against 28.6 %. "Ninth pass": 1,400 steps instead of 1,100, three draws on the
-      # wide scenes with the 2 px check: mean D1 17.8 % against 22.4 % over four 1,100-step draws, worst 21.0 % against
-      # 31.0 %; 742 s of training at the slower machine's 0.53 s/step, so the demo stays under 15 min.
+      # 23.7 %, the worst seed 21.4 % against 28.6 %.
       model: {name: booster, config: {size: small, refinement: {kernels: fast, test_iters: 4}}}
       augment: {crop_size: [96, 192], min_log2_scale: -0.3, max_log2_scale: 0.3, spatial_prob: 1.0}
       steps: ${steps}
@@ -60,7 +58,7 @@ defaults:
       iters: 3
       valid_iters: 4
       loss: {init_ce_weight: 1.0}
-      checkpoint_every: 350
+      checkpoint_every: 275
       num_workers: 0
       use_gpu: false
       workers: 1
