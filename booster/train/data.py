@@ -29,13 +29,16 @@ from booster.errors import DataError
 def check_stores(cfg) -> None:
     """Open every training (and validation) store once, so a missing or damaged one is a DataError naming
     its path before any worker, MLflow run or output directory is created; a store flagged ``dssi: true``
-    must carry mono labels (its first sample is read to check)."""
+    must carry mono labels (its first sample is read to check). The stores are opened as they lie, without
+    the id order of :func:`open_store`: that costs a read of every shard's ids, which only the training needs."""
+    from booster.data.store import StereoStore
+
     for i, s in enumerate(cfg.stores):
-        store = open_store(s.path)
+        store = StereoStore(s.path)
         if s.dssi and len(store) and store[0].mono is None:
             raise DataError(_no_mono(cfg.store_name(i), s.path, store[0].id))
     if getattr(cfg, "validation_store", None):
-        open_store(cfg.validation_store)
+        StereoStore(cfg.validation_store)
 
 
 def _no_mono(name: str, path: str, sample_id: str) -> str:
