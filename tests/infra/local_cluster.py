@@ -27,10 +27,25 @@ AGENT_PORT_FLAGS = ("dashboard-agent-listen-port", "dashboard-agent-grpc-port", 
                     "metrics-export-port", "node-manager-port", "object-manager-port")
 
 
+HEAD_PORT_FLAGS = (*AGENT_PORT_FLAGS, "ray-client-server-port")
+
+
+def free_ports(n: int) -> list[int]:
+    """``n`` distinct free ports. Every socket stays bound until all are picked: ports drawn one at a time,
+    each socket closed before the next, can come back equal (seen: the client server and the runtime-env
+    agent on one port, and a head that never came up)."""
+    socks = [socket.socket() for _ in range(n)]
+    try:
+        for s in socks:
+            s.bind(("127.0.0.1", 0))
+        return [s.getsockname()[1] for s in socks]
+    finally:
+        for s in socks:
+            s.close()
+
+
 def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
+    return free_ports(1)[0]
 
 
 def _stop_session(proc: subprocess.Popen, grace: float = 30.0) -> None:
@@ -106,9 +121,11 @@ class TwoNodeCluster:
         self.env = env
         gen = self.ray("get-auth-token", "--generate")  # token auth is Ray's default: this cluster's own token
         assert gen.returncode == 0, gen.stderr[-2000:]
-        gcs_port, dash_port = free_port(), free_port()
+        # every port of both nodes in one draw, so no two of them can be the same
+        ports = free_ports(2 + len(HEAD_PORT_FLAGS) + len(AGENT_PORT_FLAGS))
+        gcs_port, dash_port = ports[0], ports[1]
         self.gcs, self.dashboard = f"127.0.0.1:{gcs_port}", f"http://127.0.0.1:{dash_port}"
-        head_ports = [f"--{n}={free_port()}" for n in (*AGENT_PORT_FLAGS, "ray-client-server-port")]
+        head_ports = [f"--{n}={q}" for n, q in zip(HEAD_PORT_FLAGS, ports[2:2 + len(HEAD_PORT_FLAGS)])]
         self.head = subprocess.Popen(
             [str(BIN / "ray"), "start", "--head", "--block", f"--port={gcs_port}", "--node-ip-address=127.0.0.1",
              "--dashboard-host=127.0.0.1", f"--dashboard-port={dash_port}", "--include-dashboard=true",
@@ -116,7 +133,7 @@ class TwoNodeCluster:
             env=env, stdout=open(self.root / "head.log", "wb"), stderr=subprocess.STDOUT, start_new_session=True)
         self._wait(lambda: self.ray("job", "list", "--address", self.dashboard, timeout=60).returncode == 0,
                    timeout, "the head's job server")
-        second_ports = [f"--{n}={free_port()}" for n in AGENT_PORT_FLAGS]
+        second_ports = [f"--{n}={q}" for n, q in zip(AGENT_PORT_FLAGS, ports[2 + len(HEAD_PORT_FLAGS):])]
         self.second = subprocess.Popen(
             [str(BIN / "ray"), "start", "--block", f"--address={self.gcs}", "--node-ip-address=127.0.0.1",
              f"--num-cpus={self.second_cpus}", '--resources={"second_node": 1}', "--disable-usage-stats",

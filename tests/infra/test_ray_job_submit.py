@@ -10,7 +10,6 @@ from __future__ import annotations
 import os
 import shutil
 import signal
-import socket
 import subprocess
 import sys
 import tempfile
@@ -19,14 +18,10 @@ from pathlib import Path
 
 import pytest
 
+from tests.infra.local_cluster import HEAD_PORT_FLAGS, free_ports
+
 ROOT = Path(__file__).resolve().parents[2]
 BIN = Path(sys.executable).parent
-
-
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 @pytest.mark.slow
@@ -50,10 +45,8 @@ def test_ray_job_submit_runs_a_workflow(tmp_path):
                    timeout=60)
     # every fixed default port (dashboard agent 52365, client server 10001, ...) may be held by another Ray
     # on this machine: a collision leaves the job server with "No available agent", so pick free ones
-    gcs, dash = _free_port(), _free_port()
-    ports = [f"--{name}={_free_port()}" for name in (
-        "ray-client-server-port", "dashboard-agent-listen-port", "dashboard-agent-grpc-port",
-        "runtime-env-agent-port", "metrics-export-port", "node-manager-port", "object-manager-port")]
+    gcs, dash, *picked = free_ports(2 + len(HEAD_PORT_FLAGS))  # distinct: drawn with every socket held
+    ports = [f"--{name}={q}" for name, q in zip(HEAD_PORT_FLAGS, picked)]
     head = subprocess.Popen(
         [str(BIN / "ray"), "start", "--head", "--block", f"--port={gcs}", "--node-ip-address=127.0.0.1",
          "--dashboard-host=127.0.0.1", f"--dashboard-port={dash}", "--include-dashboard=true", "--num-cpus=2",

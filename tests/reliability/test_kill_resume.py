@@ -133,10 +133,13 @@ def _manifest_matches_files(out: Path, want_ids: list[str]):
 @pytest.mark.timeout(400)
 def test_generate_sigkill_mid_shard_then_rerun(tmp_path):
     """`booster generate --procedural` killed (whole process group, SIGKILL) once 2 shards are listed,
-    rerun: the shards listed before the kill are kept unchanged, and the manifest equals the files."""
+    rerun: the shards listed before the kill are kept unchanged, and the manifest equals the files.
+
+    The driver merges the manifest at most every 0.25 s (group commit), so the job must outlast a few merge
+    intervals: with 24 inputs a fast machine listed all of them, complete, before the poll saw 4."""
     from booster.data.store import StereoStore, read_manifest
 
-    n = 24
+    n = 240
     cfg = tmp_path / "gen.yaml"
     cfg.write_text("inpaint: telea\nshard_size: 2\nbatch_size: 1\ncpus_per_worker: 0.25\nseed: 4\n"
                    "dmin: 2\ndmax: 6\nunit: px\n")

@@ -38,7 +38,10 @@ def _cli(*args) -> list[str]:
 def test_killed_runner_resumes_without_loss_or_duplicates(tmp_path):
     uri = f"sqlite:///{tmp_path / 'mlflow.db'}"
     doc = toy_doc(tmp_path)
-    doc["stages"]["b"]["config"].update(count=8, sleep_s=0.7)  # slow: still running when we kill
+    # a and b run side by side and the kill waits for a's done marker (after its MLflow bookkeeping) too: b must
+    # outlast that by far, else all of b is written before the kill (seen with 8 items of 0.7 s in a slow hour)
+    n_b = 24
+    doc["stages"]["b"]["config"].update(count=n_b, sleep_s=0.5)
     doc["stages"]["a"]["config"].update(count=2)
     p = write_doc(tmp_path, doc)
     wf = load_workflow(p)
@@ -61,7 +64,7 @@ def test_killed_runner_resumes_without_loss_or_duplicates(tmp_path):
         proc.wait(30)
     assert read_done(b_dir) is None  # b was cut off
     written_before = len(list((b_dir / "items").glob("*.json")))
-    assert 2 <= written_before < 8
+    assert 2 <= written_before < n_b
 
     out = subprocess.run(_cli("workflow", "plan", str(p)), env=_env(tmp_path, uri), cwd=tmp_path, capture_output=True,
                          text=True, timeout=60)
@@ -73,10 +76,10 @@ def test_killed_runner_resumes_without_loss_or_duplicates(tmp_path):
     assert "= a cached" in rerun.stdout and "b resumed" in rerun.stdout
 
     ledger = (b_dir / "ledger.txt").read_text().split()
-    assert ledger == [str(i) for i in range(8)]  # every item written exactly once across both attempts
-    assert read_done(b_dir)["result"]["sum"] == sum(100 + i for i in range(8))
+    assert ledger == [str(i) for i in range(n_b)]  # every item written exactly once across both attempts
+    assert read_done(b_dir)["result"]["sum"] == sum(100 + i for i in range(n_b))
     total = json.loads((wf.output_root / "stages" / "toy_sum" / wf.stages["total"].key / "result.json").read_text())
-    assert total["total"] == 2.0 * (0 + 1 + sum(100 + i for i in range(8)))
+    assert total["total"] == 2.0 * (0 + 1 + sum(100 + i for i in range(n_b)))
     assert (a_dir / "ledger.txt").read_text().split() == ["0", "1"]  # a not redone
 
     client = MlflowClient(uri)
