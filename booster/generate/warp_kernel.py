@@ -7,13 +7,20 @@ oracle makes them, so holes and the non-occlusion mask are identical; colours ar
 
 Why a kernel: the numpy path needs eight random-access passes (two scatter-max for the z-buffer, two
 gathers for acceptance, four complex scatter-adds) over 2 contributions per pixel, about 0.3-0.5 ms each
-at 640x480 here, plus elementwise work: 10-11 ms per image. The kernel runs each row in two sweeps over
-row-sized scratch that stays in L1: the z-buffer, then acceptance, weights and the colour sums (RGB in one
-sweep, other channel counts one sweep per channel), then a normalisation. Neighbouring sources share a
-slot (the second slot of one is the first of the next), so each sweep keeps that shared slot's update in
-registers instead of storing it and loading it back in the next iteration. Removing that dependency
-through memory took a fifth off the time (docs/notes/generate.md, "sixth pass"). Sums keep the order of one addition per
-contribution, so the output is bit for bit that of the plain per-contribution loops.
+at 640x480 here, plus elementwise work: 10-11 ms per image. The kernel runs each row in four sweeps over
+row-sized scratch that stays in L1:
+
+1. targets: each source's first slot, frac(x_t) and the disparity each of its two contributions brings
+   (-inf: none), without branches, so it vectorises;
+2. the z-buffer, turned into acceptance thresholds (+inf where nothing can be accepted);
+3. acceptance, weights and the colour sums (RGB in one sweep, other channel counts one sweep per channel);
+4. normalisation: weights and their inverses in one vectorised loop, the colours in a second.
+
+Neighbouring sources share a slot (the second slot of one is the first of the next), so sweeps 2 and 3 keep
+that shared slot's update in registers instead of storing it and loading it back in the next iteration.
+Slots are unsigned, so indexing with them needs no negative-index fix-up. Sums keep the order of one addition
+per contribution, so the output is bit for bit that of the plain per-contribution loops, and of the kernels
+before (docs/notes/generate.md, "seventh pass": 1.9x faster than the sixth pass's kernel, same bits).
 
 The edge-aware warp (:func:`ea_warp_rows`, used by :func:`booster.generate.edge_aware.warp_with_edges`)
 runs in the same row loop: after a row's plain warp, M_e and the carried disparity of that row are computed
@@ -34,8 +41,11 @@ import numpy as np
 _kernel = None
 _ea_kernel = None
 _import_error: str | None = None
-_zbuffer_row = None  # the compiled row helpers, set by _load (the kernels call them by these names)
+_targets_row = None  # the compiled row helpers, set by _load (the kernels call them by these names)
+_zbuffer_row = None
+_row_scratch = None
 _rgb_row = None
+_normalise_rgb_row = None
 _channels_row = None
 _plain_row = None
 _carry_row = None
@@ -65,8 +75,11 @@ def _load():
 
 def _compile(jit):
     """Jit the row helpers first (the kernels resolve them as globals by name), then the two kernels."""
-    global _zbuffer_row, _rgb_row, _channels_row, _plain_row, _carry_row
-    _zbuffer_row, _rgb_row, _channels_row = jit(_zbuffer_row_py), jit(_rgb_row_py), jit(_channels_row_py)
+    global _targets_row, _zbuffer_row, _row_scratch, _rgb_row, _normalise_rgb_row, _channels_row, _plain_row
+    global _carry_row
+    _targets_row, _zbuffer_row, _row_scratch = jit(_targets_row_py), jit(_zbuffer_row_py), jit(_row_scratch_py)
+    _normalise_rgb_row = jit(_normalise_rgb_row_py)
+    _rgb_row, _channels_row = jit(_rgb_row_py), jit(_channels_row_py)
     _plain_row, _carry_row = jit(_plain_row_py), jit(_carry_row_py)
     return jit(_warp_rows_py), jit(_warp_rows_ea_py)
 
@@ -100,37 +113,51 @@ def ea_warp_rows(img: np.ndarray, d: np.ndarray, eps: float, tau: float, width: 
                edge, carried)
 
 
-def _zbuffer_row_py(d, ok, y, eps, thr, ps, fs):  # pragma: no cover - compiled by numba
-    """Pass 1 of row y: the largest disparity that reaches each padded slot (weights <= 1e-6 do not count),
-    turned into the acceptance threshold winner - eps (float32, as the oracle computes it); the pads never
-    accept. Also each source's first slot ps (0 for unusable sources: a pad) and frac(x_t) fs.
+def _targets_row_py(d, ok, y, ps, fs, z0, z1):  # pragma: no cover - compiled by numba
+    """Pass 1 of row y, without branches (it vectorises): each source's first padded slot ps = floor(x_t) + 2
+    (uint64, so indexing with it needs no negative-index fix-up; 0, a pad, for unusable sources), frac(x_t)
+    fs, and the disparity each of its two contributions brings, z0 to slot ps and z1 to slot ps + 1: -inf
+    where there is no contribution (unusable source, or weight <= 1e-6). Later passes only compare them."""
+    w = d.shape[1]
+    min_w = np.float32(1e-6)
+    one = np.float32(1.0)
+    ninf = np.float32(-np.inf)
+    lo = np.float32(-2.0)
+    hi = np.float32(w)
+    for x in range(w):
+        dv = d[y, x]
+        okv = ok[y, x]
+        xt = np.float32(x) - dv
+        x0f = np.floor(xt)
+        f = xt - x0f
+        x0c = min(max(x0f, lo), hi)  # farther out changes nothing
+        p = np.uint64(np.int64(x0c) + 2)
+        ps[x] = p if okv else np.uint64(0)
+        fs[x] = f if okv else np.float32(0.0)
+        z0[x] = dv if okv & (one - f > min_w) else ninf
+        z1[x] = dv if okv & (f > min_w) else ninf
+
+
+def _zbuffer_row_py(ps, z0, z1, eps, thr):  # pragma: no cover - compiled by numba
+    """Pass 2: the largest disparity that reaches each padded slot, turned into the acceptance threshold
+    winner - eps (float32, as the oracle computes it); slots nothing reaches and the pads get +inf, so
+    ``z >= thr`` accepts exactly the contributions the oracle accepts (a missing one, -inf, never passes).
 
     Slot p + 1 of a source is usually slot p of the next one (smooth disparity: x_t advances by about one),
     so that update is held in a register (q, qv) and merged with the next source's, instead of a store the
     next iteration must load again; it goes to memory when the next source lands elsewhere. max is exact
     in any order, so this gives what one update per contribution gives."""
-    w = d.shape[1]
-    min_w = np.float32(1e-6)
-    one = np.float32(1.0)
+    w = ps.shape[0]
     ninf = np.float32(-np.inf)
+    inf = np.float32(np.inf)
+    one_u = np.uint64(1)
     for p in range(w + 4):
         thr[p] = ninf
-    q = 0  # the pending slot and its value
+    q = np.uint64(0)  # the pending slot and its value
     qv = ninf
     for x in range(w):
-        if not ok[y, x]:
-            ps[x] = 0
-            fs[x] = 0
-            continue
-        dv = d[y, x]
-        xt = np.float32(x) - dv
-        x0f = np.floor(xt)
-        f = xt - x0f
-        x0f = min(max(x0f, np.float32(-2.0)), np.float32(w))  # farther out changes nothing
-        p = int(x0f) + 2
-        ps[x] = p
-        fs[x] = f
-        m0 = dv if one - f > min_w else ninf
+        p = ps[x]
+        m0 = z0[x]
         if p == q:
             if qv > m0:
                 m0 = qv
@@ -138,112 +165,130 @@ def _zbuffer_row_py(d, ok, y, eps, thr, ps, fs):  # pragma: no cover - compiled 
             thr[q] = qv
         if m0 > thr[p]:
             thr[p] = m0
-        q = p + 1
-        qv = dv if f > min_w else ninf
+        q = p + one_u
+        qv = z1[x]
     if qv > thr[q]:
         thr[q] = qv
-    thr[0] = np.inf
-    thr[1] = np.inf
-    thr[w + 2] = np.inf
-    thr[w + 3] = np.inf
     for p in range(w + 4):
-        thr[p] = thr[p] - eps
+        t = thr[p]
+        thr[p] = t - eps if t > ninf else inf
+    thr[0] = inf
+    thr[1] = inf
+    thr[w + 2] = inf
+    thr[w + 3] = inf
 
 
-def _rgb_row_py(img, d, ok, y, round_out, out, wsum, holes, nonocc, thr, ps, fs,
-                acc4):  # pragma: no cover - compiled by numba
-    """Passes 2-3 of row y for 3 channels in one sweep: acceptance of each contribution (a source is visible,
-    nonocc, when its nearer contribution is accepted), then its weight and its weighted colours added to
-    the slot's four float64 sums acc4 (weight, r, g, b), normalised at the end (rounded for integer images).
-    The pending slot p + 1 is held in registers as in the z-buffer pass; the sums of a slot are still
-    formed in source order ((earlier + previous source) + this source), so they are bit for bit those of
-    one addition per contribution."""
-    w = d.shape[1]
-    min_w = np.float32(1e-6)
+def _rgb_row_py(img, y, round_out, out, wsum, holes, nonocc, thr, ps, fs, z0, z1, acc4,
+                inv):  # pragma: no cover - compiled by numba
+    """Passes 3-4 of row y for 3 channels: acceptance of each contribution (a source is visible, nonocc,
+    when its nearer contribution is accepted), its weight and its weighted colours added to the slot's four
+    float64 sums in acc4 (flat, 4 per slot: weight, r, g, b), then a branch-free normalisation (rounded for
+    integer images). The pending slot p + 1 is held in registers as in the z-buffer pass; the sums of a slot
+    are still formed in source order ((earlier + previous source) + this source), so they are bit for bit
+    those of one addition per contribution."""
+    w = ps.shape[0]
     one = np.float32(1.0)
     half = np.float32(0.5)
-    for p in range(w + 4):
-        for k in range(4):
-            acc4[p, k] = 0.0
-    q = 0  # the pending slot and its four sums
+    one_u = np.uint64(1)
+    two_u = np.uint64(2)
+    three_u = np.uint64(3)
+    four = np.uint64(4)
+    for k in range(4 * (w + 4)):
+        acc4[k] = 0.0
+    q = np.uint64(0)  # the pending slot and its four sums
     qw = 0.0
     qr = 0.0
     qg = 0.0
     qb = 0.0
     for x in range(w):
         p = ps[x]
-        dv = d[y, x]
         f = fs[x]
-        w0 = one - f
-        okv = ok[y, x]
-        a0 = okv and w0 > min_w and dv >= thr[p]
-        a1 = okv and f > min_w and dv >= thr[p + 1]
-        v0 = np.float64(w0) if a0 else 0.0
+        a0 = z0[x] >= thr[p]
+        a1 = z1[x] >= thr[p + one_u]
+        v0 = np.float64(one - f) if a0 else 0.0
         v1 = np.float64(f) if a1 else 0.0
         nonocc[y, x] = a1 if f >= half else a0
         r = np.float64(img[y, x, 0])
         g = np.float64(img[y, x, 1])
         b = np.float64(img[y, x, 2])
+        k = p * four
         if p == q:
-            sw = acc4[p, 0] + qw
-            sr = acc4[p, 1] + qr
-            sg = acc4[p, 2] + qg
-            sb = acc4[p, 3] + qb
+            sw = acc4[k] + qw
+            sr = acc4[k + one_u] + qr
+            sg = acc4[k + two_u] + qg
+            sb = acc4[k + three_u] + qb
         else:
-            acc4[q, 0] += qw
-            acc4[q, 1] += qr
-            acc4[q, 2] += qg
-            acc4[q, 3] += qb
-            sw = acc4[p, 0]
-            sr = acc4[p, 1]
-            sg = acc4[p, 2]
-            sb = acc4[p, 3]
-        acc4[p, 0] = sw + v0
-        acc4[p, 1] = sr + v0 * r
-        acc4[p, 2] = sg + v0 * g
-        acc4[p, 3] = sb + v0 * b
-        q = p + 1
+            kq = q * four
+            acc4[kq] += qw
+            acc4[kq + one_u] += qr
+            acc4[kq + two_u] += qg
+            acc4[kq + three_u] += qb
+            sw = acc4[k]
+            sr = acc4[k + one_u]
+            sg = acc4[k + two_u]
+            sb = acc4[k + three_u]
+        acc4[k] = sw + v0
+        acc4[k + one_u] = sr + v0 * r
+        acc4[k + two_u] = sg + v0 * g
+        acc4[k + three_u] = sb + v0 * b
+        q = p + one_u
         qw = v1
         qr = v1 * r
         qg = v1 * g
         qb = v1 * b
-    acc4[q, 0] += qw
-    acc4[q, 1] += qr
-    acc4[q, 2] += qg
-    acc4[q, 3] += qb
+    kq = q * four
+    acc4[kq] += qw
+    acc4[kq + one_u] += qr
+    acc4[kq + two_u] += qg
+    acc4[kq + three_u] += qb
+    _normalise_rgb_row(y, round_out, out, wsum, holes, acc4, inv)
+
+
+def _normalise_rgb_row_py(y, round_out, out, wsum, holes, acc4, inv):  # pragma: no cover - compiled by numba
+    """Pass 4 of row y for 3 channels: weight, hole (no accepted contribution: weight <= 1e-6, decided in
+    float64) and 1 / weight of each right pixel, then its weighted mean colour from its slot's sums. Two
+    branch-free loops: with the division in the colour loop, neither vectorised (3.4x slower)."""
+    w = wsum.shape[1]
     for x in range(w):
-        s = acc4[x + 2, 0]
+        s = acc4[4 * x + 8]
         wsum[y, x] = s
         hole = s <= 1e-6  # a hole has no accepted contribution: its sums are exactly 0
         holes[y, x] = hole
-        iv = 0.0 if hole else 1.0 / s
-        for ch in range(3):
-            v = acc4[x + 2, ch + 1] * iv
-            out[y, x, ch] = np.rint(v) if round_out else v
+        inv[x] = 0.0 if hole else 1.0 / s
+    if round_out:  # two copies of the colour loop, so neither has a branch per pixel
+        for x in range(w):
+            iv = inv[x]
+            out[y, x, 0] = np.rint(acc4[4 * x + 9] * iv)
+            out[y, x, 1] = np.rint(acc4[4 * x + 10] * iv)
+            out[y, x, 2] = np.rint(acc4[4 * x + 11] * iv)
+    else:
+        for x in range(w):
+            iv = inv[x]
+            out[y, x, 0] = acc4[4 * x + 9] * iv
+            out[y, x, 1] = acc4[4 * x + 10] * iv
+            out[y, x, 2] = acc4[4 * x + 11] * iv
 
 
-def _channels_row_py(img, d, ok, y, round_out, out, wsum, holes, nonocc, thr, ps, fs, wa0, wa1, ws, acc,
+def _channels_row_py(img, y, round_out, out, wsum, holes, nonocc, thr, ps, fs, z0, z1, wa0, wa1, ws, acc,
                      inv):  # pragma: no cover - compiled by numba
-    """Passes 2-3 of row y for any number of channels: acceptance and weights (wa0, wa1 per source, ws per
+    """Passes 3-4 of row y for any number of channels: acceptance and weights (wa0, wa1 per source, ws per
     slot), then one sweep per channel; same rules, same pending slot and same summation order as
     :func:`_rgb_row_py`, so a 3-channel image gives the same bits either way."""
-    w = d.shape[1]
+    w = ps.shape[0]
     c = img.shape[2]
-    min_w = np.float32(1e-6)
     one = np.float32(1.0)
     half = np.float32(0.5)
+    one_u = np.uint64(1)
     for p in range(w + 4):
         ws[p] = 0.0
-    q = 0
+    q = np.uint64(0)
     qw = 0.0
     for x in range(w):
         p = ps[x]
-        dv = d[y, x]
         f = fs[x]
-        w0 = one - f
-        a0 = ok[y, x] and w0 > min_w and dv >= thr[p]
-        a1 = ok[y, x] and f > min_w and dv >= thr[p + 1]
-        v0 = np.float64(w0) if a0 else 0.0
+        a0 = z0[x] >= thr[p]
+        a1 = z1[x] >= thr[p + one_u]
+        v0 = np.float64(one - f) if a0 else 0.0
         v1 = np.float64(f) if a1 else 0.0
         wa0[x] = v0
         wa1[x] = v1
@@ -253,7 +298,7 @@ def _channels_row_py(img, d, ok, y, round_out, out, wsum, holes, nonocc, thr, ps
         else:
             ws[q] += qw
             ws[p] += v0
-        q = p + 1
+        q = p + one_u
         qw = v1
     ws[q] += qw
     for x in range(w):
@@ -265,7 +310,7 @@ def _channels_row_py(img, d, ok, y, round_out, out, wsum, holes, nonocc, thr, ps
     for ch in range(c):
         for p in range(w + 4):
             acc[p] = 0.0
-        q = 0
+        q = np.uint64(0)
         qa = 0.0
         for x in range(w):
             v = np.float64(img[y, x, ch])
@@ -275,7 +320,7 @@ def _channels_row_py(img, d, ok, y, round_out, out, wsum, holes, nonocc, thr, ps
             else:
                 acc[q] += qa
                 acc[p] += wa0[x] * v
-            q = p + 1
+            q = p + one_u
             qa = wa1[x] * v
         acc[q] += qa
         for x in range(w):
@@ -283,36 +328,44 @@ def _channels_row_py(img, d, ok, y, round_out, out, wsum, holes, nonocc, thr, ps
             out[y, x, ch] = np.rint(r) if round_out else r
 
 
-def _plain_row_py(img, d, ok, y, eps, round_out, out, wsum, holes, nonocc, thr, ps, fs, wa0, wa1, ws, acc,
-                  inv, acc4):  # pragma: no cover - compiled by numba
+def _plain_row_py(img, d, ok, y, eps, round_out, out, wsum, holes, nonocc, thr, ps, fs, z0, z1, wa0, wa1, ws,
+                  acc, inv, acc4):  # pragma: no cover - compiled by numba
     """One row of the plain warp; thr .. acc4 are the row scratch arrays (see _warp_rows_py)."""
-    _zbuffer_row(d, ok, y, eps, thr, ps, fs)
+    _targets_row(d, ok, y, ps, fs, z0, z1)
+    _zbuffer_row(ps, z0, z1, eps, thr)
     if img.shape[2] == 3:
-        _rgb_row(img, d, ok, y, round_out, out, wsum, holes, nonocc, thr, ps, fs, acc4)
+        _rgb_row(img, y, round_out, out, wsum, holes, nonocc, thr, ps, fs, z0, z1, acc4, inv)
     else:
-        _channels_row(img, d, ok, y, round_out, out, wsum, holes, nonocc, thr, ps, fs, wa0, wa1, ws, acc, inv)
+        _channels_row(img, y, round_out, out, wsum, holes, nonocc, thr, ps, fs, z0, z1, wa0, wa1, ws, acc, inv)
 
 
-def _warp_rows_py(img, d, ok, eps, round_out, out, wsum, holes, nonocc):  # pragma: no cover - compiled by numba
-    h, w = d.shape
-    # scratch for one row. Right pixels are indexed p = column + 2 over a padded row of w + 4 (columns
-    # -2 .. w + 1), so that every contribution has a slot and the pads are simply never accepted
-    thr = np.empty(w + 4, np.float32)  # z-buffer, then acceptance threshold (winner - eps)
-    ps = np.empty(w, np.int64)  # padded slot of each source's first contribution, floor(x_t) + 2
+def _row_scratch_py(w):  # pragma: no cover - compiled by numba
+    """Scratch for one row. Right pixels are indexed p = column + 2 over a padded row of w + 4 (columns
+    -2 .. w + 1), so that every contribution has a slot and the pads are simply never accepted."""
+    thr = np.empty(w + 4, np.float32)  # z-buffer, then acceptance threshold (winner - eps; +inf: accept none)
+    ps = np.empty(w, np.uint64)  # padded slot of each source's first contribution, floor(x_t) + 2
     fs = np.empty(w, np.float32)  # frac(x_t): weight of the second contribution (slot ps + 1)
+    z0 = np.empty(w, np.float32)  # disparity of the first contribution (-inf: none)
+    z1 = np.empty(w, np.float32)  # disparity of the second contribution
     wa0 = np.empty(w, np.float64)  # accepted weight of the first contribution (0 when rejected)
     wa1 = np.empty(w, np.float64)  # accepted weight of the second contribution
     ws = np.empty(w + 4, np.float64)  # accepted weight per slot
     acc = np.empty(w + 4, np.float64)  # weighted sum of one channel per slot
     inv = np.empty(w, np.float64)  # 1 / weight, 0 in holes
-    acc4 = np.empty((w + 4, 4), np.float64)  # weight and 3 colour sums per slot (the 3-channel sweep)
+    acc4 = np.empty(4 * (w + 4), np.float64)  # weight and 3 colour sums per slot (the 3-channel sweep)
+    return thr, ps, fs, z0, z1, wa0, wa1, ws, acc, inv, acc4
+
+
+def _warp_rows_py(img, d, ok, eps, round_out, out, wsum, holes, nonocc):  # pragma: no cover - compiled by numba
+    h, w = d.shape
+    thr, ps, fs, z0, z1, wa0, wa1, ws, acc, inv, acc4 = _row_scratch(w)
     for y in range(h):
-        _plain_row(img, d, ok, y, eps, round_out, out, wsum, holes, nonocc, thr, ps, fs, wa0, wa1, ws, acc, inv,
-                   acc4)
+        _plain_row(img, d, ok, y, eps, round_out, out, wsum, holes, nonocc, thr, ps, fs, z0, z1, wa0, wa1, ws,
+                   acc, inv, acc4)
 
 
-def _carry_row_py(img, d, y, eps, tau, width, round_out, out, holes, edge, carried, cd, xs, ps, fs, thr, ws, acc,
-                  wa0, wa1):  # pragma: no cover - compiled by numba
+def _carry_row_py(img, d, y, eps, tau, width, round_out, out, holes, edge, carried, cd, es, xs, ps, fs, thr, ws,
+                  acc, wa0, wa1):  # pragma: no cover - compiled by numba
     """M_e and the carried background of row y, then the carried sources splatted onto the slots they
     touch; pixels of ``holes`` (the plain holes, on entry) that they reach are filled and cleared.
     Float32 rules of edge_aware.py: drop = d(x) - d(x+1) > tau; a pixel x + j (j = 1..width) right of
@@ -324,27 +377,36 @@ def _carry_row_py(img, d, y, eps, tau, width, round_out, out, holes, edge, carri
     for x in range(w):
         cd[x] = 0
         carried[y, x] = False
-    for x in range(w):
-        e = x + 1 < w and d[y, x] - d[y, x + 1] > tau
-        edge[y, x] = e
-        if not e:
-            continue
+    for x in range(w - 1):  # M_e, without branches (it vectorises)
+        edge[y, x] = d[y, x] - d[y, x + 1] > tau
+    if w > 0:
+        edge[y, w - 1] = False
+    n = 0  # the edges with a foreground f > 0, in column order (edges are rare: the branch is predicted)
+    for x in range(w - 1):
+        if edge[y, x]:
+            if d[y, x] > 0:
+                es[n] = x
+                n += 1
+    for k in range(n):
+        x = es[k]
         f = d[y, x]
-        if not f > 0:
-            continue
         for j in range(1, width + 1):
             t = x + j
             if t >= w:
                 break
             if d[y, t] < f - tau and f > cd[t]:
                 cd[t] = f
-    m = 0
-    for x in range(w):
-        if cd[x] > 0:
-            carried[y, x] = True
-            if np.isfinite(cd[x]):  # the carried warp's sources: finite carried disparity
-                xs[m] = x
-                m += 1
+    m = 0  # the carried pixels lie right of those edges: look there only, each column once, in order
+    nxt = 0  # the first column not looked at yet
+    for k in range(n):
+        x = es[k]
+        for t in range(max(x + 1, nxt), min(x + width + 1, w)):
+            if cd[t] > 0:
+                carried[y, t] = True
+                if np.isfinite(cd[t]):  # the carried warp's sources: finite carried disparity
+                    xs[m] = t
+                    m += 1
+        nxt = max(nxt, x + width + 1)
     if m == 0:
         return
     # the carried warp over its m sources only, on the padded slots they touch
@@ -418,29 +480,23 @@ def _carry_row_py(img, d, y, eps, tau, width, round_out, out, holes, edge, carri
 def _warp_rows_ea_py(img, d, eps, tau, width, round_out, out, holes, holes_plain, nonocc, edge,
                      carried):  # pragma: no cover - compiled by numba
     h, w = d.shape
-    thr = np.empty(w + 4, np.float32)
-    ps = np.empty(w, np.int64)
-    fs = np.empty(w, np.float32)
-    wa0 = np.empty(w, np.float64)
-    wa1 = np.empty(w, np.float64)
-    ws = np.empty(w + 4, np.float64)
-    acc = np.empty(w + 4, np.float64)
-    inv = np.empty(w, np.float64)
-    acc4 = np.empty((w + 4, 4), np.float64)
+    thr, ps, fs, z0, z1, wa0, wa1, ws, acc, inv, acc4 = _row_scratch(w)
     wsum = np.empty((1, w), np.float32)  # the plain weights are not an output here
     cd = np.empty(w, np.float32)  # carried disparity of the row (0 = not carried)
+    es = np.empty(w, np.int64)  # columns of the row's edges with a foreground > 0
     xs = np.empty(w, np.int64)  # columns of the carried sources
+    cps = np.empty(w, np.int64)  # their first padded slots
     ok = np.empty((1, w), np.bool_)
     for y in range(h):
         for x in range(w):
             ok[0, x] = np.isfinite(d[y, x])
         _plain_row(img[y:y + 1], d[y:y + 1], ok, 0, eps, round_out, out[y:y + 1], wsum, holes[y:y + 1],
-                   nonocc[y:y + 1], thr, ps, fs, wa0, wa1, ws, acc, inv, acc4)
+                   nonocc[y:y + 1], thr, ps, fs, z0, z1, wa0, wa1, ws, acc, inv, acc4)
         for x in range(w):
             holes_plain[y, x] = holes[y, x]
         if width > 0:
-            _carry_row(img, d, y, eps, tau, width, round_out, out, holes, edge, carried, cd, xs, ps, fs, thr, ws,
-                       acc, wa0, wa1)
+            _carry_row(img, d, y, eps, tau, width, round_out, out, holes, edge, carried, cd, es, xs, cps, fs, thr,
+                       ws, acc, wa0, wa1)
         else:
             for x in range(w):
                 edge[y, x] = x + 1 < w and d[y, x] - d[y, x + 1] > tau
