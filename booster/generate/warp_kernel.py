@@ -20,7 +20,8 @@ Neighbouring sources share a slot (the second slot of one is the first of the ne
 that shared slot's update in registers instead of storing it and loading it back in the next iteration.
 Slots are unsigned, so indexing with them needs no negative-index fix-up. Sums keep the order of one addition
 per contribution, so the output is bit for bit that of the plain per-contribution loops, and of the kernels
-before (docs/notes/generate.md, "seventh pass": 1.9x faster than the sixth pass's kernel, same bits).
+before (docs/notes/generate.md, "seventh pass": 1.4-1.9x faster than the sixth pass's kernel, by CPU;
+same bits).
 
 The edge-aware warp (:func:`ea_warp_rows`, used by :func:`booster.generate.edge_aware.warp_with_edges`)
 runs in the same row loop: after a row's plain warp, M_e and the carried disparity of that row are computed
@@ -247,7 +248,8 @@ def _rgb_row_py(img, y, round_out, out, wsum, holes, nonocc, thr, ps, fs, z0, z1
 def _normalise_rgb_row_py(y, round_out, out, wsum, holes, acc4, inv):  # pragma: no cover - compiled by numba
     """Pass 4 of row y for 3 channels: weight, hole (no accepted contribution: weight <= 1e-6, decided in
     float64) and 1 / weight of each right pixel, then its weighted mean colour from its slot's sums. Two
-    branch-free loops: with the division in the colour loop, neither vectorised (3.4x slower)."""
+    branch-free loops: with the division in the colour loop neither vectorised (1.66 ms per 640x480 image
+    instead of 0.33 ms)."""
     w = wsum.shape[1]
     for x in range(w):
         s = acc4[4 * x + 8]
