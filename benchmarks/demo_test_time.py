@@ -14,7 +14,7 @@ never touched. For each checkpoint and each variant it prints EPE px / D1 % / >2
   comes from the mirrored pair; a left pixel whose disparity differs by more than 1 (2) px from the right
   view's at x - d takes the smaller of the nearest consistent disparities to its left and right in the row.
 
-    PYTHONPATH=$PWD .venv/bin/python benchmarks/demo_test_time.py CKPT [CKPT ...] --count 16 --scale 0.9
+    PYTHONPATH=$PWD .venv/bin/python benchmarks/demo_test_time.py CKPT [CKPT ...] --count 16 --scale 0.9 [--variants base lr2]
 """
 
 from __future__ import annotations
@@ -25,8 +25,12 @@ import time
 import numpy as np
 import torch
 
+VARIANTS = ("base", "vflip", "median3", "median5", "scales", "lr1", "lr2")
 
-def variants(model, left: np.ndarray, right: np.ndarray, iters: int, scale: float) -> dict[str, np.ndarray]:
+
+def variants(model, left: np.ndarray, right: np.ndarray, iters: int, scale: float,
+             names: tuple[str, ...] = VARIANTS) -> dict[str, np.ndarray]:
+    """The predictions of the variants in ``names`` (each computed only when asked for)."""
     from scipy.ndimage import median_filter
 
     from booster.models.inference import predict_pair
@@ -34,18 +38,18 @@ def variants(model, left: np.ndarray, right: np.ndarray, iters: int, scale: floa
     def predict(a, b, s=scale, check=None):
         return predict_pair(model, a, b, iters=iters, scale=s, left_right_check=check)
 
-    base = predict(left, right)
-    upside_down = predict(np.ascontiguousarray(left[::-1]), np.ascontiguousarray(right[::-1]))[::-1]
-    by_scale = np.stack([predict(left, right, s) for s in (0.8, 0.9, 1.0)])
-    return {
-        "base": base,
-        "vflip": 0.5 * (base + upside_down),
-        "median3": median_filter(base, size=3),
-        "median5": median_filter(base, size=5),
-        "scales": np.median(by_scale, axis=0),
-        "lr1": predict(left, right, check=1.0),
-        "lr2": predict(left, right, check=2.0),
+    base = predict(left, right) if set(names) - {"scales", "lr1", "lr2"} else None
+    make = {
+        "base": lambda: base,
+        "vflip": lambda: 0.5 * (base + predict(np.ascontiguousarray(left[::-1]),
+                                               np.ascontiguousarray(right[::-1]))[::-1]),
+        "median3": lambda: median_filter(base, size=3),
+        "median5": lambda: median_filter(base, size=5),
+        "scales": lambda: np.median(np.stack([predict(left, right, s) for s in (0.8, 0.9, 1.0)]), axis=0),
+        "lr1": lambda: predict(left, right, check=1.0),
+        "lr2": lambda: predict(left, right, check=2.0),
     }
+    return {name: make[name]() for name in names}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -59,6 +63,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--iters", type=int, default=4)
     ap.add_argument("--scale", type=float, default=0.9)
     ap.add_argument("--wide-max-disp", type=float, default=64.0)
+    ap.add_argument("--variants", nargs="+", choices=VARIANTS, default=list(VARIANTS),
+                    help="the variants to score (default: all; `base lr2` takes about a third of the time)")
     args = ap.parse_args(argv)
     torch.set_num_threads(2)
     scenes = validation_scenes(args.count, 256, 384, args.wide_max_disp)
@@ -69,7 +75,7 @@ def main(argv: list[str] | None = None) -> int:
         rows: dict[str, list[dict]] = {}
         t = time.perf_counter()
         for s in scenes:
-            for name, disp in variants(model, s.left, s.right, args.iters, args.scale).items():
+            for name, disp in variants(model, s.left, s.right, args.iters, args.scale, tuple(args.variants)).items():
                 stats = image_stats(disp.astype(np.float32), s.disp, eval_mask(s.disp))
                 rows.setdefault(name, []).append(stats.to_row())
         for name, r in rows.items():
