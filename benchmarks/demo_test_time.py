@@ -14,7 +14,8 @@ never touched. For each checkpoint and each variant it prints EPE px / D1 % / >2
   comes from the mirrored pair; a left pixel whose disparity differs by more than 1 (2) px from the right
   view's at x - d takes the smaller of the nearest consistent disparities to its left and right in the row.
 
-    PYTHONPATH=$PWD .venv/bin/python benchmarks/demo_test_time.py CKPT [CKPT ...] --count 16 --scale 0.9 [--variants base lr2]
+    PYTHONPATH=$PWD .venv/bin/python benchmarks/demo_test_time.py CKPT [CKPT ...] --count 16 --scale 0.9 \
+        [--variants base lr2]
 """
 
 from __future__ import annotations

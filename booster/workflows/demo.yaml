@@ -49,6 +49,8 @@ defaults:
       # "Fifth pass": the 52 px data with random scale/stretch beat the 32 px data on the wide scenes.
       # "Eighth pass": lr 8e-4 instead of 4e-4, over three seeds on the wide scenes: mean D1 20.6 % against
       # 23.7 %, the worst seed 21.4 % against 28.6 %.
+      # "Eleventh pass": cross-entropy weight 10 instead of 1, over three seeds on the wide scenes (2 px check):
+      # mean D1 15.7 % against 22.4 %, the worst seed 17.2 % against 31.0 % (weight 3: 20.2 %, worst 26.3 %).
       model: {name: booster, config: {size: small, refinement: {kernels: fast, test_iters: 4}}}
       augment: {crop_size: [96, 192], min_log2_scale: -0.3, max_log2_scale: 0.3, spatial_prob: 1.0}
       steps: ${steps}
@@ -57,7 +59,7 @@ defaults:
       pct_start: 0.05
       iters: 3
       valid_iters: 4
-      loss: {init_ce_weight: 1.0}
+      loss: {init_ce_weight: 10.0}
       checkpoint_every: 275
       num_workers: 0
       use_gpu: false
@@ -91,8 +93,10 @@ profiles:
     defaults:
       ingest_source: {procedural: {max_disp: 64.0}}
       generate_diffmfs: {generate: {dmax: 60.0}}
-      # lr stays at the 4e-4 this recipe was chosen with (the demo's 8e-4 was measured at 1,100 steps only)
-      train: {train: {checkpoint_every: 500, lr: 4.0e-4, model: {config: {refinement: {max_disp: 96}}}}}
+      # lr and the cross-entropy weight stay at the 4e-4 and 1 this recipe was chosen with (the demo's 8e-4 and
+      # weight 10 were measured at 1,100 steps only)
+      train: {train: {checkpoint_every: 500, lr: 4.0e-4, loss: {init_ce_weight: 1.0},
+                      model: {config: {refinement: {max_disp: 96}}}}}
 
 stages:
   synthetic:  {kind: ingest_source, config: {seed: 0}}
