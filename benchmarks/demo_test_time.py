@@ -21,6 +21,7 @@ never touched. For each checkpoint and each variant it prints EPE px / D1 % / >2
 from __future__ import annotations
 
 import argparse
+import functools
 import time
 
 import numpy as np
@@ -39,13 +40,13 @@ def variants(model, left: np.ndarray, right: np.ndarray, iters: int, scale: floa
     def predict(a, b, s=scale, check=None):
         return predict_pair(model, a, b, iters=iters, scale=s, left_right_check=check)
 
-    base = predict(left, right) if set(names) - {"scales", "lr1", "lr2"} else None
+    base = functools.cache(lambda: predict(left, right))  # shared by the variants that start from it
     make = {
-        "base": lambda: base,
-        "vflip": lambda: 0.5 * (base + predict(np.ascontiguousarray(left[::-1]),
-                                               np.ascontiguousarray(right[::-1]))[::-1]),
-        "median3": lambda: median_filter(base, size=3),
-        "median5": lambda: median_filter(base, size=5),
+        "base": base,
+        "vflip": lambda: 0.5 * (base() + predict(np.ascontiguousarray(left[::-1]),
+                                                 np.ascontiguousarray(right[::-1]))[::-1]),
+        "median3": lambda: median_filter(base(), size=3),
+        "median5": lambda: median_filter(base(), size=5),
         "scales": lambda: np.median(np.stack([predict(left, right, s) for s in (0.8, 0.9, 1.0)]), axis=0),
         "lr1": lambda: predict(left, right, check=1.0),
         "lr2": lambda: predict(left, right, check=2.0),
