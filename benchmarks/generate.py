@@ -264,7 +264,8 @@ def bench_uri(tmp: Path, uri: str, n: int, h: int, w: int, cpus_per_worker: floa
     for k, v in fig.items():
         pick = min if k.endswith("(s)") or "ms/image" in k else max
         a, b = pick(v["local"]), pick(v["s3"])
-        print(f"  {k:46s} {a:10.2f} {b:10.2f} {b / a:9.2f}")
+        ratio = f"{b / a:9.2f}" if a else f"{'-':>9s}"  # the local disk has no S3 server CPU
+        print(f"  {k:46s} {a:10.2f} {b:10.2f} {ratio}")
     key = "ray, 2 workers: steady (images/s)" if with_ray else "plain loop (images/s)"
     slow = 1 - max(fig[key]["s3"]) / max(fig[key]["local"])
     print(f"  S3 slows the {'steady Ray' if with_ray else 'plain loop'} generation rate by {slow:.1%} "

@@ -78,7 +78,9 @@ def make_config(store: Path, model: str, step: str, *, crop, batch: int, steps: 
 
     over = STEPS[step]
     return TrainConfig.model_validate(dict(
-        model={"name": model, "config": {"size": size, **over["model"]}},
+        # timing needs no pretrained weights: a full preset trains from random ones on purpose
+        model={"name": model, "config": {"size": size, **({"allow_random_init": True} if size == "full" else {}),
+                                         **over["model"]}},
         stores=[{"path": str(store), "ratio": 1}],
         augment={"crop_size": tuple(crop)},
         batch_size=batch, steps=steps, checkpoint_every=10_000,

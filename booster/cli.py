@@ -62,6 +62,20 @@ def build_parser() -> argparse.ArgumentParser:
 RAY_DATA_ERROR_LOGGER = "ray.data._internal.execution.streaming_executor_state"
 
 
+#: Ray Data's exception boundary logs an error that a stage raised as itself (above) as if Ray were at fault ("open
+#: an issue", then the traceback); for an error the CLI prints as one line that is noise, so it is dropped
+RAY_DATA_BOUNDARY_LOGGER = "ray.data.exceptions"
+
+
+class _DropUserFacing(logging.Filter):
+    """Drops the boundary's records while it handles a user-facing error (:func:`user_facing_cause`); a Ray bug
+    keeps its traceback."""
+
+    def filter(self, record: logging.LogRecord) -> bool:
+        err = record.exc_info[1] if record.exc_info else sys.exc_info()[1]  # logged inside its `except` block
+        return err is None or user_facing_cause(err) is None
+
+
 class _ExceptionAsOneLine(logging.Filter):
     def filter(self, record: logging.LogRecord) -> bool:
         if record.exc_info and record.exc_info[1] is not None:
@@ -77,6 +91,9 @@ def main(argv: list[str] | None = None) -> int:
         one_line = logging.getLogger(RAY_DATA_ERROR_LOGGER)
         if not any(isinstance(f, _ExceptionAsOneLine) for f in one_line.filters):
             one_line.addFilter(_ExceptionAsOneLine())
+        boundary = logging.getLogger(RAY_DATA_BOUNDARY_LOGGER)
+        if not any(isinstance(f, _DropUserFacing) for f in boundary.filters):
+            boundary.addFilter(_DropUserFacing())
     parser = build_parser()
     args = parser.parse_args(argv)
     if not getattr(args, "_run", None):

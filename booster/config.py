@@ -16,13 +16,13 @@ from :class:`Config`. Every config
 from __future__ import annotations
 
 import json
-from pathlib import Path
+import os
 from typing import Any, ClassVar, Mapping, TypeVar
 
 import yaml
 from pydantic import BaseModel, ConfigDict, ValidationError
 
-from booster import strict_yaml
+from booster import storage, strict_yaml
 from booster.errors import ConfigError
 from booster.runtime.digest import canonical_json, digest_json
 
@@ -73,8 +73,9 @@ class Config(BaseModel):
                 paths.extend(getattr(self, name).execution_paths(f"{path}."))
         return paths
 
-    def to_yaml(self, path: str | Path) -> None:
-        Path(path).write_text(yaml.safe_dump(self.model_dump(mode="json"), sort_keys=True))
+    def to_yaml(self, path: str | os.PathLike) -> None:
+        """Write the config as YAML to ``path`` (a local path or a URI), whole or not at all."""
+        storage.write_text(os.fspath(path), yaml.safe_dump(self.model_dump(mode="json"), sort_keys=True))
 
 
 def _result_value(value: Any, dumped: Any) -> Any:
@@ -114,12 +115,14 @@ def parse_config(cls: type[C], data: dict[str, Any] | None, source: str = "<conf
         raise ConfigError(format_validation_error(err, source)) from None
 
 
-def read_yaml(path: str | Path) -> dict[str, Any]:
-    p = Path(path)
-    if not p.is_file():
+def read_yaml(path: str | os.PathLike) -> dict[str, Any]:
+    """The mapping in the YAML file at ``path`` (a local path or a URI, :mod:`booster.storage`); {} for an empty
+    file. ConfigError naming the file when it is missing, not UTF-8, not YAML or not a mapping."""
+    p = os.fspath(path)
+    if not p or not storage.exists(p) or storage.is_dir(p):
         raise ConfigError(f"config file not found: {p} (pass the path of a YAML file)")
     try:
-        data = strict_yaml.load(p.read_text(encoding="utf-8"))
+        data = strict_yaml.load(storage.read_bytes(p).decode("utf-8"))
     except UnicodeDecodeError as err:
         raise ConfigError(f"{p}: not a UTF-8 text file (byte {err.start}: {err.reason})") from None
     # ValueError: a scalar PyYAML cannot construct (an integer of thousands of digits, a date like 2001-13-45)
@@ -132,7 +135,7 @@ def read_yaml(path: str | Path) -> dict[str, Any]:
     return data
 
 
-def load_config(cls: type[C], path: str | Path | None, overrides: list[str] | None = None) -> C:
+def load_config(cls: type[C], path: str | os.PathLike | None, overrides: list[str] | None = None) -> C:
     """Load ``cls`` from a YAML file (or defaults if ``path`` is None), apply ``key.sub=value`` overrides."""
     data = read_yaml(path) if path is not None else {}
     if overrides:

@@ -1,10 +1,17 @@
-"""Pictures of stereo data: colourised disparity, error maps, image grids (numpy + matplotlib, no GUI)."""
+"""Pictures of stereo data: colourised disparity, error maps, image grids (numpy + matplotlib, no GUI).
+
+Pictures are written to a location through :mod:`booster.storage` (a local path, ``s3://`` or ``gs://``), whole or not
+at all; the savers return ``storage.local_or_uri`` of what they wrote.
+"""
 
 from __future__ import annotations
 
-from pathlib import Path
+import io
+import os
 
 import numpy as np
+
+from booster import storage
 
 
 def _cmap_lut(name: str) -> np.ndarray:
@@ -47,8 +54,8 @@ def colorize_error(err: np.ndarray, valid: np.ndarray, max_err: float = 5.0) -> 
     return rgb
 
 
-def save_disparity_with_colorbar(path: str | Path, disp: np.ndarray, title: str = "disparity [px]",
-                                 vmin: float | None = None, vmax: float | None = None) -> Path:
+def save_disparity_with_colorbar(path: str | os.PathLike, disp: np.ndarray, title: str = "disparity [px]",
+                                 vmin: float | None = None, vmax: float | None = None) -> os.PathLike | str:
     """Colourised disparity with a labelled colour bar, as a PNG."""
     import matplotlib
 
@@ -69,11 +76,10 @@ def save_disparity_with_colorbar(path: str | Path, disp: np.ndarray, title: str 
     ax.set_axis_off()
     ax.set_title(title)
     fig.colorbar(im, ax=ax, fraction=0.046, pad=0.04)
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, bbox_inches="tight")
-    plt.close(fig)
-    return path
+    try:
+        return save_figure(fig, path, bbox_inches="tight")
+    finally:
+        plt.close(fig)
 
 
 def image_grid(rows: list[list[np.ndarray]], labels: list[str] | None = None, pad: int = 4) -> np.ndarray:
@@ -108,11 +114,22 @@ def image_grid(rows: list[list[np.ndarray]], labels: list[str] | None = None, pa
     return np.concatenate(padded[:-1], axis=0)
 
 
-def save_png(path: str | Path, rgb: np.ndarray) -> Path:
+def save_figure(fig, path: str | os.PathLike, **savefig_kwargs) -> os.PathLike | str:
+    """Write a matplotlib figure to ``path`` in the format its extension names (matplotlib's default without one)."""
+    loc = storage.normalize(path)
+    buf = io.BytesIO()
+    fig.savefig(buf, format=os.path.splitext(loc)[1][1:].lower() or None, **savefig_kwargs)
+    storage.write_bytes(loc, buf.getvalue())
+    return storage.local_or_uri(loc)
+
+
+def save_png(path: str | os.PathLike, rgb: np.ndarray) -> os.PathLike | str:
+    """(H, W, 3) uint8 RGB as an image file in the format its extension names (OpenCV's encoders)."""
     import cv2
 
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    if not cv2.imwrite(str(path), cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2BGR)):
-        raise OSError(f"could not write {path}")
-    return path
+    loc = storage.normalize(path)
+    ok, data = cv2.imencode(os.path.splitext(loc)[1], cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2BGR))
+    if not ok:
+        raise OSError(f"could not write {loc}")
+    storage.write_bytes(loc, data.tobytes())
+    return storage.local_or_uri(loc)

@@ -14,7 +14,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("experiment", help="MLflow experiment name (a workflow's `experiment:`)")
     p.add_argument("--tracking-uri", default=None,
                    help="sqlite:///path/mlflow.db or http://host:5000 (default $MLFLOW_TRACKING_URI or runs/mlflow.db)")
-    p.add_argument("--out", default=None, help="directory for tables.md, tables.csv and charts/<benchmark>.png")
+    p.add_argument("--out", default=None,
+                   help="folder for tables.md, tables.csv and charts/<benchmark>.png (a local path or s3://...)")
     p.add_argument("--workflow-run", default=None, help="a workflow (parent) run id; default the newest")
     p.add_argument("--allow-partial", action="store_true",
                    help="tabulate a workflow run that is still RUNNING or ended FAILED (refused otherwise)")

@@ -11,14 +11,13 @@ Rerunning reuses every finished stage (content-addressed outputs).
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
 NAME = "demo"
 HELP = "run the embedded zero-shot demo workflow (no downloads; about 15 min on 2 CPU cores)"
 DESCRIPTION = __doc__
 
 
-def default_workflow() -> Path:
+def default_workflow() -> str:
     """The packaged ``workflows/demo.yaml`` (works from a wheel, an image, any directory)."""
     from booster.workflow.packaged import packaged_workflows
 
@@ -39,24 +38,36 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--local", action="store_true", help="run stages one by one in this process, without Ray")
 
 
-def _figures(summary) -> list[Path]:
-    figs: list[Path] = []
-    for res in summary.stages.values():
-        out = Path(res.out_dir)
-        if out.is_dir():
-            figs.extend(sorted(p for p in out.rglob("*.png") if "pred" not in p.parts))
-    return figs
+def _pngs(folder: str) -> list[str]:
+    """Every ``*.png`` under ``folder`` (a local path or a URI), in path order, outside ``pred`` folders."""
+    from booster import storage
+
+    found: list[str] = []
+    for e in storage.list_dir(folder):
+        loc = storage.join(folder, e.name)
+        if e.is_dir:
+            if e.name != "pred":
+                found.extend(_pngs(loc))
+        elif e.name.endswith(".png"):
+            found.append(loc)
+    return found
+
+
+def _figures(summary) -> list[str]:
+    """The figures the stages wrote (their locations)."""
+    return [f for res in summary.stages.values() if res.out_dir for f in _pngs(res.out_dir)]
 
 
 def run(args: argparse.Namespace) -> int:
+    from booster import storage
     from booster.errors import UserError
     from booster.tracking import resolve_tracking_uri
     from booster.workflow.compare import compare
     from booster.workflow.runner import run_workflow
     from booster.workflow.spec import load_workflow
 
-    path = Path(args.workflow) if args.workflow else default_workflow()
-    if not path.is_file():
+    path = args.workflow or default_workflow()
+    if not storage.exists(path) or storage.is_dir(path):
         raise UserError(f"demo workflow not found: {path} (pass --workflow FILE)")
     sets = (["scale=tiny"] if args.quick else []) + list(args.sets)
     wf = load_workflow(path, sets)
@@ -78,7 +89,7 @@ def run(args: argparse.Namespace) -> int:
     print("Figures:")
     for f in figs + list(report.get("charts", [])):
         print(f"  {f}")
-    print(f"Tables: {Path(args.report) / 'tables.md'}")
+    print(f"Tables: {storage.join(args.report, 'tables.md')}")
     print("MLflow UI (then open http://127.0.0.1:5000):")
     print(f"  .venv/bin/mlflow ui --backend-store-uri {uri} --host 127.0.0.1 --port 5000")
     return 0

@@ -111,7 +111,6 @@ def result_document(results: list, device: str | None, aggregation: str, tables:
 
 def run(args: argparse.Namespace) -> int:
     import sys
-    from pathlib import Path
 
     from booster.evaluate.protocols import describe_protocols, parse_benchmarks
     from booster.evaluate.report import CONSOLE_METRICS, summary_table, to_text, write_reports
@@ -141,7 +140,7 @@ def run(args: argparse.Namespace) -> int:
     print(to_text(summary_table(results, CONSOLE_METRICS, agg), agg), file=log)
     print(file=log)
     print(to_text(summary_table(results, CONSOLE_METRICS, other), other), file=log)
-    paths = write_reports(results, Path(args.out), agg)
+    paths = write_reports(results, args.out, agg)
     print(file=log)
     print(f"tables: {', '.join(str(p) for p in paths)}", file=log)
     for r in results:

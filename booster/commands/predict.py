@@ -6,7 +6,6 @@ from __future__ import annotations
 import argparse
 import sys
 from collections import defaultdict
-from pathlib import Path
 
 NAME = "predict"
 HELP = "predict disparity (and metric depth / point clouds) for stereo pairs with a checkpoint or ONNX graph"
@@ -30,7 +29,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     src = p.add_mutually_exclusive_group(required=True)
     src.add_argument("--checkpoint", help="checkpoint folder (model.safetensors + model.json)")
     src.add_argument("--onnx", help="ONNX graph written by `booster export`, run with onnxruntime")
-    p.add_argument("--out", required=True, help="output folder (created)")
+    p.add_argument("--out", required=True, help="output folder (created; a local path, s3://... or gs://...)")
     p.add_argument("--iters", type=int, default=None,
                    help="refinement iterations (default: the model's test_iters; an ONNX graph has its own)")
     p.add_argument("--scale", type=float, default=1.0,
@@ -94,15 +93,9 @@ def make_predictor(args: argparse.Namespace):
 
 
 def run(args: argparse.Namespace) -> int:
-    import numpy as np
-    from tqdm import tqdm
-
     from booster.errors import UserError
-    from booster.io import read_image, write_disparity_png, write_pfm
-    from booster.io.depth import write_depth_png_mm
     from booster.io.pairs import find_pairs
-    from booster.io.pointcloud import write_ply
-    from booster.viz import save_disparity_with_colorbar
+    from booster.workflow.staging import local_output
 
     if args.batch_size < 1:
         raise UserError(f"--batch-size must be >= 1 (got {args.batch_size})")
@@ -112,8 +105,32 @@ def run(args: argparse.Namespace) -> int:
         print(f"booster predict: warning: {w}", file=sys.stderr)
     predictor = make_predictor(args)
     label = predictor.label  # "torch cpu", "onnx model.onnx cuda", ...: the device --device auto resolved to
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
+    with local_output(args.out) as out:  # the folder itself; for a URI a temporary one, uploaded when all is done
+        stats = _predict_into(out, args, scan, predictor, calib_at, label)
+    extras = []
+    if stats["clipped"]:
+        extras.append(f"{stats['clipped']} clipped to {PNG_MAX:.2f} px in the 16-bit PNG")
+    if calib_at is not None:
+        extras.append("metric depth" + (f", {stats['points']} points in PLY" if args.ply else ""))
+    if stats["far"]:
+        extras.append(f"{stats['far']} depth pixels beyond 65.535 m written as 0 in the mm PNG")
+    print(f"wrote {len(scan.pairs)} disparity map(s) to {args.out} [{scan.layout}, {label}]"
+          + (f" ({'; '.join(extras)})" if extras else ""))
+    return 0
+
+
+def _predict_into(out, args: argparse.Namespace, scan, predictor, calib_at, label: str) -> dict[str, int]:
+    """Predict every pair of ``scan`` and write its files into the local folder ``out`` (a ``pathlib.Path``);
+    the counts the summary line reports."""
+    import numpy as np
+    from tqdm import tqdm
+
+    from booster.errors import UserError
+    from booster.io import read_image, write_disparity_png, write_pfm
+    from booster.io.depth import write_depth_png_mm
+    from booster.io.pointcloud import write_ply
+    from booster.viz import save_disparity_with_colorbar
+
     stats = {"clipped": 0, "far": 0, "points": 0}
 
     def write(name: str, left: np.ndarray, disp: np.ndarray) -> None:
@@ -155,13 +172,4 @@ def run(args: argparse.Namespace) -> int:
             n = len(pending[shape])
             flush(shape)
             bar.update(n)
-    extras = []
-    if stats["clipped"]:
-        extras.append(f"{stats['clipped']} clipped to {PNG_MAX:.2f} px in the 16-bit PNG")
-    if calib_at is not None:
-        extras.append("metric depth" + (f", {stats['points']} points in PLY" if args.ply else ""))
-    if stats["far"]:
-        extras.append(f"{stats['far']} depth pixels beyond 65.535 m written as 0 in the mm PNG")
-    print(f"wrote {len(scan.pairs)} disparity map(s) to {out} [{scan.layout}, {label}]"
-          + (f" ({'; '.join(extras)})" if extras else ""))
-    return 0
+    return stats

@@ -6,10 +6,22 @@ import argparse
 
 NAME = "pseudo-label"
 HELP = "add monocular pseudo-labels (Depth Anything on each left image) to an existing store, safely"
+DESCRIPTION = (
+    "Run Depth Anything on every left image of STORE and write the store with the mono column filled. With "
+    "--out, the labelled store goes to a new location (a local folder, file://, s3:// or gs://) and STORE is left "
+    "as it is; without it, a local STORE is rewritten in place by a safe swap (a store on object storage needs "
+    "--out). Rerun the same command after an interruption: it resumes. With --workers N, N Ray actors (on GPUs "
+    "when the cluster has them) label and write the shards; --workers 0 labels in this process, without Ray."
+)
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("store", metavar="STORE", help="store directory (manifest.json + shards); rewritten in place")
+    p.add_argument("store", metavar="STORE", help="store to label: a local folder, or an s3:// or gs:// URI")
+    p.add_argument("--out", metavar="URI", help="write the labelled store here (a new or resumed store: local, "
+                   "file://, s3://, gs://) and leave STORE untouched; default: rewrite a local STORE in place")
+    p.add_argument("--workers", type=int, metavar="N", help="Ray actors that label and write shards (joins "
+                   "$RAY_ADDRESS, else starts a local Ray); 0 = this process, no Ray (default: the config's "
+                   "workers, 1)")
     p.add_argument("--config", metavar="YAML", help="PseudoLabelConfig YAML (model, short_side, batch_size, ...)")
     p.add_argument("--model", help="Depth Anything hub id or local directory (overrides the config)")
     p.add_argument("--overwrite", action="store_true", help="recompute mono where a sample already has one")
@@ -18,7 +30,6 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from booster import storage
     from booster.config import load_config
     from booster.errors import UserError
     from booster.generate.config import PseudoLabelConfig
@@ -29,10 +40,11 @@ def run(args: argparse.Namespace) -> int:
         overrides.append(f"model={args.model}")
     if args.overwrite:
         overrides.append("overwrite=true")
-    if storage.is_remote(args.store):  # the in-place swap renames folders; object stores cannot rename
-        raise UserError(f"{args.store}: pseudo-label rewrites a store in place by renaming folders, which an object "
-                        "store cannot do; run it on a local copy of the store and upload the result")
+    if args.workers is not None:
+        if args.workers < 0:
+            raise UserError(f"--workers must be >= 0 (0 = this process, no Ray), got {args.workers}")
+        overrides.append(f"workers={args.workers}")
     cfg = load_config(PseudoLabelConfig, args.config, overrides)
-    m = pseudo_label_store(args.store, cfg, progress=not args.no_progress)
-    print(f"{args.store}: {m.rows} samples with mono pseudo-labels in {len(m.shards)} shards")
+    m = pseudo_label_store(args.store, cfg, progress=not args.no_progress, out=args.out)
+    print(f"{args.out or args.store}: {m.rows} samples with mono pseudo-labels in {len(m.shards)} shards")
     return 0

@@ -198,17 +198,10 @@ class IngestWorker:
 
     def __call__(self, batch: dict) -> dict:
         from booster.data.schema import encode_sample
-        from booster.data.shard_sink import write_named_shard
+        from booster.data.shard_sink import shard_results
 
         t_start = time.time()  # wall clock: comparable between the processes of one machine
-        res: dict[str, list] = {k: [] for k in ("kind", "name", "rows", "sha256", "size_bytes", "ids", "sources",
-                                                "reason")}
-
-        def emit(kind, name, rows=0, sha="", size=0, ids="[]", sources="[]", reason=""):
-            for k, v in zip(res, (kind, name, rows, sha, size, ids, sources, reason)):
-                res[k].append(v)
-
-        rows = []
+        rows, rejects = [], []
         with pixel_limit(self.cfg.max_pixels):
             for item_id, spec in zip(batch["id"], batch["spec"]):
                 item_id = str(item_id)
@@ -216,14 +209,10 @@ class IngestWorker:
                     sample = checked_sample(self._loader(json.loads(str(spec))), item_id, self.cfg.min_side)
                     rows.append(encode_sample(sample))  # validates: shapes, dtypes, left/right and disparity sizes
                 except Exception as err:  # noqa: BLE001 - a bad sample must not stop the ingest; the reason is kept
-                    emit("reject", item_id, reason=reject_reason(err))
-        if rows:
-            info = write_named_shard(self.out_dir, rows, self.store_hash)  # whole or absent
-            emit("shard", info.name, info.rows, info.sha256, info.size_bytes, json.dumps([r["id"] for r in rows]),
-                 json.dumps([r["source"] for r in rows]))
-        out = {k: np.array(v, dtype=np.int64 if k in ("rows", "size_bytes") else object) for k, v in res.items()}
-        out["t_start"] = np.full(len(res["kind"]), t_start)
-        out["t_end"] = np.full(len(res["kind"]), time.time())
+                    rejects.append((item_id, reject_reason(err)))
+        out = shard_results(self.out_dir, rows, self.store_hash, rejects)  # the shard whole or absent
+        out["t_start"] = np.full(len(out["kind"]), t_start)
+        out["t_end"] = np.full(len(out["kind"]), time.time())
         return out
 
 

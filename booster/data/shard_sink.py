@@ -33,6 +33,7 @@ import warnings
 from collections import Counter
 from concurrent.futures import ThreadPoolExecutor
 
+import numpy as np
 import pyarrow as pa
 import pyarrow.parquet as pq
 
@@ -83,6 +84,27 @@ def write_named_shard(out_dir, rows: list[dict], store_hash: str, row_group_size
         raise DataError(f"shard {name}: rows do not fit the store schema ({err})") from None
     sha, size = write_table_once(table, storage.join(storage.normalize(str(out_dir)), name), row_group_size)
     return ShardInfo(name=name, rows=len(rows), sha256=sha, size_bytes=size)
+
+
+def shard_results(out_dir, rows: list[dict], store_hash: str, rejects=()) -> dict:
+    """A writer's return to :meth:`ManifestAssembler.add_results`: ``rows`` (encoded; none is fine) written as one
+    complete shard (:func:`write_named_shard`) and one result row for it, plus one result row per
+    ``(input id, reason)`` in ``rejects``. Columns: ``kind``, ``name``, ``rows``, ``sha256``, ``size_bytes``,
+    ``ids`` and ``sources`` (JSON lists), ``reason``, as numpy arrays (a Ray Data batch)."""
+    res: dict[str, list] = {k: [] for k in ("kind", "name", "rows", "sha256", "size_bytes", "ids", "sources",
+                                            "reason")}
+
+    def emit(kind, name, n=0, sha="", size=0, ids="[]", sources="[]", reason=""):
+        for k, v in zip(res, (kind, name, n, sha, size, ids, sources, reason)):
+            res[k].append(v)
+
+    for input_id, reason in rejects:
+        emit("reject", str(input_id), reason=str(reason))
+    if rows:
+        info = write_named_shard(out_dir, rows, store_hash)  # whole or absent
+        emit("shard", info.name, info.rows, info.sha256, info.size_bytes, json.dumps([r["id"] for r in rows]),
+             json.dumps([r["source"] for r in rows]))
+    return {k: np.array(v, dtype=np.int64 if k in ("rows", "size_bytes") else object) for k, v in res.items()}
 
 
 class ManifestAssembler:

@@ -9,9 +9,10 @@
 
 from __future__ import annotations
 
-from pathlib import Path
+import os
 from typing import Any
 
+from booster import storage
 from booster.data.sample import StereoSample
 from booster.errors import DataError
 from booster.evaluate.protocols import Protocol
@@ -44,7 +45,7 @@ class InMemoryLoader(PairLoader):
 class SourceLoader(PairLoader):
     """Pairs listed once by ``get_source(name).list(root, **options)``; records travel with the loader."""
 
-    def __init__(self, source: str, root: str | Path | None, options: dict[str, Any] | None = None):
+    def __init__(self, source: str, root: str | os.PathLike | None, options: dict[str, Any] | None = None):
         from booster.data.sources import get_source
 
         self.source = source
@@ -95,19 +96,20 @@ class ProceduralLoader(PairLoader):
         return render_scene(seed, ProceduralConfig(height=self.height, width=self.width))
 
 
-def benchmark_root(protocol: Protocol, root: str | Path | None) -> Path | None:
+def benchmark_root(protocol: Protocol, root: str | os.PathLike | None) -> os.PathLike | None:
     """``root/<name>`` for the first of ``protocol.root_names`` that exists, else ``root`` itself (so
-    ``--root`` may be one benchmark's folder or a folder holding several)."""
+    ``--root`` may be one benchmark's folder or a folder holding several). A local folder
+    (``storage.local_path``): the readers open the files by name."""
     if root is None:
         return None
-    base = Path(root).expanduser()
+    base = storage.local_path(root)
     for name in protocol.root_names:
         if (base / name).is_dir():
             return base / name
     return base
 
 
-def loader_for(protocol: Protocol, root: str | Path | None) -> PairLoader:
+def loader_for(protocol: Protocol, root: str | os.PathLike | None) -> PairLoader:
     """The loader of a protocol's pairs; ``root`` as in :func:`benchmark_root`."""
     if protocol.source == "procedural":
         return ProceduralLoader(**protocol.source_options)

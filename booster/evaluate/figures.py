@@ -3,12 +3,12 @@
 from __future__ import annotations
 
 import math
-from pathlib import Path
+import os
 from typing import Any
 
 import numpy as np
 
-from booster import viz
+from booster import storage, viz
 
 GRID_TILE_WIDTH = 480  # px: tiles wider than this are shrunk in the grid
 
@@ -62,7 +62,8 @@ def label_strip(text: str, width: int, height: int = 22) -> np.ndarray:
     return strip
 
 
-def save_error_histogram(path: str | Path, counts: np.ndarray, max_err: float, title: str) -> Path:
+def save_error_histogram(path: str | os.PathLike, counts: np.ndarray, max_err: float,
+                         title: str) -> os.PathLike | str:
     """Bar plot of the pooled |error| histogram (percent of scored pixels), overflow bar at the right."""
     import matplotlib
 
@@ -85,29 +86,29 @@ def save_error_histogram(path: str | Path, counts: np.ndarray, max_err: float, t
     ax.set_ylabel("% of scored pixels")
     ax.set_title(title)
     ax.legend(loc="upper right", fontsize=8)
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
     fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
-    return path
+    try:
+        return viz.save_figure(fig, path)
+    finally:
+        plt.close(fig)
 
 
-def write_figures(result: Any, loader, predictor, pred_dir: str | Path | None) -> list[Path]:
+def write_figures(result: Any, loader, predictor,
+                  pred_dir: str | os.PathLike | None) -> list[os.PathLike | str]:
     """``<out>/grid.png`` (left / prediction / gt / error for best, median, worst EPE) and
     ``<out>/error_hist.png``. Predictions come from ``pred_dir`` when saved, else are recomputed."""
     from booster.evaluate.predictors import predict_cropped
-    from booster.evaluate.result import safe_name
+    from booster.evaluate.result import read_npy, safe_name
 
-    out = Path(result.out_dir)
-    paths: list[Path] = []
+    out = result.out_dir
+    paths: list[os.PathLike | str] = []
     rows = []
     table = result.per_image.set_index("id")
     for label, pid in pick_best_median_worst(result.per_image):
         sample = loader.load(pid)
-        cached = Path(pred_dir) / f"{safe_name(pid)}.npy" if pred_dir else None
-        if cached is not None and cached.is_file():
-            pred = np.load(cached)
+        cached = storage.join(pred_dir, f"{safe_name(pid)}.npy") if pred_dir else None
+        if cached is not None and storage.exists(cached):
+            pred = read_npy(cached)
         else:
             predictor.setup()
             pred = predict_cropped(predictor, sample)
@@ -122,10 +123,11 @@ def write_figures(result: Any, loader, predictor, pred_dir: str | Path | None) -
         width = rows[0][0].shape[1]
         head = [[label_strip(f"{result.benchmark} / {result.predictor}:  left | prediction | ground truth "
                              f"(scored pixels) | |error| 0-5 px (black = not scored)", width)]]
-        paths.append(viz.save_png(out / "grid.png", viz.image_grid(head + rows)))
+        paths.append(viz.save_png(storage.join(out, "grid.png"), viz.image_grid(head + rows)))
     agg = result.summary["pooled"]
     epe = agg["epe"]
     title = (f"{result.benchmark} / {result.predictor}: pooled EPE "
              f"{'n/a' if math.isnan(epe) else f'{epe:.2f}'} px")
-    paths.append(save_error_histogram(out / "error_hist.png", result.hist_counts, result.hist_max_err, title))
+    paths.append(save_error_histogram(storage.join(out, "error_hist.png"), result.hist_counts, result.hist_max_err,
+                                      title))
     return paths

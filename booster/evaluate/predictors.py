@@ -15,14 +15,16 @@ ready there by :meth:`Predictor.setup` (heavy loading happens there, once per ac
 from __future__ import annotations
 
 import copy
+import io
 import json
 import math
+import os
 from dataclasses import replace
-from pathlib import Path
 from typing import Any, Callable
 
 import numpy as np
 
+from booster import storage
 from booster.data.manifest import sha256_file  # one checksum helper for stores and weights
 from booster.data.sample import StereoSample
 from booster.errors import UserError
@@ -88,29 +90,29 @@ def _run_id_in(scopes) -> str | None:
     return None
 
 
-def read_train_run_id(ckpt_dir: str | Path) -> str | None:
+def read_train_run_id(ckpt_dir: str | os.PathLike) -> str | None:
     """The MLflow run id of the training that wrote a checkpoint, if recorded: a key ``train_run_id`` /
     ``mlflow_run_id`` / ``run_id`` at the top level or under ``metadata`` of ``model.json`` or
     ``metadata.json``, else at the top level or under ``extra`` of ``state.pt`` (booster.train's training
-    checkpoint, read with ``weights_only=True``)."""
-    d = Path(ckpt_dir)
+    checkpoint, read with ``weights_only=True``). ``ckpt_dir`` is a local folder or a URI."""
+    d = storage.normalize(ckpt_dir)
     for name in ("model.json", "metadata.json"):
-        p = d / name
-        if not p.is_file():
+        p = storage.join(d, name)
+        if not storage.exists(p) or storage.is_dir(p):
             continue
         try:
-            data = json.loads(p.read_text())
-        except (OSError, json.JSONDecodeError):
+            data = json.loads(storage.read_text(p))
+        except (storage.StorageError, UnicodeDecodeError, json.JSONDecodeError):
             continue
         found = _run_id_in([data, data.get("metadata") if isinstance(data, dict) else None])
         if found:
             return found
-    state = d / "state.pt"
-    if state.is_file():
+    state = storage.join(d, "state.pt")
+    if storage.exists(state) and not storage.is_dir(state):
         try:
             import torch
 
-            st = torch.load(state, map_location="cpu", weights_only=True)
+            st = torch.load(io.BytesIO(storage.read_bytes(state)), map_location="cpu", weights_only=True)
         except Exception:  # noqa: BLE001 - unreadable training state: no link, the evaluation still runs
             return None
         if isinstance(st, dict):
@@ -129,25 +131,25 @@ def _with_settings(ident: dict, scale: float, left_right_check: float | None) ->
 
 
 class CheckpointPredictor(Predictor):
-    """A checkpoint directory written by ``booster.models.save_checkpoint``."""
+    """A checkpoint directory written by ``booster.models.save_checkpoint`` (a local folder or a URI)."""
 
-    def __init__(self, ckpt_dir: str | Path, iters: int | None = None, device: str | None = None,
+    def __init__(self, ckpt_dir: str | os.PathLike, iters: int | None = None, device: str | None = None,
                  name: str | None = None, scale: float = 1.0, left_right_check: float | None = None):
-        d = Path(ckpt_dir)
-        weights = d / "model.safetensors"
-        if not weights.is_file() or not (d / "model.json").is_file():
+        d = storage.normalize(ckpt_dir)
+        weights, meta_file = storage.join(d, "model.safetensors"), storage.join(d, "model.json")
+        if not all(storage.exists(f) and not storage.is_dir(f) for f in (weights, meta_file)):
             raise UserError(f"--checkpoint {d}: expected a directory with model.safetensors and model.json "
                             f"(written by booster train / save_checkpoint)")
-        self.ckpt_dir = str(d)
+        self.ckpt_dir = d
         self.iters = iters
         self.scale = float(scale)
         self.left_right_check = left_right_check
         self.device = device
         self.weights_sha256 = sha256_file(weights)
         self.train_run_id = read_train_run_id(d)
-        meta = json.loads((d / "model.json").read_text())
+        meta = json.loads(storage.read_text(meta_file))
         self.model_name = str(meta.get("name", "model"))
-        self.name = name or f"{self.model_name}:{d.name}"
+        self.name = name or f"{self.model_name}:{storage.basename(d)}"
         self.uses_gpu = True
         self._model = None
 

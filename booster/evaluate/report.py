@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import math
-from pathlib import Path
+import os
 from typing import Any, Iterable
+
+from booster import storage
 
 METRIC_LABELS = {"epe": "EPE", "d1": "D1", "bad_0.5": ">0.5px", "bad_1": ">1px", "bad_2": ">2px", "bad_3": ">3px"}
 PAPER_METRICS = ("epe", "d1", "bad_2")
@@ -66,12 +68,14 @@ def to_text(table, aggregation: str = "per_image", digits: int = 2) -> str:
     return "\n".join(lines)
 
 
-def write_reports(results: list[Any], out_dir: str | Path, aggregation: str = "per_image") -> list[Path]:
-    """summary.md (paper metrics, both aggregations), summary.csv (all metrics, both aggregations)."""
+def write_reports(results: list[Any], out_dir: str | os.PathLike,
+                  aggregation: str = "per_image") -> list[os.PathLike | str]:
+    """summary.md (paper metrics, both aggregations), summary.csv (all metrics, both aggregations), in ``out_dir``
+    (a local folder or a URI, through booster.storage)."""
     import pandas as pd
 
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
+    storage.makedirs(out_dir)
+    md_file, csv_file = storage.join(out_dir, "summary.md"), storage.join(out_dir, "summary.csv")
     other = "pooled" if aggregation == "per_image" else "per_image"
     from booster.evaluate.protocols import describe_protocols
 
@@ -79,12 +83,12 @@ def write_reports(results: list[Any], out_dir: str | Path, aggregation: str = "p
     md = ["# Zero-shot evaluation", "", to_markdown(summary_table(results, aggregation=aggregation), aggregation),
           "", to_markdown(summary_table(results, aggregation=other), other), "", "## Protocols", "",
           "```", describe_protocols(protocols), "```", ""]
-    (out / "summary.md").write_text("\n".join(md))
+    storage.write_text(md_file, "\n".join(md))
     rows = []
     for r in results:
         for agg, vals in r.summary.items():
             rows.append({"model": r.predictor, "benchmark": r.benchmark, "dataset": r.protocol.title,
                          "aggregation": agg, "n_pairs": len(r.per_image), **vals,
                          "mlflow_run_id": r.run_id, "reused": r.reused})
-    pd.DataFrame(rows).to_csv(out / "summary.csv", index=False)
-    return [out / "summary.md", out / "summary.csv"]
+    storage.write_text(csv_file, pd.DataFrame(rows).to_csv(index=False))
+    return [storage.local_or_uri(md_file), storage.local_or_uri(csv_file)]

@@ -10,12 +10,13 @@ in a plain loop in this process.
 from __future__ import annotations
 
 import json
+import os
 import time
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from booster import storage
 from booster.data.sample import StereoSample
 from booster.errors import UserError
 from booster.evaluate.config import EvalConfig
@@ -23,7 +24,7 @@ from booster.evaluate.datasets import PairLoader, loader_for
 from booster.evaluate.metrics import AGGREGATIONS, error_histogram, image_stats
 from booster.evaluate.predictors import Predictor, predict_cropped
 from booster.evaluate.protocols import Protocol, get_protocol
-from booster.evaluate.result import EvalResult, safe_name, write_result_files
+from booster.evaluate.result import EvalResult, npy_bytes, safe_name, write_result_files
 from booster.runtime.digest import digest_bytes, digest_json
 
 
@@ -54,7 +55,7 @@ def run_shard(predictor: Predictor, loader: PairLoader, ids: list[str], protocol
         row["id"] = pid  # the loader's id (a reader may name its sample differently)
         row["load_s"] = load_s
         if pred_dir:
-            np.save(Path(pred_dir) / f"{safe_name(pid)}.npy", pred)
+            storage.write_bytes(storage.join(pred_dir, f"{safe_name(pid)}.npy"), npy_bytes(pred))
         out.append((row, hist))
     return out
 
@@ -145,7 +146,7 @@ def summarize(rows: list[dict[str, Any]]) -> dict[str, dict[str, float]]:
 
 
 def evaluate_model(predictor: Predictor, benchmark: str | Protocol, cfg: EvalConfig | None = None,
-                   root: str | Path | None = None, out_dir: str | Path | None = None,
+                   root: str | os.PathLike | None = None, out_dir: str | os.PathLike | None = None,
                    loader: PairLoader | None = None, tracking_uri: str | None = None) -> EvalResult:
     """Evaluate ``predictor`` on one benchmark under its protocol.
 
@@ -174,7 +175,7 @@ def evaluate_model(predictor: Predictor, benchmark: str | Protocol, cfg: EvalCon
     if not ids:
         raise UserError(f"benchmark '{protocol.name}' has no pairs to evaluate")
     key = eval_key(bound, protocol, ids)
-    bench_dir = Path(out_dir) / protocol.name / safe_name(bound.name) if out_dir is not None else None
+    bench_dir = storage.join(out_dir, protocol.name, safe_name(bound.name)) if out_dir is not None else None
 
     if cfg.mlflow and not cfg.force:
         from booster.evaluate.tracking import find_evaluation, load_evaluation
@@ -183,21 +184,22 @@ def evaluate_model(predictor: Predictor, benchmark: str | Protocol, cfg: EvalCon
         if run is not None:
             reused = load_evaluation(run, protocol, tracking_uri, figures_to=bench_dir)
             if bench_dir is not None:
-                reused.out_dir = bench_dir
+                reused.out_dir = storage.local_or_uri(bench_dir)
                 write_result_files(reused, bench_dir)
             return reused
 
     pred_dir = None
     if bench_dir is not None and cfg.keep_predictions:
-        pred_dir = bench_dir / "pred"
-        pred_dir.mkdir(parents=True, exist_ok=True)
-    outcomes = run_pairs(bound, loader, ids, protocol, cfg, str(pred_dir) if pred_dir else None,
+        pred_dir = storage.join(bench_dir, "pred")
+        storage.makedirs(pred_dir)
+    outcomes = run_pairs(bound, loader, ids, protocol, cfg, pred_dir,
                          desc=f"{protocol.name} [{bound.name}]")
     rows = [r for r, _ in outcomes]
     hist = np.sum([h for _, h in outcomes], axis=0).astype(np.int64)
     result = EvalResult(benchmark=protocol.name, protocol=protocol, predictor=bound.name, identity=bound.identity(),
                         per_image=pd.DataFrame(rows), summary=summarize(rows), hist_counts=hist,
-                        hist_max_err=cfg.hist_max_err, eval_key=key, out_dir=bench_dir,
+                        hist_max_err=cfg.hist_max_err, eval_key=key,
+                        out_dir=storage.local_or_uri(bench_dir) if bench_dir is not None else None,
                         train_run_id=getattr(bound, "train_run_id", None))
     if bench_dir is not None:
         write_result_files(result, bench_dir)
@@ -213,7 +215,7 @@ def evaluate_model(predictor: Predictor, benchmark: str | Protocol, cfg: EvalCon
 
 
 def evaluate_benchmarks(predictor: Predictor, benchmarks: list[str | Protocol], cfg: EvalConfig | None = None,
-                        root: str | Path | None = None, out_dir: str | Path | None = None,
+                        root: str | os.PathLike | None = None, out_dir: str | os.PathLike | None = None,
                         tracking_uri: str | None = None) -> list[EvalResult]:
     """:func:`evaluate_model` for each benchmark in turn (each one MLflow run)."""
     return [evaluate_model(predictor, b, cfg, root=root, out_dir=out_dir, tracking_uri=tracking_uri)

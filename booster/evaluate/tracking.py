@@ -11,11 +11,12 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import tempfile
-from pathlib import Path
 
 import numpy as np
 
+from booster import storage
 from booster.runtime.dicts import flatten
 from booster.tracking.evaluation import (
     download_artifacts,
@@ -39,9 +40,9 @@ __all__ = ["find_evaluation", "load_evaluation", "log_evaluation"]
 PARAM_VALUE_CHARS = 5000
 
 
-def load_evaluation(run, protocol, tracking_uri: str | None = None, figures_to: str | Path | None = None):
+def load_evaluation(run, protocol, tracking_uri: str | None = None, figures_to: str | os.PathLike | None = None):
     """Rebuild an EvalResult (reused=True) from a logged run's per_image.parquet and summary.json;
-    the run's figures are copied into ``figures_to`` when given."""
+    the run's figures are copied into ``figures_to`` (a local folder or a URI) when given."""
     import pandas as pd
 
     from booster.evaluate.result import EvalResult
@@ -50,15 +51,15 @@ def load_evaluation(run, protocol, tracking_uri: str | None = None, figures_to: 
     with tempfile.TemporaryDirectory() as tmp:
         table = pd.read_parquet(download_artifacts(run_id, "per_image.parquet", tmp, tracking_uri))
         summary = json.loads(download_artifacts(run_id, "summary.json", tmp, tracking_uri).read_text())
-    figures: list[Path] = []
+    figures: list[os.PathLike | str] = []
     if figures_to is not None and list_artifacts(run_id, "figures", tracking_uri):
-        Path(figures_to).mkdir(parents=True, exist_ok=True)
+        storage.makedirs(figures_to)
         with tempfile.TemporaryDirectory() as tmp:
-            local = download_artifacts(run_id, "figures", tmp, tracking_uri)
+            local = download_artifacts(run_id, "figures", tmp, tracking_uri)  # a local Path
             for f in sorted(local.iterdir()):
-                target = Path(figures_to) / f.name
-                target.write_bytes(f.read_bytes())
-                figures.append(target)
+                target = storage.join(figures_to, f.name)
+                storage.write_bytes(target, f.read_bytes())
+                figures.append(storage.local_or_uri(target))
     nanify = {a: {k: (math.nan if v is None else float(v)) for k, v in m.items()}
               for a, m in summary["summary"].items()}
     return EvalResult(benchmark=summary["benchmark"], protocol=protocol, predictor=summary["predictor"],
@@ -89,12 +90,12 @@ def log_evaluation(result, tracking_uri: str | None = None, experiment: str = "b
     metrics["n_pairs_no_valid"] = float((result.per_image["n_valid"] == 0).sum())
     metrics["mean_time_s"] = float(result.per_image["time_s"].mean())
     with tempfile.TemporaryDirectory() as tmp:  # one upload of everything
-        write_result_files(result, Path(tmp))
-        (Path(tmp) / "protocol.txt").write_text(describe_protocols([result.protocol]) + "\n")
+        write_result_files(result, tmp)
+        storage.write_text(storage.join(tmp, "protocol.txt"), describe_protocols([result.protocol]) + "\n")
         if result.figures:
-            (Path(tmp) / "figures").mkdir()
-            for fig in result.figures:
-                (Path(tmp) / "figures" / Path(fig).name).write_bytes(Path(fig).read_bytes())
+            storage.makedirs(storage.join(tmp, "figures"))
+            for fig in result.figures:  # local files or URIs
+                storage.write_bytes(storage.join(tmp, "figures", storage.basename(fig)), storage.read_bytes(fig))
         return log_evaluation_run(
             run_name=f"eval-{result.benchmark}-{result.predictor}", tags=tags, params=params, metrics=metrics,
             artifact_dir=tmp, train_run_id=result.train_run_id, experiment=experiment, tracking_uri=tracking_uri)

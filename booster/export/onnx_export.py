@@ -13,12 +13,13 @@ onnxruntime on the example input; the largest absolute difference to torch is re
 from __future__ import annotations
 
 import logging
+import os
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 import torch
 
+from booster import storage
 from booster.errors import UserError
 from booster.export.graph import INPUT_NAMES, OPSET, OUTPUT_NAME, DisparityGraph
 from booster.models.stereo_model import MIN_SIDE, MULTIPLE
@@ -31,7 +32,7 @@ MAX_SIDE = 8192
 
 @dataclass(frozen=True)
 class ExportResult:
-    path: Path
+    path: os.PathLike  # the local file written
     opset: int
     iters: int
     example_size: tuple[int, int]
@@ -57,7 +58,7 @@ def _dynamic_shapes():
     return {"left": spec, "right": spec}
 
 
-def export_onnx(model: torch.nn.Module, path: str | Path, iters: int | None = None, height: int = 256,
+def export_onnx(model: torch.nn.Module, path: str | os.PathLike, iters: int | None = None, height: int = 256,
                 width: int = 320, static: bool = False, verify: bool = True) -> ExportResult:
     """Write ``model`` (a StereoModel, put in eval mode) as ONNX to ``path``.
 
@@ -70,7 +71,7 @@ def export_onnx(model: torch.nn.Module, path: str | Path, iters: int | None = No
         raise UserError("ONNX export needs the [onnx] extra: pip install 'booster[onnx]'") from None
     if height % MULTIPLE or width % MULTIPLE or min(height, width) < MIN_SIDE:
         raise UserError(f"--height/--width must be multiples of {MULTIPLE}, at least {MIN_SIDE} (got {height}x{width})")
-    out = Path(path)
+    out = storage.local_path(path)  # torch and onnx write the graph to a local file
     if not out.parent.is_dir():
         raise UserError(f"{out}: cannot write, directory {out.parent} does not exist")
     one_size = getattr(model, "static_export_reason", None)
@@ -101,7 +102,7 @@ def export_onnx(model: torch.nn.Module, path: str | Path, iters: int | None = No
     onnx.save(proto, str(out))
     side = out.with_name(out.name + ".data")
     if side.is_file():
-        side.unlink()
+        storage.remove(side)
     onnx.checker.check_model(str(out))
     diff = None
     if verify:

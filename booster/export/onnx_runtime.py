@@ -7,10 +7,11 @@ disparity back: (B, H, W) float32 px.
 
 from __future__ import annotations
 
-from pathlib import Path
+import os
 
 import numpy as np
 
+from booster import storage
 from booster.errors import DataError, UserError
 from booster.export.graph import INPUT_NAMES, OUTPUT_NAME, pad_batch, padded_size
 
@@ -18,12 +19,12 @@ from booster.export.graph import INPUT_NAMES, OUTPUT_NAME, pad_batch, padded_siz
 class OnnxPredictor:
     """An onnxruntime session over a ``booster export`` graph."""
 
-    def __init__(self, path: str | Path, providers: list[str] | None = None, threads: int | None = None):
+    def __init__(self, path: str | os.PathLike, providers: list[str] | None = None, threads: int | None = None):
         try:
             import onnxruntime as ort
         except ImportError:
             raise UserError("--onnx needs the [onnx] extra: pip install 'booster[onnx]'") from None
-        p = Path(path)
+        p = storage.local_path(path)  # onnxruntime opens the graph (and any weights beside it) by name
         if not p.is_file():
             raise UserError(f"ONNX model not found: {p} (write one with `booster export`)")
         opts = ort.SessionOptions()

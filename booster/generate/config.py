@@ -292,9 +292,11 @@ class PseudoLabelConfig(ActorPoolSize):
     device: str = "auto"
     dtype: Literal["auto", "float32", "float16", "bfloat16"] = "auto"
     overwrite: bool = Field(False, description="recompute mono also where a sample already has one")
-    workers: int = Field(1, ge=1)
+    workers: int = Field(1, ge=0, description="Depth Anything actors (a Ray Data actor pool that also writes the "
+                         "shards); 0 = label in this process, without Ray")
     cpus_per_worker: float = Field(0.5, gt=0.0)
-    gpus_per_worker: float | None = Field(None, ge=0.0)
+    gpus_per_worker: float | None = Field(None, ge=0.0, description="GPUs per actor; None = 1 when the Ray cluster "
+                                          "has GPUs, else 0")
     accelerator_resource: str | None = Field(None, description="custom Ray resource of the nodes that run the "
                                              "Depth Anything actors (infra/ray/cluster.yaml: gpu_generate)")
     shard_size: int | None = Field(None, ge=1, description="None: keep the input store's largest shard size")

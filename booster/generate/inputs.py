@@ -17,10 +17,11 @@ or raises :class:`InputRejected` with a reason that goes into the store manifest
 
 from __future__ import annotations
 
-from pathlib import Path
+import os
 
 import numpy as np
 
+from booster import storage
 from booster.generate.config import GenerateConfig
 
 DEPTH_SUFFIXES = (".depth.npy", ".depth.pfm", ".depth.exr", ".depth.png")
@@ -30,15 +31,15 @@ class InputRejected(Exception):
     """The input cannot become a sample; ``str(err)`` is the reason recorded in the manifest."""
 
 
-def is_depth_file(path: Path) -> bool:
+def is_depth_file(path: os.PathLike) -> bool:
     return any(path.name.lower().endswith(s) for s in DEPTH_SUFFIXES)
 
 
-def file_items(root: str | Path) -> list[dict]:
-    """One item per image under ``root`` (sorted); the id is the path relative to root."""
+def file_items(root: str | os.PathLike) -> list[dict]:
+    """One item per image under ``root`` (a local folder, sorted); the id is the path relative to root."""
     from booster.data.sources.single_view import list_images
 
-    base = Path(root)
+    base = storage.local_path(root)
     return [{"id": p.relative_to(base).as_posix(), "path": str(p), "proc_seed": -1}
             for p in list_images(base) if not is_depth_file(p)]
 
@@ -52,7 +53,7 @@ def procedural_items(n: int, seed: int = 0) -> list[dict]:
             for i in range(int(n))]
 
 
-def select_items(images: str | Path | None, procedural: int | None, seed: int,
+def select_items(images: str | os.PathLike | None, procedural: int | None, seed: int,
                  limit: int | None = None, proc_shape: tuple[int, int] = (256, 512)) -> tuple[list[dict], dict]:
     """The work list of a generation job and its description (for the manifest): ``procedural`` images
     (with their given depth) or the image files under ``images``, cut to the first ``limit``.
@@ -66,14 +67,14 @@ def select_items(images: str | Path | None, procedural: int | None, seed: int,
         items = file_items(images)
         if not items:
             raise UserError(f"no images (jpg/jpeg/png/webp/tif/tiff) under {images}")
-        desc = {"images": str(Path(images).resolve())}
+        desc = {"images": os.path.realpath(storage.local_path(images))}
     if limit is not None:
         items = items[:limit]
         desc["limit"] = limit
     return items, desc
 
 
-def find_depth(path: Path) -> Path | None:
+def find_depth(path: os.PathLike) -> os.PathLike | None:
     for suf in DEPTH_SUFFIXES:
         cand = path.with_name(path.stem + suf)
         if cand.is_file():
@@ -81,7 +82,7 @@ def find_depth(path: Path) -> Path | None:
     return None
 
 
-def _read_depth(path: Path) -> np.ndarray:
+def _read_depth(path: os.PathLike) -> np.ndarray:
     if path.name.endswith(".npy"):
         return np.load(path).astype(np.float32)
     from booster.io import read_disparity
@@ -95,7 +96,7 @@ def _resize(a: np.ndarray, h: int, w: int, interp) -> np.ndarray:
     return cv2.resize(a, (w, h), interpolation=interp)
 
 
-def header_size(path: Path) -> tuple[int, int] | None:
+def header_size(path: os.PathLike) -> tuple[int, int] | None:
     """(height, width) from the file header via OpenImageIO without decoding pixels; None if unknown."""
     try:
         import OpenImageIO as oiio
@@ -123,7 +124,7 @@ def load_item(item: dict, cfg: GenerateConfig, proc_shape: tuple[int, int] = (25
         img, mono = single_view_image(int(item["proc_seed"]), pc)
         return img, mono, {"input": "procedural", "proc_seed": int(item["proc_seed"])}
 
-    path = Path(item["path"])
+    path = storage.local_path(item["path"])  # decoded by OpenImageIO: a local file
     prov: dict = {"input": item["id"]}
     try:
         size = path.stat().st_size

@@ -277,26 +277,14 @@ def write_batch(batch: dict, out_dir: str, store_hash: str) -> dict:
     sources as JSON lists) and per reject (kind ``reject``: name = the input id, reason), plus
     ``write_s`` and ``write_cpu_s``, the wall and CPU seconds (this thread) this call spent writing, spread
     over its output rows. Wall time includes waiting for a core when more processes than cores are busy."""
-    from booster.data.shard_sink import write_named_shard
+    from booster.data.shard_sink import shard_results
 
     t0, c0 = time.perf_counter(), time.thread_time()
     n = len(batch["id"])
     good = [i for i in range(n) if not str(batch["error"][i])]
-    res = {"kind": [], "name": [], "rows": [], "sha256": [], "size_bytes": [], "ids": [], "sources": [], "reason": []}
-
-    def emit(kind, name, rows=0, sha="", size=0, ids="[]", sources="[]", reason=""):
-        for k, v in zip(res, (kind, name, rows, sha, size, ids, sources, reason)):
-            res[k].append(v)
-
-    for i in range(n):
-        if i not in good:
-            emit("reject", str(batch["id"][i]), reason=str(batch["error"][i]))
-    if good:
-        rows = [{c: _cell(c, batch[c][i]) for c in COLUMNS} for i in good]
-        info = write_named_shard(out_dir, rows, store_hash)  # whole or absent (booster.storage.open_output)
-        emit("shard", info.name, info.rows, info.sha256, info.size_bytes, json.dumps([r["id"] for r in rows]),
-             json.dumps([r["source"] for r in rows]))
-    out = {k: np.array(v, dtype=object if k not in ("rows", "size_bytes") else np.int64) for k, v in res.items()}
+    rejects = [(str(batch["id"][i]), str(batch["error"][i])) for i in range(n) if str(batch["error"][i])]
+    rows = [{c: _cell(c, batch[c][i]) for c in COLUMNS} for i in good]
+    out = shard_results(out_dir, rows, store_hash, rejects)  # the shard whole or absent (storage.open_output)
     k = max(1, len(out["kind"]))
     out["write_s"] = np.full(len(out["kind"]), (time.perf_counter() - t0) / k)
     out["write_cpu_s"] = np.full(len(out["kind"]), (time.thread_time() - c0) / k)

@@ -6,7 +6,7 @@ reads PFM upside down unless ``pnm:pfmflip`` = 1 (the PFM backend in pfm.py sets
 
 from __future__ import annotations
 
-from pathlib import Path
+import os
 from typing import Any
 
 import numpy as np
@@ -36,7 +36,7 @@ def _last_error(obj: Any = None) -> str:
     return msg or "unknown OpenImageIO error"
 
 
-def read_native(path: str | Path, config: dict[str, Any] | None = None, what: str = "image",
+def read_native(path: str | os.PathLike, config: dict[str, Any] | None = None, what: str = "image",
                 orient: bool = False) -> tuple[np.ndarray, list[str]]:
     """Read the first subimage at its native pixel type.
 
@@ -87,7 +87,7 @@ _OIIO_TYPES = {
 }
 
 
-def write_native(path: str | Path, pixels: np.ndarray, attributes: dict[str, Any] | None = None) -> Path:
+def write_native(path: str | os.PathLike, pixels: np.ndarray, attributes: dict[str, Any] | None = None) -> os.PathLike:
     """Write an (H, W) or (H, W, C) array of uint8/uint16/float16/float32 with the file's own type."""
     p = check_writable_parent(path)
     arr = np.asarray(pixels)

@@ -20,13 +20,14 @@ the field.
 from __future__ import annotations
 
 import json
+import os
 import re
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 from pydantic import Field, ValidationError, field_validator
 
+from booster import storage
 from booster.config import Config
 from booster.errors import ConfigError
 
@@ -72,7 +73,9 @@ def _numbers(text: str, source: str, field: str, count: int) -> list[float]:
     try:
         vals = [float(p) for p in parts]
     except ValueError:
-        raise ConfigError(f"{source}: field '{field}': expected {count} numbers, got {text.strip()!r}") from None
+        got = text.strip()
+        got = got if len(got) <= 80 else got[:80] + "..."  # one readable line, not a dump of the file
+        raise ConfigError(f"{source}: field '{field}': expected {count} numbers, got {got!r}") from None
     if len(vals) != count:
         raise ConfigError(f"{source}: field '{field}': expected {count} numbers, got {len(vals)}")
     return vals
@@ -144,21 +147,24 @@ def _first_line(err: BaseException, limit: int = 200) -> str:
     return first if len(first) <= limit else first[:limit] + "..."
 
 
-def read_calibration(path: str | Path) -> StereoCalibration:
-    """Read a Middlebury, KITTI or JSON/YAML calibration file (the format is recognised by content)."""
-    p = Path(path)
-    if not p.is_file():
+def read_calibration(path: str | os.PathLike) -> StereoCalibration:
+    """Read a Middlebury, KITTI or JSON/YAML calibration file (the format is recognised by content), from a local
+    path or an ``s3://`` / ``gs://`` URI."""
+    p = os.fspath(path)
+    if not storage.exists(p) or storage.is_dir(p):
         raise ConfigError(f"calibration file not found: {p}")
     try:
-        text = p.read_text()
-    except (OSError, UnicodeDecodeError) as err:
+        text = storage.read_text(p)
+    except storage.StorageError as err:  # names the file and the cause already
+        raise ConfigError(f"not a readable text calibration file: {err}") from None
+    except UnicodeDecodeError as err:
         raise ConfigError(f"{p}: not a readable text calibration file ({type(err).__name__})") from None
-    source = str(p)
+    source = p
     if re.search(r"^\s*cam0\s*=", text, re.MULTILINE):
         return parse_middlebury(text, source)
     if re.search(r"^\s*(P_rect_0[23]|P[23])\s*:", text, re.MULTILINE):
         return parse_kitti(text, source)
-    if p.suffix.lower() == ".json":
+    if os.path.splitext(p)[1].lower() == ".json":
         try:
             data = json.loads(text)
         except json.JSONDecodeError as err:

@@ -7,7 +7,7 @@ not positive, or ``d + doffs <= 0``.
 
 from __future__ import annotations
 
-from pathlib import Path
+import os
 
 import numpy as np
 
@@ -44,7 +44,7 @@ def encode_depth_mm(depth_m: np.ndarray) -> tuple[np.ndarray, int]:
     return mm.astype(np.uint16), int(far.sum())
 
 
-def write_depth_png_mm(path: str | Path, depth_m: np.ndarray) -> int:
+def write_depth_png_mm(path: str | os.PathLike, depth_m: np.ndarray) -> int:
     """Write depth (metres) as a 16-bit PNG in millimetres, 0 = invalid; returns the count of pixels
     beyond 65.535 m that had to be written as 0."""
     mm, far = encode_depth_mm(depth_m)

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from pathlib import Path
+import os
 
 import numpy as np
 
@@ -21,13 +21,13 @@ def clean_disparity(disp: np.ndarray) -> np.ndarray:
     return d
 
 
-def read_disparity(path: str | Path, scale: float = 256.0) -> np.ndarray:
+def read_disparity(path: str | os.PathLike, scale: float = 256.0) -> np.ndarray:
     """Dispatch by extension (.pfm / .png (value/scale) / .exr) -> float32 (H, W), invalid = 0.
 
     Multi-channel PFM/EXR files use their first channel.
     """
-    p = Path(path)
-    ext = p.suffix.lower()
+    p = os.fspath(path)
+    ext = os.path.splitext(p)[1].lower()
     if ext == ".pfm":
         d = read_pfm(p)
     elif ext == ".png":

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from pathlib import Path
+import os
 
 import numpy as np
 
@@ -10,7 +10,7 @@ from booster.errors import DataError
 from booster.io._oiio import read_native, write_native
 
 
-def read_exr(path: str | Path) -> np.ndarray:
+def read_exr(path: str | os.PathLike) -> np.ndarray:
     """EXR -> float32 (H, W) for one channel, else (H, W, C); half channels are widened exactly."""
     pixels, _ = read_native(path, what="EXR file")
     if not np.issubdtype(pixels.dtype, np.floating):
@@ -19,7 +19,7 @@ def read_exr(path: str | Path) -> np.ndarray:
     return pixels[:, :, 0] if pixels.shape[2] == 1 else pixels
 
 
-def write_exr(path: str | Path, arr: np.ndarray) -> Path:
+def write_exr(path: str | os.PathLike, arr: np.ndarray) -> os.PathLike:
     """Write float32 (or float16, kept as half) (H, W) or (H, W, C) as EXR, ZIP-compressed (lossless)."""
     a = np.asarray(arr)
     if a.dtype not in (np.float16, np.float32):

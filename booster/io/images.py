@@ -9,7 +9,7 @@
 
 from __future__ import annotations
 
-from pathlib import Path
+import os
 
 import numpy as np
 
@@ -19,7 +19,7 @@ from booster.io._oiio import read_native, write_native
 _SIXTEEN_BIT_OK = {".png", ".tif", ".tiff", ".pgm", ".ppm", ".pnm"}
 
 
-def read_image_raw(path: str | Path) -> np.ndarray:
+def read_image_raw(path: str | os.PathLike) -> np.ndarray:
     """Native pixels: (H, W) if one channel else (H, W, C); dtype as stored (uint8, uint16, float...)."""
     pixels, _ = read_native(path, what="image")
     return pixels[:, :, 0] if pixels.shape[2] == 1 else pixels
@@ -58,7 +58,7 @@ def to_rgb8(pixels: np.ndarray, channel_names: list[str] | None = None) -> np.nd
     return np.ascontiguousarray(a8[:, :, :3])  # RGB or RGBA (alpha dropped)
 
 
-def read_image(path: str | Path, orient: bool = False) -> np.ndarray:
+def read_image(path: str | os.PathLike, orient: bool = False) -> np.ndarray:
     """Read any image OIIO can decode -> (H, W, 3) uint8 RGB.
 
     ``orient=True`` turns it upright by its EXIF orientation (for single-view photos; never for the
@@ -70,15 +70,16 @@ def read_image(path: str | Path, orient: bool = False) -> np.ndarray:
         raise DataError(f"{path}: {err}") from None
 
 
-def write_image(path: str | Path, arr: np.ndarray) -> Path:
+def write_image(path: str | os.PathLike, arr: np.ndarray) -> os.PathLike:
     """Write a uint8/uint16 gray (H, W)/(H, W, 1) or RGB/RGBA (H, W, 3|4) image; format by extension."""
-    p = Path(path)
+    p = os.fspath(path)
+    suffix = os.path.splitext(p)[1]
     a = np.asarray(arr)
     if a.dtype not in (np.uint8, np.uint16):
         raise DataError(f"{p}: write_image takes uint8 or uint16 pixels, got {a.dtype} "
                         "(use write_exr/write_pfm for floats)")
     if a.ndim not in (2, 3) or (a.ndim == 3 and a.shape[2] not in (1, 3, 4)):
         raise DataError(f"{p}: write_image takes (H, W), (H, W, 1), (H, W, 3) or (H, W, 4), got {a.shape}")
-    if a.dtype == np.uint16 and p.suffix.lower() not in _SIXTEEN_BIT_OK:
-        raise DataError(f"{p}: {p.suffix or 'this format'} cannot hold 16-bit pixels; use .png or .tif")
+    if a.dtype == np.uint16 and suffix.lower() not in _SIXTEEN_BIT_OK:
+        raise DataError(f"{p}: {suffix or 'this format'} cannot hold 16-bit pixels; use .png or .tif")
     return write_native(p, a)

@@ -21,7 +21,6 @@ from __future__ import annotations
 import contextlib
 import contextvars
 import os
-from pathlib import Path
 from typing import Iterator
 
 from booster.errors import ConfigError, DataError
@@ -61,7 +60,7 @@ def pixel_limit(n: int | None) -> Iterator[int]:
         _LIMIT.reset(token)
 
 
-def check_pixel_count(path: str | Path, width: int, height: int, what: str = "image") -> None:
+def check_pixel_count(path: str | os.PathLike, width: int, height: int, what: str = "image") -> None:
     """DataError naming ``path`` if a header's ``width x height`` is over the limit (or not positive)."""
     w, h = int(width), int(height)
     if w <= 0 or h <= 0:
@@ -78,7 +77,7 @@ def check_pixel_count(path: str | Path, width: int, height: int, what: str = "im
 DEFLATE_MAX_RATIO = 1032
 
 
-def check_deflate_payload(path: str | Path, width: int, height: int, bits_per_pixel: int, file_size: int,
+def check_deflate_payload(path: str | os.PathLike, width: int, height: int, bits_per_pixel: int, file_size: int,
                           what: str = "PNG") -> None:
     """DataError naming ``path`` if a PNG header claims more pixel data than its file could hold.
 

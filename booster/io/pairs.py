@@ -11,16 +11,18 @@ Layouts (:func:`find_pairs` detects them; the first that matches wins):
 
 A file that has no partner, or that is ambiguous (two candidates for one pair, e.g. ``a.png`` and
 ``a.jpg``), is not paired and is named in one of :attr:`PairScan.warnings` (never dropped silently).
-Pure path logic: nothing here reads pixels.
+Pure path logic on local files (``storage.local_path``; a remote URI is refused with one line): nothing
+here reads pixels.
 """
 
 from __future__ import annotations
 
+import os
 import re
 from collections import defaultdict
 from dataclasses import dataclass, field
-from pathlib import Path
 
+from booster import storage
 from booster.errors import UserError
 
 IMAGE_SUFFIXES = frozenset({".png", ".jpg", ".jpeg", ".webp", ".tif", ".tiff", ".bmp", ".ppm", ".pgm"})
@@ -30,8 +32,9 @@ _SIDE = re.compile(r"^(?P<stem>.+?)[_-](?P<side>left|right|l|r)$", re.IGNORECASE
 @dataclass(frozen=True)
 class Pair:
     name: str  # output base name, unique within a scan
-    left: Path
-    right: Path
+    # left, right: the local files (pathlib.Path)
+    left: os.PathLike
+    right: os.PathLike
 
 
 @dataclass
@@ -41,13 +44,13 @@ class PairScan:
     warnings: list[str] = field(default_factory=list)
 
 
-def _images(folder: Path) -> list[Path]:
+def _images(folder: os.PathLike) -> list[os.PathLike]:
     return sorted(p for p in folder.iterdir() if p.is_file() and p.suffix.lower() in IMAGE_SUFFIXES)
 
 
-def _by_stem(files: list[Path], scan: PairScan, where: str) -> dict[str, Path]:
+def _by_stem(files: list[os.PathLike], scan: PairScan, where: str) -> dict[str, os.PathLike]:
     """stem -> file; stems shared by several files (a.png + a.jpg) are ambiguous: warned, left out."""
-    groups: dict[str, list[Path]] = defaultdict(list)
+    groups: dict[str, list[os.PathLike]] = defaultdict(list)
     for f in files:
         groups[f.stem].append(f)
     out = {}
@@ -60,7 +63,7 @@ def _by_stem(files: list[Path], scan: PairScan, where: str) -> dict[str, Path]:
     return out
 
 
-def _match_folders(left: Path, right: Path, scan: PairScan, prefix: str = "") -> None:
+def _match_folders(left: os.PathLike, right: os.PathLike, scan: PairScan, prefix: str = "") -> None:
     lefts = _by_stem(_images(left), scan, str(left))
     rights = _by_stem(_images(right), scan, str(right))
     for stem in sorted(lefts.keys() - rights.keys()):
@@ -70,15 +73,15 @@ def _match_folders(left: Path, right: Path, scan: PairScan, prefix: str = "") ->
     scan.pairs += [Pair(prefix + s, lefts[s], rights[s]) for s in sorted(lefts.keys() & rights.keys())]
 
 
-def _view(folder: Path, index: int) -> list[Path]:
+def _view(folder: os.PathLike, index: int) -> list[os.PathLike]:
     return [p for p in _images(folder) if p.stem.lower() == f"im{index}"]
 
 
-def _is_scene(folder: Path) -> bool:
+def _is_scene(folder: os.PathLike) -> bool:
     return bool(_view(folder, 0) or _view(folder, 1))
 
 
-def _scan_scene(folder: Path, scan: PairScan, name: str) -> None:
+def _scan_scene(folder: os.PathLike, scan: PairScan, name: str) -> None:
     im0, im1 = _view(folder, 0), _view(folder, 1)
     if len(im0) == 1 and len(im1) == 1:
         scan.pairs.append(Pair(name, im0[0], im1[0]))
@@ -93,8 +96,8 @@ def _scan_scene(folder: Path, scan: PairScan, name: str) -> None:
         scan.warnings.append(f"no partner: {have[0]} has no {missing}.* beside it; scene skipped")
 
 
-def _scan_suffix(folder: Path, scan: PairScan) -> None:
-    sides: dict[str, dict[str, list[Path]]] = defaultdict(lambda: {"left": [], "right": []})
+def _scan_suffix(folder: os.PathLike, scan: PairScan) -> None:
+    sides: dict[str, dict[str, list[os.PathLike]]] = defaultdict(lambda: {"left": [], "right": []})
     for f in _images(folder):
         m = _SIDE.match(f.stem)
         if not m:
@@ -113,7 +116,7 @@ def _scan_suffix(folder: Path, scan: PairScan) -> None:
             scan.warnings.append(f"no partner: {(ls or rs)[0]} has no {'right' if ls else 'left'} view; skipped")
 
 
-def detect_layout(folder: Path) -> str | None:
+def detect_layout(folder: os.PathLike) -> str | None:
     """The single-folder layout of ``folder`` (``kitti``, ``scenes``, ``suffix``) or None."""
     if (folder / "image_2").is_dir() and (folder / "image_3").is_dir():
         return "kitti"
@@ -124,13 +127,13 @@ def detect_layout(folder: Path) -> str | None:
     return None
 
 
-def find_pairs(left: str | Path, right: str | Path | None = None) -> PairScan:
+def find_pairs(left: str | os.PathLike, right: str | os.PathLike | None = None) -> PairScan:
     """Pairs for LEFT [RIGHT]: two files, two folders, or one folder in a detected layout.
 
     Raises :class:`UserError` when nothing can be paired (naming the paths and the layouts looked for).
     """
-    lp = Path(left)
-    rp = Path(right) if right is not None else None
+    lp = storage.local_path(left)  # a local folder or file: the images are read by OpenImageIO
+    rp = storage.local_path(right) if right is not None else None
     for p in (lp, rp):
         if p is not None and not p.exists():
             raise UserError(f"not found: {p}")

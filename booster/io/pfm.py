@@ -12,20 +12,21 @@ on a file written byte by byte.
 
 from __future__ import annotations
 
-from pathlib import Path
+import os
 from typing import Literal
 
 import numpy as np
 
+from booster import storage
 from booster.errors import DataError
-from booster.io._files import check_readable, check_writable_parent
+from booster.io._files import check_readable_location, check_writable_location
 from booster.io.limits import check_pixel_count
 
 _WS = b" \t\r\n"
 _MAX_HEADER = 256
 
 
-def _header_tokens(data: bytes, p: Path) -> tuple[list[bytes], int]:
+def _header_tokens(data: bytes, p: str | os.PathLike) -> tuple[list[bytes], int]:
     """Split the 4 header tokens (magic, width, height, scale); return them and the data offset."""
     tokens: list[bytes] = []
     i = 0
@@ -42,9 +43,10 @@ def _header_tokens(data: bytes, p: Path) -> tuple[list[bytes], int]:
     return tokens, i + 1  # exactly one whitespace byte ends the header
 
 
-def decode_pfm(data: bytes, path: str | Path = "<bytes>") -> np.ndarray:
-    """Decode PFM bytes -> float32 (H, W) for 'Pf' or (H, W, 3) for 'PF', top row first."""
-    p = Path(path)
+def decode_pfm(data: bytes, path: str | os.PathLike = "<bytes>") -> np.ndarray:
+    """Decode PFM bytes -> float32 (H, W) for 'Pf' or (H, W, 3) for 'PF', top row first. ``path`` names the
+    file in errors."""
+    p = os.fspath(path)
     tokens, offset = _header_tokens(data, p)
     magic, ws, hs, ss = tokens
     if magic not in (b"PF", b"Pf"):
@@ -93,9 +95,10 @@ def encode_pfm(arr: np.ndarray, little_endian: bool = True) -> bytes:
     return header + np.ascontiguousarray(a[::-1]).astype(dtype).tobytes()
 
 
-def read_pfm(path: str | Path, backend: Literal["numpy", "oiio"] = "numpy") -> np.ndarray:
-    """Read a PFM file -> float32 (H, W) or (H, W, 3), top row first. DataError names path + reason."""
-    p = check_readable(path, "PFM file")
+def read_pfm(path: str | os.PathLike, backend: Literal["numpy", "oiio"] = "numpy") -> np.ndarray:
+    """Read a PFM file (a local path, or an ``s3://`` / ``gs://`` URI with the numpy backend) -> float32 (H, W) or
+    (H, W, 3), top row first. DataError names path + reason."""
+    p = check_readable_location(path, "PFM file")
     if backend == "oiio":
         from booster.io._oiio import read_native
 
@@ -105,7 +108,7 @@ def read_pfm(path: str | Path, backend: Literal["numpy", "oiio"] = "numpy") -> n
         return pixels[:, :, 0] if pixels.shape[2] == 1 else pixels
     if backend != "numpy":
         raise ValueError(f"unknown PFM backend {backend!r}; use 'numpy' or 'oiio'")
-    with open(p, "rb") as f:  # parse the header first: a huge claimed size is refused before the data is read
+    with storage.open_input(p) as f:  # parse the header first: a huge claimed size is refused before the data is read
         head = f.read(_MAX_HEADER)
         try:
             tokens, _ = _header_tokens(head, p)
@@ -118,12 +121,13 @@ def read_pfm(path: str | Path, backend: Literal["numpy", "oiio"] = "numpy") -> n
     return decode_pfm(data, p)
 
 
-def write_pfm(path: str | Path, arr: np.ndarray, little_endian: bool = True) -> Path:
-    """Write float (H, W) or (H, W, 3) as PFM (bottom-up rows; little-endian unless told otherwise)."""
-    p = check_writable_parent(path)
+def write_pfm(path: str | os.PathLike, arr: np.ndarray, little_endian: bool = True) -> os.PathLike | str:
+    """Write float (H, W) or (H, W, 3) as PFM (bottom-up rows; little-endian unless told otherwise), whole or not
+    at all (``storage.write_bytes``). Returns the local Path, or the URI of a remote file."""
+    p = check_writable_location(path)
     try:
         data = encode_pfm(arr, little_endian=little_endian)
     except ValueError as err:
         raise DataError(f"{p}: {err}") from None
-    p.write_bytes(data)
-    return p
+    storage.write_bytes(p, data)
+    return storage.local_or_uri(p)

@@ -5,7 +5,7 @@
 
 from __future__ import annotations
 
-from pathlib import Path
+import os
 
 import numpy as np
 
@@ -13,7 +13,7 @@ from booster.errors import DataError
 from booster.io._oiio import read_native, write_native
 
 
-def read_disparity_png(path: str | Path, scale: float = 256.0) -> np.ndarray:
+def read_disparity_png(path: str | os.PathLike, scale: float = 256.0) -> np.ndarray:
     """uint16 PNG -> float32 (H, W) disparity in px (value / scale); 0 stays 0 (invalid)."""
     if scale <= 0:
         raise ValueError(f"scale must be positive, got {scale}")
@@ -43,7 +43,7 @@ def encode_disparity_uint16(disp: np.ndarray, scale: float = 256.0) -> np.ndarra
     return v.astype(np.uint16)
 
 
-def write_disparity_png(path: str | Path, disp: np.ndarray, scale: float = 256.0) -> Path:
+def write_disparity_png(path: str | os.PathLike, disp: np.ndarray, scale: float = 256.0) -> os.PathLike:
     """Write float (H, W) disparity as a uint16 PNG; exact for values that are multiples of 1/scale."""
     try:
         v = encode_disparity_uint16(disp, scale)

@@ -6,11 +6,12 @@ Camera frame (OpenCV convention): x right, y down, z forward, metres; pixel (u, 
 
 from __future__ import annotations
 
-from pathlib import Path
+import os
 
 import numpy as np
 
-from booster.io._files import check_writable_parent
+from booster import storage
+from booster.io._files import check_writable_location
 from booster.io.calibration import StereoCalibration
 
 
@@ -33,9 +34,10 @@ def backproject(depth_m: np.ndarray, calib: StereoCalibration,
     return points, colors
 
 
-def write_ply(path: str | Path, points: np.ndarray, colors: np.ndarray | None = None) -> Path:
-    """Binary little-endian PLY: ``vertex`` elements with float x, y, z [and uchar red, green, blue]."""
-    p = check_writable_parent(path)
+def write_ply(path: str | os.PathLike, points: np.ndarray, colors: np.ndarray | None = None) -> os.PathLike | str:
+    """Binary little-endian PLY: ``vertex`` elements with float x, y, z [and uchar red, green, blue]; written whole
+    or not at all (``storage.write_bytes``). Returns the local Path, or the URI of a remote file."""
+    p = check_writable_location(path)
     pts = np.asarray(points, dtype="<f4").reshape(-1, 3)
     fields = [("x", "<f4"), ("y", "<f4"), ("z", "<f4")]
     props = ["property float x", "property float y", "property float z"]
@@ -51,9 +53,5 @@ def write_ply(path: str | Path, points: np.ndarray, colors: np.ndarray | None = 
         rec["red"], rec["green"], rec["blue"] = c[:, 0], c[:, 1], c[:, 2]
     header = "\n".join(["ply", "format binary_little_endian 1.0", "comment written by booster predict",
                         f"element vertex {len(pts)}", *props, "end_header"]) + "\n"
-    tmp = p.with_name(p.name + ".tmp")
-    with open(tmp, "wb") as f:
-        f.write(header.encode("ascii"))
-        f.write(rec.tobytes())
-    tmp.replace(p)
-    return p
+    storage.write_bytes(p, header.encode("ascii") + rec.tobytes())
+    return storage.local_or_uri(p)

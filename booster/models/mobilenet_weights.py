@@ -24,10 +24,12 @@ dw, project).
 
 from __future__ import annotations
 
-from pathlib import Path
+import io
+import os
 
 import torch
 
+from booster import storage
 from booster.errors import ConfigError, DataError
 from booster.models.mobilenetv2 import STAGES, MobileNetV2Features
 from booster.models.state_dict import describe_mismatch
@@ -87,17 +89,19 @@ def detect_layout(state: dict[str, torch.Tensor]) -> str:
                     f"layout; first keys: {sorted(state)[:5]}")
 
 
-def read_state_dict(source: str | Path) -> dict[str, torch.Tensor]:
-    path = Path(source)
-    if not path.is_file():
+def read_state_dict(source: str | os.PathLike) -> dict[str, torch.Tensor]:
+    """The state dict in a weights file (a local path or a URI)."""
+    path = storage.normalize(source)
+    if not storage.exists(path) or storage.is_dir(path):
         raise DataError(f"MobileNetV2 weights not found: {path} (expected torchvision's mobilenet_v2-b0353104.pth, "
                         "timm's mobilenetv2_100 pytorch_model.bin / model.safetensors)")
-    if path.suffix == ".safetensors":
-        from safetensors.torch import load_file
+    data = storage.read_bytes(path)
+    if os.path.splitext(path)[1] == ".safetensors":
+        from safetensors.torch import load
 
-        return load_file(str(path))
+        return load(data)
     try:
-        state = torch.load(path, map_location="cpu", weights_only=True)
+        state = torch.load(io.BytesIO(data), map_location="cpu", weights_only=True)
     except Exception as err:  # noqa: BLE001 - report any unpickling problem as bad data
         raise DataError(f"{path}: not a readable torch state dict ({err})") from None
     if isinstance(state, dict) and isinstance(state.get("state_dict"), dict):
@@ -107,7 +111,8 @@ def read_state_dict(source: str | Path) -> dict[str, torch.Tensor]:
     return state
 
 
-def load_mobilenet_weights(model: MobileNetV2Features, source: str | Path | dict[str, torch.Tensor]) -> list[str]:
+def load_mobilenet_weights(model: MobileNetV2Features,
+                           source: str | os.PathLike | dict[str, torch.Tensor]) -> list[str]:
     """Load an ImageNet MobileNetV2 (a path to ``.pth`` / ``.bin`` / ``.safetensors``, or a state dict) into
     ``model`` strictly; the layout (torchvision or timm) is recognised from the keys. Returns the ignored keys
     of the unused head. DataError naming the keys for anything missing, foreign or of the wrong shape;

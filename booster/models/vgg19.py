@@ -14,11 +14,13 @@ sit at 4, 9, 18, 27 (36 is dropped: nothing uses the 1/32 pool). So an ImageNet 
 
 from __future__ import annotations
 
-from pathlib import Path
+import io
+import os
 
 import torch
 import torch.nn as nn
 
+from booster import storage
 from booster.errors import ConfigError, DataError
 from booster.models.state_dict import describe_mismatch
 
@@ -56,7 +58,7 @@ class VGG19Features(nn.Module):
         return outs
 
 
-def load_vgg19_weights(model: VGG19Features, source: str | Path | dict[str, torch.Tensor]) -> list[str]:
+def load_vgg19_weights(model: VGG19Features, source: str | os.PathLike | dict[str, torch.Tensor]) -> list[str]:
     """Load a torchvision VGG19 state dict (path to ``.pth``/``.safetensors`` or a dict) into ``model``.
 
     The ``features.*`` part must match exactly (``strict=True``: every conv weight and bias, with
@@ -69,17 +71,18 @@ def load_vgg19_weights(model: VGG19Features, source: str | Path | dict[str, torc
     if isinstance(source, dict):
         state = source
     else:
-        path = Path(source)
-        if not path.is_file():
+        path = storage.normalize(source)  # a local path or a URI
+        if not storage.exists(path) or storage.is_dir(path):
             raise DataError(f"VGG19 weights not found: {path} "
                             "(expected torchvision's vgg19-dcbb9e9d.pth or a .safetensors)")
-        if path.suffix == ".safetensors":
-            from safetensors.torch import load_file
+        data = storage.read_bytes(path)
+        if os.path.splitext(path)[1] == ".safetensors":
+            from safetensors.torch import load
 
-            state = load_file(str(path))
+            state = load(data)
         else:
             try:
-                state = torch.load(path, map_location="cpu", weights_only=True)
+                state = torch.load(io.BytesIO(data), map_location="cpu", weights_only=True)
             except Exception as err:  # noqa: BLE001 - report any unpickling problem as bad data
                 raise DataError(f"{path}: not a readable torch state dict ({err})") from None
     ignored = sorted(k for k in state if k.startswith("classifier."))

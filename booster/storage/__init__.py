@@ -6,7 +6,8 @@ Modules, one concept each:
 
 * ``location``    — URIs as strings: local or remote, normalise, join, parent; the only ``Path()`` of a user's location
 * ``filesystems`` — the pyarrow filesystem for a URI (S3 from the standard AWS environment, with short timeouts)
-* ``files``       — exists / read / write / list / remove; whole-or-absent writes on every filesystem
+* ``files``       — exists / read / write / list / remove; whole-or-absent writes on every filesystem; a local
+  folder rename
 * ``commit``      — ``create_once``: an exclusive create (local link, S3 ``If-None-Match: *``, GCS generation 0)
 * ``lease``       — a writer's exclusive, expiring claim on a folder, built on ``create_once``
 * ``s3_client``   — boto3, for conditional puts and marker-free deletes on S3
@@ -35,17 +36,27 @@ from booster.storage.files import (
     read_text,
     remove,
     remove_tree,
+    rename_folder,
     size,
     write_bytes,
     write_text,
 )
 from booster.storage.filesystems import filesystem
 from booster.storage.lease import Lease
-from booster.storage.location import basename, is_remote, join, local_path, normalize, parent, scheme
+from booster.storage.location import (
+    basename,
+    is_remote,
+    join,
+    local_or_uri,
+    local_path,
+    normalize,
+    parent,
+    scheme,
+)
 
 __all__ = [
     "Entry", "Lease", "LeaseHeld", "StorageError", "basename", "check_access", "create_once", "exists",
-    "filesystem", "is_dir", "is_remote", "join", "list_dir", "local_path", "makedirs", "normalize", "open_input",
-    "open_output", "parent", "read_bytes", "read_text", "remove", "remove_tree", "scheme", "size", "write_bytes",
-    "write_text",
+    "filesystem", "is_dir", "is_remote", "join", "list_dir", "local_or_uri", "local_path", "makedirs", "normalize",
+    "open_input", "open_output", "parent", "read_bytes", "read_text", "remove", "remove_tree", "rename_folder",
+    "scheme", "size", "write_bytes", "write_text",
 ]

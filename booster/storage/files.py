@@ -23,6 +23,7 @@ from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import BinaryIO, Iterator
 
+from booster.storage.errors import StorageError
 from booster.storage.filesystems import filesystem
 from booster.storage.location import is_remote, normalize, scheme
 from booster.storage.messages import translate
@@ -321,3 +322,21 @@ def remove_tree(location: str, missing_ok: bool = True) -> None:
             return
         filesystem_, path = filesystem(loc)
         filesystem_.delete_dir(path)
+
+
+def rename_folder(source: str, target: str) -> None:
+    """Rename the local folder ``source`` to ``target`` (which must not exist) in one step, on the same disk, and
+    make it durable (the parent fsynced). Local disks only: an object store has no rename (commit there by writing
+    the manifest last, ``docs/contracts.md``), so a remote location raises StorageError."""
+    src, dst = normalize(source), normalize(target)
+    for loc in (src, dst):
+        if is_remote(loc):
+            raise StorageError(f"{loc}: an object store cannot rename a folder; write the result to a new "
+                               "location instead")
+    if os.path.lexists(dst):
+        raise StorageError(f"{dst}: cannot rename {src} to it, it exists already")
+    try:
+        os.rename(src, dst)
+    except OSError as err:
+        raise translate(err, src, f"renaming to {dst}") from None
+    fsync_dir(os.path.dirname(dst))

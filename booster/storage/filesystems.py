@@ -3,12 +3,15 @@
 * local paths and ``file://``: ``pyarrow.fs.LocalFileSystem``;
 * ``s3://``: ``pyarrow.fs.S3FileSystem`` built from the standard AWS environment — ``AWS_ENDPOINT_URL_S3`` or
   ``AWS_ENDPOINT_URL`` for a custom endpoint (MinIO, moto, a cloud's S3 API), ``AWS_REGION`` or
-  ``AWS_DEFAULT_REGION`` (else the bucket's region is looked up on AWS, ``us-east-1`` on a custom endpoint),
-  credentials by pyarrow's usual chain. Connect and request timeouts are short and retries few, so an
-  unreachable endpoint fails in seconds with a message rather than hanging a job;
+  ``AWS_DEFAULT_REGION`` (else the bucket's region is looked up on AWS, ``us-east-1`` on a custom endpoint).
+  ``AWS_ACCESS_KEY_ID`` / ``AWS_SECRET_ACCESS_KEY`` (and ``AWS_SESSION_TOKEN``), when set, are given to the
+  filesystem itself, so it carries them when it is pickled into another process (Ray Train's controller and
+  workers get ``storage_filesystem`` that way) whose environment may lack them; otherwise pyarrow's usual chain
+  (profile, instance profile) in whichever process uses it. Connect and request timeouts are short and
+  retries few, so an unreachable endpoint fails in seconds with a message rather than hanging a job;
 * anything else pyarrow knows (``gs://``, ``hdfs://``): ``pyarrow.fs.FileSystem.from_uri``.
 
-Filesystems are cached per (scheme, bucket, endpoint, region, access key id) for the life of the process.
+Filesystems are cached per (scheme, bucket, endpoint, region, credentials) for the life of the process.
 """
 
 from __future__ import annotations
@@ -34,12 +37,20 @@ def s3_region() -> str | None:
     return os.environ.get("AWS_REGION") or os.environ.get("AWS_DEFAULT_REGION") or None
 
 
+def _env_credentials() -> tuple[str, str, str | None] | None:
+    """(access key id, secret, session token) from the environment, or None when the pair is not set."""
+    key_id, secret = os.environ.get("AWS_ACCESS_KEY_ID"), os.environ.get("AWS_SECRET_ACCESS_KEY")
+    return (key_id, secret, os.environ.get("AWS_SESSION_TOKEN") or None) if key_id and secret else None
+
+
 @lru_cache(maxsize=32)
-def _s3(bucket: str, endpoint: str | None, region: str | None, key_id: str | None):
+def _s3(bucket: str, endpoint: str | None, region: str | None, credentials: tuple[str, str, str | None] | None):
     from pyarrow import fs
 
     kwargs = dict(connect_timeout=CONNECT_TIMEOUT_S, request_timeout=REQUEST_TIMEOUT_S,
                   retry_strategy=fs.AwsStandardS3RetryStrategy(max_attempts=MAX_ATTEMPTS))
+    if credentials:  # explicit, so a pickled copy (Ray) carries them to processes without this environment
+        kwargs.update(access_key=credentials[0], secret_key=credentials[1], session_token=credentials[2])
     if endpoint:
         url = urlparse(endpoint if "://" in endpoint else f"https://{endpoint}")
         kwargs.update(endpoint_override=url.netloc, scheme=url.scheme or "https")
@@ -67,7 +78,7 @@ def filesystem(location: str):
     bucket = rest.split("/", 1)[0]
     try:
         if sch == "s3":
-            return _s3(bucket, s3_endpoint(), s3_region(), os.environ.get("AWS_ACCESS_KEY_ID")), rest
+            return _s3(bucket, s3_endpoint(), s3_region(), _env_credentials()), rest
         return _from_uri_root(f"{sch}://{bucket}"), rest
     except (OSError, ValueError) as err:
         raise translate(err, loc, "opening") from None

@@ -76,3 +76,9 @@ def local_path(location: str | os.PathLike) -> Path:
         raise StorageError(f"{s}: this step needs a local path, not a {scheme(s)}:// URI "
                            "(copy the data to a local folder, or pass a local path)")
     return Path(normalize(s))
+
+
+def local_or_uri(location: str | os.PathLike) -> Path | str:
+    """What a writer hands back for a file it wrote: the local ``Path`` for a local location, the normalised URI
+    (a str) for a remote one."""
+    return normalize(location) if is_remote(location) else local_path(location)

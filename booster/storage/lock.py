@@ -72,3 +72,29 @@ def _flock(path: str) -> Iterator[None]:
         yield
     finally:
         os.close(fd)  # closing the descriptor drops the flock
+
+
+def try_flock(location, note: bytes = b"") -> int | None:
+    """A non-blocking, exclusive ``flock`` on the local file ``location`` (it and its folder created if missing),
+    for a lock held as long as a process runs (a stage's output): the open descriptor that holds it, with
+    ``note`` (who holds it) written into the file, or None when another process holds it. ``os.close`` the
+    descriptor to release it; the kernel drops it when the holder dies. Without ``fcntl`` (not POSIX) the
+    descriptor is returned unlocked."""
+    path = normalize(location)
+    if is_remote(path):
+        raise StorageError(f"{path}: a flock needs a local file (use storage.Lease on object storage)")
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
+    try:
+        import fcntl
+    except ImportError:  # pragma: no cover - not POSIX
+        fcntl = None
+    if fcntl is not None:
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            os.close(fd)
+            return None
+    os.ftruncate(fd, 0)
+    os.write(fd, note)
+    return fd

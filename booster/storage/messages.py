@@ -59,4 +59,4 @@ def translate(err: BaseException, location: str, action: str) -> StorageError:
         return err
     cause = describe_remote(str(err)) if is_remote(location) else (
         describe_local(err) if isinstance(err, OSError) else str(err))
-    return StorageError(f"{location}: {action} failed: {cause}")
+    return StorageError(f"{location}: {action} failed: {cause}", reason=cause)

@@ -5,12 +5,12 @@ from __future__ import annotations
 
 import functools
 import os
-from pathlib import Path
 
+from booster import storage
 from booster.runtime.dicts import flatten
 from booster.tracking.tags import GIT_COMMIT_ENV, TAG_GIT_COMMIT, TAG_GIT_DIRTY, TAG_USER
 
-DEFAULT_TRACKING_DIR = Path("runs")
+DEFAULT_TRACKING_DIR = "runs"  # relative to the current directory when the URI is resolved
 
 
 def resolve_tracking_uri(uri: str | None = None) -> str:
@@ -20,8 +20,8 @@ def resolve_tracking_uri(uri: str | None = None) -> str:
     env = os.environ.get("MLFLOW_TRACKING_URI")
     if env:
         return env
-    DEFAULT_TRACKING_DIR.mkdir(parents=True, exist_ok=True)
-    return f"sqlite:///{(DEFAULT_TRACKING_DIR / 'mlflow.db').resolve()}"
+    storage.makedirs(DEFAULT_TRACKING_DIR)
+    return f"sqlite:///{storage.local_path(storage.join(DEFAULT_TRACKING_DIR, 'mlflow.db')).resolve()}"
 
 
 def configure_mlflow(uri: str | None = None) -> str:
@@ -63,7 +63,7 @@ def default_artifact_location(client) -> str | None:
     ``./mlruns`` under whatever the current directory is). None (server default) otherwise."""
     uri = getattr(getattr(client, "_tracking_client", None), "tracking_uri", "") or ""
     if uri.startswith("sqlite:///"):
-        return (Path(uri[len("sqlite:///"):]).resolve().parent / "artifacts").as_uri()
+        return (storage.local_path(uri[len("sqlite:///"):]).resolve().parent / "artifacts").as_uri()
     return None
 
 
@@ -114,7 +114,7 @@ def git_commit() -> tuple[str | None, bool]:
     env = os.environ.get(GIT_COMMIT_ENV)
     if env:
         return env.removesuffix("-dirty"), env.endswith("-dirty")
-    return _checkout_commit(str(Path(__file__).resolve().parent))
+    return _checkout_commit(os.path.dirname(os.path.realpath(__file__)))  # the package's own source folder
 
 
 @functools.lru_cache(maxsize=4)

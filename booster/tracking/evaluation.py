@@ -18,8 +18,9 @@ metrics and a directory of files, and back.
 
 from __future__ import annotations
 
-from pathlib import Path
+import os
 
+from booster import storage
 from booster.tracking.client import (
     experiment_id,
     get_client,
@@ -63,9 +64,11 @@ def find_evaluation(eval_key: str, tracking_uri: str | None = None):
     return runs[0] if runs else None
 
 
-def download_artifacts(run_id: str, path: str, dst: str | Path, tracking_uri: str | None = None) -> Path:
-    """Artifact ``path`` (a file or a directory) of ``run_id`` downloaded under ``dst``; its local path."""
-    return Path(get_client(tracking_uri).download_artifacts(run_id, path, str(dst)))
+def download_artifacts(run_id: str, path: str, dst: str | os.PathLike, tracking_uri: str | None = None) -> os.PathLike:
+    """Artifact ``path`` (a file or a directory) of ``run_id`` downloaded under the local folder ``dst``; its local
+    path (a ``pathlib.Path``). MLflow downloads to the local disk only: a URI ``dst`` is refused (StorageError)."""
+    local = str(storage.local_path(dst))
+    return storage.local_path(get_client(tracking_uri).download_artifacts(run_id, path, local))
 
 
 def list_artifacts(run_id: str, path: str | None = None, tracking_uri: str | None = None) -> list[str]:
@@ -79,7 +82,7 @@ def log_evaluation_run(
     tags: dict[str, str],
     params: dict,
     metrics: dict[str, float],
-    artifact_dir: str | Path,
+    artifact_dir: str | os.PathLike,
     train_run_id: str | None = None,
     experiment: str = "booster-evaluate",
     tracking_uri: str | None = None,
@@ -90,6 +93,7 @@ def log_evaluation_run(
     docstring. FAILED, and the error raised, when logging fails part way. Returns the run id."""
     from mlflow.tracking.context.registry import resolve_tags
 
+    local_dir = str(storage.local_path(artifact_dir))  # MLflow logs a local folder: a URI is refused before the run
     client = get_client(tracking_uri)
     train_exp = run_experiment_id(client, train_run_id)
     exp_id = train_exp if train_exp is not None else experiment_id(client, experiment)
@@ -111,7 +115,7 @@ def log_evaluation_run(
             from mlflow.entities import LoggedModelInput
 
             client.log_inputs(run_id, models=[LoggedModelInput(model_id)])
-        client.log_artifacts(run_id, str(artifact_dir))
+        client.log_artifacts(run_id, local_dir)
     except BaseException:
         client.set_terminated(run_id, status="FAILED")
         raise

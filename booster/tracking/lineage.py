@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import json
 import os
-from pathlib import Path
 from typing import Any
 
 from booster import storage
@@ -99,7 +98,7 @@ def create_stage_run(
     return run.info.run_id
 
 
-def dataset_entity(path: str | Path, name: str):
+def dataset_entity(path: str | os.PathLike, name: str):
     """A metadata-only MLflow dataset for a stereo store directory: digest = manifest hash, profile =
     the manifest's counts (rows, shards, rejects, per-source counts, config hash)."""
     from mlflow.entities import Dataset
@@ -126,18 +125,21 @@ def dataset_entity(path: str | Path, name: str):
     )
 
 
-def log_remote_artifact(client, run_id: str, location: str, artifact_path: str) -> None:
-    """Log the file at ``location`` (a local path or a URI) as an artifact of ``run_id``."""
+def log_remote_artifact(client, run_id: str, location: str | os.PathLike, artifact_path: str | None) -> None:
+    """Log the file at ``location`` (a local path or a URI) as an artifact of ``run_id``: MLflow logs local
+    files, so a remote one is copied to a temporary local file first."""
     import tempfile
 
+    if not storage.is_remote(location):
+        client.log_artifact(run_id, str(storage.local_path(location)), artifact_path)
+        return
     with tempfile.TemporaryDirectory(prefix="booster-artifact-") as tmp:
         local = os.path.join(tmp, storage.basename(location))
-        with open(local, "wb") as f:
-            f.write(storage.read_bytes(location))
+        storage.write_bytes(local, storage.read_bytes(location))
         client.log_artifact(run_id, local, artifact_path)
 
 
-def log_dataset(client, run_id: str, path: str | Path, name: str, context: str) -> None:
+def log_dataset(client, run_id: str, path: str | os.PathLike, name: str, context: str) -> None:
     """Record the store at ``path`` as a dataset input of ``run_id`` (``context``: input name or "output")."""
     from mlflow.entities import DatasetInput, InputTag
 

@@ -23,7 +23,6 @@ import importlib.util
 import os
 import tempfile
 from dataclasses import dataclass
-from pathlib import Path
 
 import mlflow.pyfunc
 import numpy as np
@@ -32,7 +31,8 @@ CHECKPOINT_ARTIFACT = "checkpoint"  # the artifacts/ key (and folder) holding mo
 MODEL_FILES = ("model.safetensors", "model.json")  # what a checkpoint folder holds for inference
 DEVICE_ENV = "BOOSTER_DEVICE"  # where a served model runs: auto (default), cpu, cuda...
 MODEL_TYPE = "booster-stereo"
-ENTRY_FILE = Path(__file__).with_name("pyfunc_entry.py")  # the model's code file (MLflow "models from code")
+ENTRY_FILE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "pyfunc_entry.py")  # the model's code file
+#   (MLflow "models from code"; in the package, not a user location)
 ONNX_MODEL_TYPE = "booster-stereo-onnx"
 
 
@@ -113,23 +113,24 @@ def _new_logged_model(client, run_id: str, name: str, tags: dict[str, str], mode
     return model
 
 
-def log_stereo_model(client, run_id: str, checkpoint_dir: str | Path, *, name: str, step: int = 0,
-                     tags: dict[str, str] | None = None, onnx: bool | str | Path = False,
+def log_stereo_model(client, run_id: str, checkpoint_dir: str | os.PathLike, *, name: str, step: int = 0,
+                     tags: dict[str, str] | None = None, onnx: bool | str | os.PathLike = False,
                      register: str | None = None) -> LoggedStereoModel:
     """Log the checkpoint folder ``checkpoint_dir`` (a path or URI; ``model.safetensors`` + ``model.json``) of run
     ``run_id`` as a READY pyfunc LoggedModel called ``name`` (listed as the run's output at ``step``).
 
     ``onnx``: True exports the graph (:meth:`booster.api.StereoPredictor.export_onnx`, dynamic sizes; about a
     minute or more on a CPU) and logs it as a second LoggedModel when the ``[onnx]`` extra is installed; a
-    path logs that already exported graph. ``register``: also register the pyfunc model under this name."""
+    path (a local path or a URI) logs that already exported graph. ``register``: also register the pyfunc model
+    under this name."""
     from booster import storage
 
     tags = dict(tags or {})
     with tempfile.TemporaryDirectory(prefix="booster-pyfunc-") as tmp:
-        files = Path(tmp) / CHECKPOINT_ARTIFACT  # the model files only (not a training state beside them)
-        files.mkdir()
+        files = storage.join(tmp, CHECKPOINT_ARTIFACT)  # the model files only (not a training state beside them)
+        storage.makedirs(files)
         for f in MODEL_FILES:  # read through booster.storage: the checkpoint may be a URI (s3://...)
-            (files / f).write_bytes(storage.read_bytes(storage.join(str(checkpoint_dir), f)))
+            storage.write_bytes(storage.join(files, f), storage.read_bytes(storage.join(str(checkpoint_dir), f)))
         model = _new_logged_model(client, run_id, name, tags, MODEL_TYPE, step)
         try:
             mlflow.pyfunc.log_model(name=name, python_model=str(ENTRY_FILE),
@@ -149,16 +150,20 @@ def log_stereo_model(client, run_id: str, checkpoint_dir: str | Path, *, name: s
     return LoggedStereoModel(model.model_id, onnx_id, registered)
 
 
-def _log_onnx(client, run_id: str, checkpoint_dir, onnx: bool | str | Path, name: str, tags: dict[str, str],
-              step: int) -> str:
+def _log_onnx(client, run_id: str, checkpoint_dir, onnx: bool | str | os.PathLike, name: str,
+              tags: dict[str, str], step: int) -> str:
     import mlflow.onnx
     import onnx as onnx_lib
 
+    from booster import storage
+
     with tempfile.TemporaryDirectory(prefix="booster-onnx-") as tmp:
-        path = str(onnx) if onnx is not True else _export(checkpoint_dir, os.path.join(tmp, "model.onnx"))
+        path = os.fspath(onnx) if onnx is not True else _export(checkpoint_dir, os.path.join(tmp, "model.onnx"))
         model = _new_logged_model(client, run_id, f"{name}-onnx", tags, ONNX_MODEL_TYPE, step)
         try:
-            mlflow.onnx.log_model(onnx_lib.load(path), name=f"{name}-onnx", signature=onnx_signature(),
+            graph = (onnx_lib.load_model_from_string(storage.read_bytes(path)) if storage.is_remote(path)
+                     else onnx_lib.load(path))
+            mlflow.onnx.log_model(graph, name=f"{name}-onnx", signature=onnx_signature(),
                                   pip_requirements=["onnx", "onnxruntime"], model_id=model.model_id)
         except BaseException:
             client.finalize_logged_model(model.model_id, "FAILED")

@@ -29,8 +29,8 @@ from __future__ import annotations
 
 import contextlib
 import logging
+import os
 import tempfile
-from pathlib import Path
 from typing import Any
 
 from booster import storage
@@ -82,9 +82,9 @@ def start_training_run(cfg, config_path: str | None = None) -> tuple[str, str]:
     with failed_on_error(run_id, uri):
         log_params(client, run_id, cfg.model_dump(mode="json"))
         with tempfile.TemporaryDirectory() as tmp:
-            p = Path(tmp) / "train.yaml"
+            p = os.path.join(tmp, "train.yaml")
             cfg.to_yaml(p)
-            client.log_artifact(run_id, str(p), artifact_path="config")
+            client.log_artifact(run_id, p, artifact_path="config")
         if config_path:
             client.log_artifact(run_id, str(config_path), artifact_path="config/original")
         for i, s in enumerate(cfg.stores):
@@ -94,7 +94,7 @@ def start_training_run(cfg, config_path: str | None = None) -> tuple[str, str]:
     return run_id, uri
 
 
-def log_final_model(run_id: str, uri: str, checkpoint_dir: str | Path, metrics: dict[str, Any]) -> str:
+def log_final_model(run_id: str, uri: str, checkpoint_dir: str | os.PathLike, metrics: dict[str, Any]) -> str:
     """Final weights + model.json as artifacts under ``model/``, final metrics with the ``final/`` prefix,
     and the same two files as an MLflow LoggedModel (READY, source run = this run, listed as the run's
     output) of the pyfunc flavour, so the model shows up in MLflow's model views and loads with
@@ -104,20 +104,19 @@ def log_final_model(run_id: str, uri: str, checkpoint_dir: str | Path, metrics: 
     whole forward pass, which the iterative GRU refinement does not export; the safetensors checkpoint is what
     ``booster predict`` / ``booster evaluate`` / the pyfunc model load."""
     client = get_client(uri)
-    ckpt = str(checkpoint_dir)
+    ckpt = os.fspath(checkpoint_dir)
     with tempfile.TemporaryDirectory(prefix="booster-model-") as tmp:
-        files = Path(tmp) / "model"  # the checkpoint's model files, local (the checkpoint may be on s3://)
-        files.mkdir()
+        files = os.path.join(tmp, "model")  # the checkpoint's model files, local (the checkpoint may be on s3://)
         for name in MODEL_FILES:
-            (files / name).write_bytes(storage.read_bytes(storage.join(ckpt, name)))
+            storage.write_bytes(os.path.join(files, name), storage.read_bytes(storage.join(ckpt, name)))
         _log_model_files(client, run_id, ckpt, files, metrics)
         model_id = _log_logged_model(client, run_id, files, metrics)
     return model_id
 
 
-def _log_model_files(client, run_id: str, ckpt: str, files: Path, metrics: dict[str, Any]) -> None:
+def _log_model_files(client, run_id: str, ckpt: str, files: str, metrics: dict[str, Any]) -> None:
     for name in MODEL_FILES:
-        client.log_artifact(run_id, str(files / name), artifact_path="model")
+        client.log_artifact(run_id, os.path.join(files, name), artifact_path="model")
     step = int(metrics.get("step", 0))
     numeric = {f"final/{k}": float(v) for k, v in metrics.items() if isinstance(v, (int, float))}
     if numeric:
@@ -125,7 +124,7 @@ def _log_model_files(client, run_id: str, ckpt: str, files: Path, metrics: dict[
     client.set_tag(run_id, TAG_CHECKPOINT, ckpt)
 
 
-def _log_logged_model(client, run_id: str, files: Path, metrics: dict[str, Any]) -> str:
+def _log_logged_model(client, run_id: str, files: str, metrics: dict[str, Any]) -> str:
     """The model files as a pyfunc LoggedModel (:mod:`booster.tracking.pyfunc_model`), with its ONNX graph
     and registered when the run's tags ask for it (:func:`start_training_run`)."""
     from booster.tracking.pyfunc_model import log_stereo_model

@@ -139,6 +139,9 @@ def save_training_checkpoint(
             _commit_local(staging, target, step)
     except BaseException as err:
         shutil.rmtree(staging, ignore_errors=True)  # unfinished: never read; its space is given back
+        if isinstance(err, storage.StorageError) and err.reason:  # a file of the staging folder: name the checkpoint
+            raise storage.StorageError(f"{target}: writing the checkpoint failed: {err.reason}",
+                                       reason=err.reason) from None
         os_error = _as_os_error(err)
         if os_error is None:
             raise

@@ -8,7 +8,9 @@ Runs live in ``<output_dir>/<name>`` (Ray's ``storage_path``/``name``), a local 
 (``s3://bucket/prefix``): a remote one is handed to Ray Train as ``storage_filesystem`` (built by
 :func:`booster.storage.filesystem` from the standard AWS environment, so a custom endpoint works) plus the
 path inside it, and the final checkpoint is named by its URI (``<run dir>/<checkpoint dir name>``), never by
-Ray's scheme-less ``Checkpoint.path``. Checkpoints are reported
+Ray's scheme-less ``Checkpoint.path``. The workers get this process's ``AWS_*`` variables
+(:func:`worker_runtime_env`), so they reach the stores and the storage as the driver does, whatever
+environment the cluster was started with. Checkpoints are reported
 through ``ray.train.report(checkpoint=...)`` and kept by Ray (``keep_checkpoints``).
 ``FailureConfig(max_failures)`` restarts a worker group that lost a worker from the last reported
 checkpoint; ``run_training(cfg, resume=run_dir)`` (CLI ``--resume``) re-runs the same
@@ -27,8 +29,7 @@ import os
 import posixpath
 import tempfile
 from dataclasses import dataclass, field
-from pathlib import Path
-from typing import Any
+from typing import Any, Mapping
 
 from booster import storage
 from booster.errors import ConfigError, UserError
@@ -92,7 +93,7 @@ def train_loop(config: dict[str, Any]) -> None:
             sink.close()  # what the tracking server has not taken yet, sent now (bounded wait)
 
 
-def _read_run_file(run_dir: str | Path) -> dict[str, Any]:
+def _read_run_file(run_dir: str | os.PathLike) -> dict[str, Any]:
     p = storage.join(str(run_dir), RUN_FILE)
     if not storage.exists(p):
         raise UserError(f"{run_dir}: not a training run directory (no {RUN_FILE}); pass the run dir "
@@ -100,7 +101,8 @@ def _read_run_file(run_dir: str | Path) -> dict[str, Any]:
     return json.loads(storage.read_text(p))
 
 
-def reopen_run(run_dir: str | Path, overrides: list[str] | None = None) -> tuple[TrainConfig, str | None, str | None]:
+def reopen_run(run_dir: str | os.PathLike,
+               overrides: list[str] | None = None) -> tuple[TrainConfig, str | None, str | None]:
     """The saved config of a run directory (``overrides`` applied on top) and its MLflow run id and
     tracking URI; the MLflow run is marked RUNNING again, so a resumed run logs into the same run."""
     from booster.config import apply_overrides, parse_config
@@ -119,7 +121,7 @@ def reopen_run(run_dir: str | Path, overrides: list[str] | None = None) -> tuple
     return cfg, run_id, uri
 
 
-def create_run(cfg: TrainConfig, run_dir: str | Path, config_path: str | None,
+def create_run(cfg: TrainConfig, run_dir: str | os.PathLike, config_path: str | None,
                resume_hint: str) -> tuple[str | None, str | None]:
     """Make a new run directory with its run file (config, MLflow run id, tracking URI) and start the
     MLflow run when tracking is on. An existing run is refused, naming how to continue it."""
@@ -148,6 +150,20 @@ def ray_storage(storage_root: str) -> dict[str, Any]:
     return {"storage_path": path, "storage_filesystem": fs}
 
 
+#: the environment that decides how a process reaches object storage: the standard AWS variables
+STORAGE_ENV_PREFIX = "AWS_"
+
+
+def worker_runtime_env(env: Mapping[str, str] | None = None) -> dict[str, Any]:
+    """Ray Train's ``worker_runtime_env``: the ``AWS_*`` variables of this process (``env``, default
+    ``os.environ``), so the workers reach the stores, the fault marker and the run's storage with the same
+    endpoint and credentials as this driver. A cluster joined with ``ray.init(address=...)``, or started
+    before they were set, does not see this shell's environment. The values are secrets: never logged."""
+    env = os.environ if env is None else env
+    env_vars = {k: v for k, v in env.items() if k.startswith(STORAGE_ENV_PREFIX)}
+    return {"env_vars": env_vars} if env_vars else {}
+
+
 def final_checkpoint(run_dir: str, checkpoint) -> str | None:
     """The location of Ray's final checkpoint as a URI or local path: ``<run dir>/<its folder name>``
     (Ray's ``Checkpoint.path`` is the path inside its filesystem, without ``s3://``)."""
@@ -158,7 +174,7 @@ def final_checkpoint(run_dir: str, checkpoint) -> str | None:
 
 def run_training(
     cfg: TrainConfig,
-    resume: str | Path | None = None,
+    resume: str | os.PathLike | None = None,
     config_path: str | None = None,
     overrides: list[str] | None = None,
 ) -> TrainResult:
@@ -204,6 +220,7 @@ def run_training(
             run_config=RunConfig(
                 name=name,
                 **ray_storage(storage_root),
+                worker_runtime_env=worker_runtime_env(),
                 failure_config=FailureConfig(max_failures=cfg.max_failures),
                 checkpoint_config=CheckpointConfig(num_to_keep=cfg.keep_checkpoints),
             ),

@@ -6,11 +6,15 @@ worker, checkpoints written to ``<output_dir>/<name>/checkpoint_XXXXXXXX``, the 
 fail are named, with the reason, and left alone), in the same MLflow run; the loop restores weights,
 optimizer, schedule, sampler position and RNG states, so the result equals an uninterrupted run. Older
 checkpoints beyond ``keep_checkpoints`` are removed after each save has become durable.
+
+``output_dir`` may be a URI (``s3://bucket/prefix``): the run file and every checkpoint are written there
+through :mod:`booster.storage` (a checkpoint's objects uploaded with its manifest last), so a cut-off run on
+object storage resumes from the bucket like a local one.
 """
 
 from __future__ import annotations
 
-from pathlib import Path
+import os
 
 from booster import storage
 from booster.errors import UserError
@@ -19,13 +23,13 @@ from booster.train.config import TrainConfig
 from booster.train.driver import TrainResult
 
 
-def latest_checkpoint(run_dir: str | Path) -> CheckpointScan:
+def latest_checkpoint(run_dir: str | os.PathLike) -> CheckpointScan:
     """The newest complete, verified checkpoint in ``run_dir`` (``.chosen``, ``.name``, ``.step``; None when
     there is none) and the newer folders skipped, with why (``.skipped``, also logged)."""
     return scan_checkpoints(run_dir)
 
 
-def run_local(cfg: TrainConfig | None, config_path: str | None = None, resume: str | Path | None = None,
+def run_local(cfg: TrainConfig | None, config_path: str | None = None, resume: str | os.PathLike | None = None,
               overrides: list[str] | None = None) -> TrainResult:
     from booster.tracking import training as ttrack
     from booster.train.loop import WorkerContext, train_worker
@@ -51,10 +55,7 @@ def run_local(cfg: TrainConfig | None, config_path: str | None = None, resume: s
 
     with ttrack.failed_on_error(run_id, uri):  # a resumed run is RUNNING again
         check_stores(cfg)
-    if "://" in cfg.output_dir:
-        raise UserError(f"output_dir={cfg.output_dir}: local training writes to a local directory; "
-                        "train with Ray (without --local) for s3:// or gs:// storage")
-    run_dir = storage.join(cfg.output_dir, cfg.run_name())
+    run_dir = storage.join(storage.normalize(cfg.output_dir), cfg.run_name())
     if resume is None:
         from booster.train.driver import create_run
 

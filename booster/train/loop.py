@@ -34,15 +34,20 @@ import os
 import tempfile
 import time
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any, Callable
 
 import torch
 import torch.distributed as dist
 from torch.profiler import record_function
 
+from booster import storage
 from booster.losses import total_loss
-from booster.train.checkpoint import load_training_checkpoint, prune_checkpoints, save_training_checkpoint
+from booster.train.checkpoint import (
+    checkpoint_name,
+    load_training_checkpoint,
+    prune_checkpoints,
+    save_training_checkpoint,
+)
 from booster.train.config import TrainConfig
 
 log = logging.getLogger(__name__)
@@ -62,7 +67,7 @@ class WorkerContext:
     report: ReportFn | None = None
     #: rank-0 metric sink, e.g. MLflow (metrics, step)
     log_metrics: Callable[[dict[str, float], int], None] | None = None
-    checkpoint_root: str | None = None  # where local checkpoint dirs are written (default: a temp dir)
+    checkpoint_root: str | None = None  # where checkpoint dirs are written: a folder or a URI (default: a temp dir)
     model_fn: Callable[[TrainConfig], torch.nn.Module] | None = None  # default: booster.models.build_model
     stores: list[Any] | None = None  # already-open stores (tests); default: open cfg.stores
     on_step: Callable[[int, dict[str, float]], None] | None = None  # every step (tests, progress)
@@ -204,11 +209,10 @@ def _maybe_inject_fault(cfg: TrainConfig, step: int, rank: int) -> None:
     """Fault injection for tests: rank ``fail_rank`` dies once at ``fail_at_step`` (marker file)."""
     if cfg.fail_at_step is None or step != cfg.fail_at_step or rank != cfg.fail_rank:
         return
-    marker = Path(cfg.output_dir) / f".fault-injected-{cfg.run_name()}-step{step}"
-    if marker.exists():
+    marker = storage.join(storage.normalize(cfg.output_dir), f".fault-injected-{cfg.run_name()}-step{step}")
+    if storage.exists(marker):  # on the run's storage (s3:// too): a restarted worker elsewhere sees it
         return
-    marker.parent.mkdir(parents=True, exist_ok=True)
-    marker.write_text(str(os.getpid()))
+    storage.write_text(marker, str(os.getpid()))
     log.warning("fault injection: rank %d dies at step %d (%s)", rank, step, cfg.fail_mode)
     if cfg.fail_mode == "exit":
         os._exit(17)
@@ -226,7 +230,7 @@ class _Run:
     stream: Any  # booster.train.data.BatchStream
     device: torch.device
     distributed: bool
-    ckpt_root: Path
+    ckpt_root: str  # a local folder or a URI (s3://...): checkpoints are written through booster.storage
     config_json: str
     extra: dict[str, Any] = field(default_factory=dict)  # written into every checkpoint
 
@@ -266,7 +270,7 @@ def _build_run(cfg: TrainConfig, ctx: WorkerContext) -> _Run:
                 params=params,
                 stream=BatchStream(cfg, ctx.rank, ctx.world_size, stores=ctx.stores), device=ctx.device,
                 distributed=distributed,
-                ckpt_root=Path(ctx.checkpoint_root or tempfile.mkdtemp(prefix="booster-ckpt-")),
+                ckpt_root=storage.normalize(ctx.checkpoint_root or tempfile.mkdtemp(prefix="booster-ckpt-")),
                 config_json=cfg.model_dump_json(indent=2),
                 extra={"mlflow_run_id": ctx.train_run_id} if ctx.train_run_id else {})
 
@@ -414,7 +418,7 @@ def _checkpoint(run: _Run, ctx: WorkerContext, state: TrainState, metrics: dict[
         samplers = gathered
     path = None
     if ctx.rank == 0:
-        path = str(run.ckpt_root / f"checkpoint_{state.step:08d}")
+        path = storage.join(run.ckpt_root, checkpoint_name(state.step))
         save_training_checkpoint(path, run.module, run.optimizer, run.scheduler, state.step, samplers[0],
                                  run.config_json, extra={**run.extra, "samplers": samplers})
     if ctx.report is not None:

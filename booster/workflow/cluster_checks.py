@@ -9,7 +9,7 @@ that join later cannot see the head's disk.
 
 from __future__ import annotations
 
-from pathlib import PurePosixPath
+import posixpath
 from urllib.parse import urlparse
 
 #: set to "1" in the env_vars of every job `booster submit` starts (booster.workflow.submission)
@@ -35,7 +35,7 @@ def tracking_uri_problem(uri: str | None) -> str | None:
 
 def output_dir_problem(output_dir: str) -> str | None:
     """Why ``output_dir`` (as written in the workflow or ``--set``) cannot serve a multi-node run, or None."""
-    if "://" in output_dir or PurePosixPath(output_dir).is_absolute() or output_dir.startswith("~"):
+    if "://" in output_dir or posixpath.isabs(output_dir) or output_dir.startswith("~"):
         return None
     return (f"output_dir {output_dir!r} is relative: each node (and a submitted job) would resolve it in its own "
             "working directory; set an absolute path on a filesystem every node mounts, "

@@ -18,13 +18,16 @@ plain rows.
 
 from __future__ import annotations
 
+import io
 import math
+import os
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Any
 
+from booster import storage
 from booster import tracking as T
 from booster.errors import UserError
+from booster.storage.location import local_or_uri
 from booster.workflow import paper_tables as P
 
 #: shown unless ``metrics`` says otherwise (``["all"]`` keeps every logged metric)
@@ -175,14 +178,16 @@ def build_paper_tables(records: list[Record], published: list[P.PublishedValue],
     return out
 
 
-def bar_charts(df, out_dir: Path) -> list[Path]:
-    """One PNG per benchmark: a panel per metric, bars = arms (grouped by table group)."""
+def bar_charts(df, out_dir: str | os.PathLike) -> list:
+    """One PNG per benchmark: a panel per metric, bars = arms (grouped by table group), written under
+    ``out_dir`` (a local path or a URI); their locations (:func:`~booster.storage.location.local_or_uri`: a
+    ``pathlib.Path`` for a local file, the URI for a remote one)."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    out_dir.mkdir(parents=True, exist_ok=True)
+    storage.makedirs(out_dir)
     paths = []
     for bench, sub in df.groupby("benchmark"):
         rank = {m: i for i, m in enumerate(DEFAULT_METRICS)}
@@ -205,10 +210,12 @@ def bar_charts(df, out_dir: Path) -> list[Path]:
             ax.set_title(f"{bench}: {metric}", fontsize=9)
             ax.set_ylabel(metric + (" (px)" if metric == "epe" else " (%)"), fontsize=8)
         fig.tight_layout()
-        p = out_dir / f"{bench.replace('/', '_')}.png"
-        fig.savefig(p, dpi=110)
+        p = storage.join(out_dir, f"{bench.replace('/', '_')}.png")
+        png = io.BytesIO()
+        fig.savefig(png, format="png", dpi=110)
         plt.close(fig)
-        paths.append(p)
+        storage.write_bytes(p, png.getvalue())
+        paths.append(local_or_uri(p))
     return paths
 
 
@@ -221,11 +228,13 @@ def refuse_unfinished(parent, allow_partial: bool) -> None:
                         "would be partial; wait for it / rerun the workflow, or pass --allow-partial")
 
 
-def compare(experiment: str, *, tracking_uri: str | None = None, out_dir: str | Path | None = None,
+def compare(experiment: str, *, tracking_uri: str | None = None, out_dir: str | os.PathLike | None = None,
             workflow_run_id: str | None = None, metrics: list[str] | None = None,
             allow_partial: bool = False) -> dict[str, Any]:
     """Build the tables (Markdown + CSV) and charts; returns {"markdown", "frame", "paper_tables", "csv", "charts",
-    "workflow_run"} (``paper_tables``: :func:`build_paper_tables`, plain data).
+    "workflow_run"} (``paper_tables``: :func:`build_paper_tables`, plain data). With ``out_dir`` (a local path
+    or a URI) ``tables.md``, ``tables.csv`` and ``charts/<benchmark>.png`` are written there; ``csv`` and
+    ``charts`` are their locations (a ``pathlib.Path`` locally, else the URI).
     Refuses a workflow run that is not FINISHED unless ``allow_partial`` (:func:`refuse_unfinished`)."""
     client = T.get_client(tracking_uri)
     records, parent = collect_records(client, experiment, workflow_run_id)
@@ -245,10 +254,10 @@ def compare(experiment: str, *, tracking_uri: str | None = None, out_dir: str | 
     result: dict[str, Any] = {"markdown": md, "frame": df, "paper_tables": papers, "workflow_run": parent.info.run_id,
                               "charts": []}
     if out_dir is not None:
-        out = Path(out_dir)
-        out.mkdir(parents=True, exist_ok=True)
-        (out / "tables.md").write_text(md)
-        df.to_csv(out / "tables.csv", index=False)
-        result["csv"] = out / "tables.csv"
-        result["charts"] = bar_charts(df, out / "charts")
+        out = storage.normalize(out_dir)
+        storage.makedirs(out)
+        storage.write_text(storage.join(out, "tables.md"), md)
+        storage.write_text(storage.join(out, "tables.csv"), df.to_csv(index=False))
+        result["csv"] = local_or_uri(storage.join(out, "tables.csv"))
+        result["charts"] = bar_charts(df, storage.join(out, "charts"))
     return result

@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import logging
+import os
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import IO, Any, Iterable
 
 
@@ -66,8 +66,11 @@ class StageContext:
         for k, v in tags.items():
             client.set_tag(self.run_id, k, str(v))
 
-    def log_artifact(self, path: str | Path, artifact_path: str | None = None) -> None:
+    def log_artifact(self, path: str | os.PathLike, artifact_path: str | None = None) -> None:
+        """Log the file at ``path`` (a local path or a URI) as an artifact of the stage's run."""
         client = self._client()
         if client is None:
             return
-        client.log_artifact(self.run_id, str(path), artifact_path)
+        from booster.tracking.lineage import log_remote_artifact
+
+        log_remote_artifact(client, self.run_id, path, artifact_path)

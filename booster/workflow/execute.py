@@ -20,7 +20,6 @@ import tempfile
 import time
 import traceback
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any
 
 from booster import storage
@@ -79,17 +78,17 @@ class _StageLog:
     def start(self, resume: bool) -> None:
         """A resumed remote stage continues the log it uploaded before."""
         if self.remote and resume and storage.exists(self.location):
-            Path(self.local).write_bytes(storage.read_bytes(self.location))
+            storage.write_bytes(self.local, storage.read_bytes(self.location))
 
     def publish(self) -> None:
         """Upload a remote log (a local one is already in place)."""
-        if self.remote and os.path.exists(self.local):
-            storage.write_bytes(self.location, Path(self.local).read_bytes())
+        if self.remote and storage.exists(self.local):
+            storage.write_bytes(self.location, storage.read_bytes(self.local))
 
     def cleanup(self) -> None:
         if self.remote:
-            with contextlib.suppress(OSError):
-                os.unlink(self.local)
+            with contextlib.suppress(storage.StorageError):
+                storage.remove(self.local)
 
 
 def execute_stage(payload: StagePayload) -> dict[str, Any]:
@@ -117,7 +116,7 @@ def execute_stage(payload: StagePayload) -> dict[str, Any]:
             {"run_id": payload.run_id, "pid": os.getpid(), "host": socket.gethostname(), "started": t0},
         )
         stage_log.start(resume)
-        with open(log_path, "a", buffering=1) as log:
+        with storage.local_path(log_path).open("a", buffering=1) as log:
             handler = logging.StreamHandler(log)
             handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(name)s: %(message)s"))
             root = logging.getLogger()
@@ -178,8 +177,8 @@ def execute_stage(payload: StagePayload) -> dict[str, Any]:
     except BaseException as err:  # noqa: BLE001 - reported, never swallowed silently
         tb = traceback.format_exc()
         try:
-            os.makedirs(os.path.dirname(log_path), exist_ok=True)
-            with open(log_path, "a") as log:
+            storage.makedirs(storage.parent(log_path))
+            with storage.local_path(log_path).open("a") as log:
                 log.write(tb)
             stage_log.publish()
         except (OSError, storage.StorageError):

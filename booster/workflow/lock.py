@@ -7,8 +7,9 @@ second runner's stage fails at once with a message naming the holder, and rerunn
 finishes is a cache hit.
 
 * A local output: an exclusive, non-blocking ``flock`` on the file ``<stage dir>.lock``, holding the
-  holder's pid, host, workflow and start time. The kernel drops a ``flock`` when its process dies, so a
-  killed runner never leaves a stale lock. Where ``fcntl`` is missing (Windows), no lock is taken.
+  holder's pid, host, workflow and start time (:func:`booster.storage.lock.try_flock`). The kernel drops a
+  ``flock`` when its process dies, so a killed runner never leaves a stale lock. Where ``fcntl`` is missing
+  (Windows), no lock is taken.
 * A remote output (``s3://``, ``gs://``: no flock there): a :class:`booster.storage.Lease` on the folder
   ``<stage dir>.lock`` with a time to live of :data:`LEASE_TTL_S`, renewed by a thread every
   :data:`RENEW_EVERY_S` while the stage runs. A runner that died leaves a lease that expires; the next
@@ -31,6 +32,7 @@ import threading
 import time
 
 from booster import storage
+from booster.storage.lock import try_flock
 
 log = logging.getLogger(__name__)
 
@@ -57,23 +59,12 @@ class StageLock:
     def acquire(self, workflow: str, stage_id: str) -> str | None:
         if self.remote:
             return self._acquire_lease(workflow, stage_id)
-        try:
-            import fcntl
-        except ImportError:  # pragma: no cover - not POSIX
-            return None
-        local = storage.local_path(self.path)
-        local.parent.mkdir(parents=True, exist_ok=True)
-        fd = os.open(local, os.O_RDWR | os.O_CREAT, 0o644)
-        try:
-            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
-            os.close(fd)
-            return f"its output is being produced by another runner ({self._holder()}); " \
-                   "rerun when that one has finished (the stage will then be a cache hit)"
-        os.ftruncate(fd, 0)
         info = {"pid": os.getpid(), "host": socket.gethostname(), "workflow": workflow, "stage": stage_id,
                 "started": time.strftime("%Y-%m-%d %H:%M:%S %Z")}
-        os.write(fd, json.dumps(info).encode())
+        fd = try_flock(self.path, json.dumps(info).encode())
+        if fd is None:
+            return f"its output is being produced by another runner ({self._holder()}); " \
+                   "rerun when that one has finished (the stage will then be a cache hit)"
         self._fd = fd
         return None
 
@@ -100,8 +91,8 @@ class StageLock:
 
     def _holder(self) -> str:
         try:
-            info = json.loads(storage.local_path(self.path).read_text() or "{}")
-        except (OSError, ValueError):
+            info = json.loads(storage.read_text(self.path) or "{}")
+        except (storage.StorageError, ValueError):
             info = {}
         if not info:
             return f"lock {self.path}"

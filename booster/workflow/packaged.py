@@ -9,31 +9,35 @@ the packaged ``demo.yaml`` when no such file exists where the argument points.
 
 from __future__ import annotations
 
+import os
 from importlib import resources
-from pathlib import Path
 
+from booster import storage
 from booster.errors import ConfigError
 
 PACKAGE = "booster.workflows"
 FOLDER = "workflows"  # the checkout-relative folder an argument may name
 
 
-def packaged_workflows() -> dict[str, Path]:
+def packaged_workflows() -> dict[str, str]:
     """name (file stem) -> path of every workflow shipped with the package."""
     root = resources.files(PACKAGE)
-    return {p.name.removesuffix(".yaml"): Path(str(p)) for p in root.iterdir() if p.name.endswith(".yaml")}
+    return {p.name.removesuffix(".yaml"): str(p) for p in root.iterdir() if p.name.endswith(".yaml")}
 
 
-def resolve_workflow_file(arg: str | Path) -> Path:
-    """The file ``arg`` names: an existing path, else a packaged workflow by name (see module doc).
+def resolve_workflow_file(arg: str | os.PathLike) -> str:
+    """The file ``arg`` names: an existing file (a local path or a URI, :mod:`booster.storage`), else a packaged
+    workflow by name (see module doc).
 
     Raises ConfigError naming the argument and the packaged names when neither exists."""
-    path = Path(arg)
-    if path.is_file():
-        return path
+    loc = os.fspath(arg)
+    if loc and storage.exists(loc) and not storage.is_dir(loc):
+        return loc
     shipped = packaged_workflows()
-    bare = path.parent in (Path("."), Path(FOLDER))
-    name = path.name.removesuffix(".yaml")
+    parts = [p for p in loc.split("/") if p not in ("", ".")]
+    bare = not storage.is_remote(loc) and not loc.startswith("/") and (
+        len(parts) == 1 or (len(parts) == 2 and parts[0] == FOLDER))
+    name = parts[-1].removesuffix(".yaml") if parts else ""
     if bare and name in shipped:
         return shipped[name]
     raise ConfigError(f"workflow file not found: {arg} (pass a YAML path or a packaged workflow: "

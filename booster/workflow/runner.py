@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import os
 import time
-from pathlib import Path
 from typing import Callable
 
 from booster import storage
@@ -28,16 +27,17 @@ __all__ = ["RunSummary", "StageResult", "drive", "last_progress_line", "run_work
 HEARTBEAT_S = 20.0
 
 
-def last_progress_line(log_path: str | Path, tail_bytes: int = 4096, width: int = 150) -> str:
-    """The newest progress fragment of a stage log: the text after the last newline or carriage return
-    (tqdm redraws its bar with ``\r``), stripped and cut to ``width``; "" when there is no log yet."""
+def last_progress_line(log_path: str | os.PathLike, tail_bytes: int = 4096, width: int = 150) -> str:
+    """The newest progress fragment of a local stage log: the text after the last newline or carriage return
+    (tqdm redraws its bar with ``\r``), stripped and cut to ``width``; "" when there is no log yet (or the
+    log is on object storage, where a running stage's log is not yet uploaded)."""
     try:
-        with open(log_path, "rb") as f:
+        with storage.local_path(log_path).open("rb") as f:
             f.seek(0, os.SEEK_END)
             size = f.tell()
             f.seek(max(0, size - tail_bytes))
             text = f.read().decode("utf-8", errors="replace")
-    except OSError:
+    except (OSError, storage.StorageError):
         return ""
     pieces = [p.strip() for p in text.replace("\r", "\n").split("\n")]
     pieces = [p for p in pieces if p]

@@ -28,9 +28,9 @@ A string ``"${v}"`` is replaced by the var ``v`` (typed); ``"x-${v}"`` by string
 from __future__ import annotations
 
 import json
+import os
 import re
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any
 
 from pydantic import Field, field_validator
@@ -109,7 +109,7 @@ class ResolvedStage:
 
 @dataclass
 class Workflow:
-    path: Path
+    path: str  # the workflow file: a local path, a URI or a packaged workflow's file
     spec: WorkflowSpec
     stages: dict[str, ResolvedStage]  # in topological order
     sets: list[str]
@@ -202,8 +202,8 @@ def resolve_document(doc: dict[str, Any], sets: list[str], source: str) -> dict[
     return body
 
 
-def load_workflow(path: str | Path, sets: list[str] | None = None) -> Workflow:
-    """Read, override, validate and order a workflow file (a path, or a packaged workflow's name: see
+def load_workflow(path: str | os.PathLike, sets: list[str] | None = None) -> Workflow:
+    """Read, override, validate and order a workflow file (a local path or a URI, or a packaged workflow's name: see
     :mod:`booster.workflow.packaged`); compute every stage's output key."""
     path = resolve_workflow_file(path)
     sets = list(sets or [])

@@ -14,16 +14,16 @@ from __future__ import annotations
 import contextlib
 import os
 import tempfile
-from pathlib import Path
 from typing import Iterator
 
 from booster import storage
 
 
-def download_tree(location: str, local_dir: str | Path) -> Path:
-    """Every file under ``location`` copied to the same relative path under ``local_dir``."""
-    dst = Path(local_dir)
-    dst.mkdir(parents=True, exist_ok=True)
+def download_tree(location: str, local_dir: str | os.PathLike) -> os.PathLike:
+    """Every file under ``location`` copied to the same relative path under ``local_dir``; that folder (a
+    ``pathlib.Path``)."""
+    dst = storage.local_path(local_dir)
+    storage.makedirs(dst)
     for e in storage.list_dir(location):
         src = storage.join(location, e.name)
         if e.is_dir:
@@ -33,34 +33,36 @@ def download_tree(location: str, local_dir: str | Path) -> Path:
     return dst
 
 
-def upload_tree(local_dir: str | Path, location: str) -> int:
+def upload_tree(local_dir: str | os.PathLike, location: str) -> int:
     """Every file under ``local_dir`` written to the same relative path under ``location``; the count."""
     n = 0
-    root = Path(local_dir)
+    root = str(storage.local_path(local_dir))
     for dirpath, _, files in os.walk(root):
-        rel = Path(dirpath).relative_to(root)
+        rel = os.path.relpath(dirpath, root)
+        parts = [] if rel == os.curdir else rel.split(os.sep)
         for name in sorted(files):
-            storage.write_bytes(storage.join(location, *rel.parts, name), (Path(dirpath) / name).read_bytes())
+            storage.write_bytes(storage.join(location, *parts, name), storage.read_bytes(os.path.join(dirpath, name)))
             n += 1
     return n
 
 
 @contextlib.contextmanager
-def local_input(location: str) -> Iterator[Path]:
+def local_input(location: str) -> Iterator[os.PathLike]:
+    """A local folder (``pathlib.Path``) holding the files of ``location``."""
     if not storage.is_remote(location):
         yield storage.local_path(location)
         return
     with tempfile.TemporaryDirectory(prefix="booster-in-") as tmp:
-        yield download_tree(location, Path(tmp) / storage.basename(location))
+        yield download_tree(location, os.path.join(tmp, storage.basename(location)))
 
 
 @contextlib.contextmanager
-def local_output(location: str) -> Iterator[Path]:
+def local_output(location: str) -> Iterator[os.PathLike]:
+    """A local folder (``pathlib.Path``) whose files end up at ``location`` when the block succeeds."""
     if not storage.is_remote(location):
-        path = storage.local_path(location)
-        path.mkdir(parents=True, exist_ok=True)
-        yield path
+        storage.makedirs(location)
+        yield storage.local_path(location)
         return
     with tempfile.TemporaryDirectory(prefix="booster-out-") as tmp:
-        yield Path(tmp)
+        yield storage.local_path(tmp)
         upload_tree(tmp, location)

@@ -1,8 +1,14 @@
 """On a real two-node Ray cluster on this machine (tests/infra/local_cluster.py: head + a second
 `ray start --address` node with its own agent ports, stopped by process group, never `ray stop`):
 
-* `booster submit` of the demo workflow with a stage pinned to the second node keeps its MLflow tracking
-  (an HTTP `mlflow server`), writes no SQLite file, and `booster compare` reads the table back over HTTP;
+* issue 29, test 1: `booster submit` of the demo workflow at `tiny` scale with `output_dir=s3://bucket/run`
+  (a moto server) and tracking on an `mlflow server --app-name basic-auth` whose artifacts are proxied to
+  the same bucket; the S3 keys and the tracking credentials exist only in the submitting shell, so the job
+  has them only because `booster submit` forwarded them, and the password is in no output or log. Stages
+  pinned to the second node run there (Ray's state API). Every stage's outputs, the model and the
+  LoggedModel's files land in the bucket, nothing is written under the checkout (nor under Ray's unpacked
+  copy of it, the job's working dir), a second submit serves every stage from cache, and `booster compare`
+  prints the tables from the server;
 * multi-node runs refuse a SQLite tracking URI and a relative output_dir before writing anything;
 * `booster generate`, its CPU stages pinned to the second node, survives losing that node's raylet mid-job:
   once a replacement node joins, the same job finishes through Ray's retries, and the store equals an
@@ -17,15 +23,26 @@ import signal
 import subprocess
 import sys
 import time
+import urllib.request
 from pathlib import Path
+from urllib.parse import urlparse
 
 import numpy as np
 import pytest
 
 from tests.infra.local_cluster import MlflowServer, TwoNodeCluster
+from tests.storage_fixtures import bucket_keys
 
 ROOT = Path(__file__).resolve().parents[2]
 pytestmark = [pytest.mark.slow, pytest.mark.ray]
+
+PASSWORD = "pw-Hk29-never-shown"
+STAGES = ("synthetic", "diffmfs", "real_raw", "real", "train", "eval_booster", "eval_booster_real", "eval_sgbm")
+#: folders left out of "what is under the checkout": written by the tools running the tests, never by a job:
+#: git's own (.git, others commit), the installed env (.venv), CPython's bytecode (__pycache__, any import
+#: writes it), pytest's cache (.pytest_cache), hypothesis' example database (.hypothesis, the property tests of
+#: the same session) and ruff's cache (.ruff_cache)
+TOOL_FOLDERS = frozenset({".git", ".venv", "__pycache__", ".pytest_cache", ".hypothesis", ".ruff_cache"})
 
 
 def _booster(*args: str) -> list[str]:
@@ -37,6 +54,18 @@ def _sqlite_files(*roots: Path) -> set[Path]:
     for r in roots:
         if r.is_dir():
             found |= {p for p in r.rglob("*.db") if p.is_file()} | {p for p in r.rglob("*.sqlite") if p.is_file()}
+    return found
+
+
+def _paths_under(root: Path) -> set[str]:
+    """Every file and folder under ``root`` as a relative path, the :data:`TOOL_FOLDERS` left out. A misplaced
+    output always shows here as a new path: stage outputs, run folders and SQLite stores are named by a fresh
+    content key or run id, never an existing file."""
+    found = set()
+    for here, folders, files in os.walk(root):
+        folders[:] = [f for f in folders if f not in TOOL_FOLDERS]
+        rel = Path(here).relative_to(root)
+        found |= {str(rel / name) for name in (*folders, *files)}
     return found
 
 
@@ -80,48 +109,104 @@ def _work_on_second_node(gcs: str, dashboard: str, env: dict) -> dict:
         "                      filters=[('node_id', '=', nid), ('state', '=', 'ALIVE')])]"))
 
 
+def _job_api(cl: TwoNodeCluster, path: str) -> dict:
+    """GET ``path`` of the cluster's job REST API with the cluster's token (cheaper than a `ray job` CLI call a
+    poll). A job's answer holds its runtime env, credentials included: read fields from it, never print it."""
+    token = (cl.root / "home" / ".ray" / "auth_token").read_text().strip()
+    req = urllib.request.Request(cl.dashboard + path, headers={"Authorization": f"Bearer {token}"})
+    with urllib.request.urlopen(req, timeout=60) as answer:
+        return json.loads(answer.read())
+
+
+def _submit_and_wait(cl: TwoNodeCluster, env: dict, job_id: str, entrypoint: list[str],
+                     timeout: float = 1200) -> tuple[str, str, str]:
+    """`booster submit --no-wait` of ``entrypoint`` as ``job_id``, from the checkout (its default runtime env
+    ships the checkout as the job's working dir); wait for the job to end. Returns (what submit printed, the
+    job's last status, the job's logs)."""
+    argv = _booster("submit", "--address", cl.dashboard, "--submission-id", job_id, "--no-wait", "--", *entrypoint)
+    for _ in range(20):  # the job server can answer before the head's job agent does
+        submit = subprocess.run(argv, cwd=ROOT, env=env, capture_output=True, text=True, timeout=300)
+        said = submit.stdout + submit.stderr
+        if submit.returncode == 0 or "No available agent" not in said:
+            break
+        time.sleep(3)
+    assert submit.returncode == 0, said[-3000:]
+    deadline = time.time() + timeout
+    while (status := _job_api(cl, f"/api/jobs/{job_id}")["status"]) not in ("SUCCEEDED", "FAILED", "STOPPED"):
+        if time.time() > deadline:
+            break
+        time.sleep(3)
+    return said, status, _job_api(cl, f"/api/jobs/{job_id}/logs")["logs"]
+
+
+def _key_of(artifact_uri: str) -> str:
+    """The bucket key under which the server (``--artifacts-destination s3://bucket/mlflow``) keeps a proxied
+    ``mlflow-artifacts:/...`` location."""
+    assert artifact_uri.startswith("mlflow-artifacts:"), artifact_uri
+    return "mlflow/" + urlparse(artifact_uri).path.lstrip("/")
+
+
 @pytest.mark.timeout(1500)
-def test_submitted_demo_keeps_its_tracking_on_two_nodes(tmp_path):
+def test_submitted_demo_on_s3_keeps_its_tracking_on_two_nodes(s3_bucket, s3_env, tmp_path, monkeypatch):
     from mlflow import MlflowClient
 
     from booster import tracking as T
 
-    shared = tmp_path / "shared"  # stands for the filesystem every node mounts
-    before = _sqlite_files(ROOT)
-    with MlflowServer(tmp_path / "mlflow").start() as server, TwoNodeCluster(head_cpus=2, second_cpus=2) as cl:
-        cl.start()
-        env = {**cl.env, "MLFLOW_TRACKING_URI": server.uri, "PYTHONPATH": str(ROOT)}
+    bucket = s3_bucket.removeprefix("s3://")
+    aws = {k: v for k, v in os.environ.items() if k.startswith("AWS_")}  # s3_env: the moto server's
+    auth_ini = tmp_path / "basic_auth.ini"
+    auth_ini.write_text(f"[mlflow]\ndefault_permission = READ\ndatabase_uri = sqlite:///{tmp_path / 'auth.db'}\n"
+                        f"admin_username = admin\nadmin_password = {PASSWORD}\n")
+    server = MlflowServer(tmp_path / "mlflow", app_name="basic-auth", artifacts=f"{s3_bucket}/mlflow",
+                          env={**aws, "MLFLOW_S3_ENDPOINT_URL": s3_env, "MLFLOW_AUTH_CONFIG_PATH": str(auth_ini),
+                               "MLFLOW_FLASK_SERVER_SECRET_KEY": "test-secret-key"})
+    # The nodes have no S3 key and no tracking login: the job gets them only from `booster submit`.
+    node_env = {k: v for k, v in os.environ.items() if not k.startswith(("AWS_", "MLFLOW_"))}
+    checkout_before = _paths_under(ROOT)
+    shown: list[str] = []  # everything the commands and the jobs printed: the password is in none of it
+    with server, TwoNodeCluster(head_cpus=2, second_cpus=2) as cl:
+        server.start(timeout=240)  # before the nodes: a head's raylet that cannot register in 30 s gives up
+        cl.start(base_env=node_env)
+        login = {"MLFLOW_TRACKING_URI": server.uri, "MLFLOW_TRACKING_USERNAME": "admin",
+                 "MLFLOW_TRACKING_PASSWORD": PASSWORD}
+        env = {**cl.env, **aws, **login, "PYTHONPATH": str(ROOT)}  # the submitting shell
+        for k, v in login.items():  # and this process's MlflowClient
+            monkeypatch.setenv(k, v)
+        run = ["python", "-m", "booster.cli", "workflow", "run", "workflows/demo.yaml", "--set", "scale=tiny",
+               "--set", f"output_dir={s3_bucket}/run",
+               "--set", "stages.synthetic.resources.custom.second_node=0.5",
+               "--set", "stages.eval_sgbm.resources.custom.second_node=0.5"]
         job_id = f"booster-2n-{os.getpid()}-{int(time.time())}"
-        sets = ["--set", "scale=tiny", "--set", f"output_dir={shared}",
-                "--set", "stages.synthetic.resources.custom.second_node=0.5",
-                "--set", "stages.eval_sgbm.resources.custom.second_node=0.5"]
-        submit = subprocess.run(
-            _booster("submit", "--address", cl.dashboard, "--submission-id", job_id, "--no-wait", "--",
-                     "python", "-m", "booster.cli", "workflow", "run", "workflows/demo.yaml", *sets),
-            cwd=ROOT, env=env, capture_output=True, text=True, timeout=300)
-        for _ in range(20):  # the job server can answer before the head's job agent does
-            if submit.returncode == 0 or "No available agent" not in submit.stdout + submit.stderr:
-                break
-            time.sleep(3)
-            submit = subprocess.run(submit.args, cwd=ROOT, env=env, capture_output=True, text=True, timeout=300)
-        assert submit.returncode == 0, (submit.stdout + submit.stderr)[-3000:]
-        status = ""
-        deadline = time.time() + 1200
-        while time.time() < deadline:
-            status = cl.ray("job", "status", "--address", cl.dashboard, job_id, timeout=60).stdout.upper()
-            if any(w in status for w in ("SUCCEEDED", "FAILED", "STOPPED")):
-                break
-            time.sleep(5)
-        logs = cl.ray("job", "logs", "--address", cl.dashboard, job_id, timeout=60).stdout
+        said, status, logs = _submit_and_wait(cl, env, job_id, run)
+        shown += [said, logs]
         print(logs[-6000:])
-        assert "SUCCEEDED" in status, f"{status[-300:]}\n{logs[-5000:]}"
+        assert status == "SUCCEEDED", f"{status}\n{logs[-5000:]}"
+        for sid in STAGES:
+            assert f"✓ {sid} ran" in logs, logs[-3000:]
         placed = _node_of_stage_tasks(cl.gcs, cl.dashboard, cl.env)
         print("stage tasks ran on:", placed)
         assert placed == {"second", "head"}, placed
 
+        # every stage's outputs are in the bucket
+        keys = bucket_keys(s3_env, bucket)
+        done = {k.split("/")[2] + "/" + k.split("/")[3] for k in keys
+                if k.startswith("run/stages/") and k.endswith("/DONE.json")}
+        assert len(done) == len(STAGES), done  # one output per stage (the evaluations differ in config)
+        assert any(k.startswith("run/stages/train/") and k.endswith("model.safetensors") for k in keys)
+        assert any(k.startswith("run/stages/ingest_source/") and k.endswith("manifest.json") for k in keys)
+        assert "run/index/demo.json" in keys
+
+        # a second submit of the same workflow serves every stage from cache
+        said, status, again = _submit_and_wait(cl, env, f"{job_id}-again", run)
+        shown += [said, again]
+        print(again[-1500:])
+        assert status == "SUCCEEDED", f"{status}\n{again[-5000:]}"
+        for sid in STAGES:
+            assert f"= {sid} cached" in again and f"✓ {sid} ran" not in again, again[-3000:]
+
         # refusals: the same cluster, a SQLite URI / a relative output_dir -> exit 2 before writing
         bad = subprocess.run(_booster("workflow", "run", "smoke", "--set", "scale=tiny",
-                                      "--set", f"output_dir={shared}"),
+                                      "--set", f"output_dir={s3_bucket}/refused"),
                              cwd=tmp_path,
                              env={**env, "RAY_ADDRESS": cl.gcs, "MLFLOW_TRACKING_URI": f"sqlite:///{tmp_path}/x.db"},
                              capture_output=True, text=True, timeout=300)
@@ -130,18 +215,25 @@ def test_submitted_demo_keeps_its_tracking_on_two_nodes(tmp_path):
                              cwd=tmp_path, env={**env, "RAY_ADDRESS": cl.gcs}, capture_output=True, text=True,
                              timeout=300)
         assert rel.returncode == 2 and "output_dir 'runs/workflows' is relative" in rel.stderr, rel.stderr[-2000:]
+        shown += [bad.stdout, bad.stderr, rel.stdout, rel.stderr]
         assert not (tmp_path / "x.db").exists() and not (tmp_path / "runs").exists()
 
-        # the tracking server holds the workflow run, its stage runs and their artifacts
+        # the tracking server holds both workflow runs, their stage runs and their artifacts
         client = MlflowClient(server.uri)
         exp = client.get_experiment_by_name("booster-demo")
-        runs = client.search_runs([exp.experiment_id], "", max_results=200)
-        parents = [r for r in runs if T.PARENT_RUN_TAG not in r.data.tags and r.data.tags.get(T.TAG_WORKFLOW) == "demo"]
-        assert len(parents) == 1 and parents[0].info.status == "FINISHED"
-        kids = {r.data.tags.get(T.TAG_STAGE_ID): r for r in runs
-                if r.data.tags.get(T.PARENT_RUN_TAG) == parents[0].info.run_id}
-        assert {"synthetic", "diffmfs", "real", "train", "eval_booster", "eval_sgbm"} <= set(kids), sorted(kids)
-        assert all(r.info.status == "FINISHED" for r in kids.values())
+        runs = client.search_runs([exp.experiment_id], "", max_results=500)
+        parents = sorted((r for r in runs if T.PARENT_RUN_TAG not in r.data.tags
+                          and r.data.tags.get(T.TAG_WORKFLOW) == "demo"), key=lambda r: r.info.start_time)
+        assert len(parents) == 2 and all(p.info.status == "FINISHED" for p in parents), parents
+        kids, cached = ({r.data.tags.get(T.TAG_STAGE_ID): r for r in runs
+                         if r.data.tags.get(T.PARENT_RUN_TAG) == p.info.run_id} for p in parents)
+        assert set(STAGES) <= set(kids) and set(cached) == set(kids), (sorted(kids), sorted(cached))
+        assert all(r.info.status == "FINISHED" for r in [*kids.values(), *cached.values()])
+        assert all(r.data.tags[T.TAG_CACHE_HIT] == "false" for r in kids.values())
+        assert all(r.data.tags[T.TAG_OUTPUT_DIR].startswith(f"{s3_bucket}/run/stages/") for r in kids.values())
+        for sid, r in cached.items():  # each cache hit names the first submit's stage run that produced it
+            assert r.data.tags[T.TAG_CACHE_HIT] == "true", sid
+            assert r.data.tags[T.TAG_CACHED_FROM] == kids[sid].info.run_id, sid
         assert kids["train"].info.artifact_uri.startswith("mlflow-artifacts:"), kids["train"].info.artifact_uri
         all_exps = [e.experiment_id for e in client.search_experiments()]
         evals = client.search_runs(all_exps, f"tags.`{T.TAG_STAGE}` = 'evaluate'", max_results=100)
@@ -149,30 +241,55 @@ def test_submitted_demo_keeps_its_tracking_on_two_nodes(tmp_path):
         for r in evals:  # per-image tables and protocol, uploaded through the server
             arts = {a.path for a in client.list_artifacts(r.info.run_id)}
             assert {"per_image.parquet", "protocol.json"} <= arts, (r.info.run_name, arts)
-        assert any((tmp_path / "mlflow" / "artifacts").rglob("*")), "no artifact reached the server's store"
         sgbm_stage = kids["eval_sgbm"].info.run_id  # the SGBM baseline's evaluation runs sit inside the workflow run
         sgbm_runs = client.search_runs(all_exps, f"tags.`booster.workflow_stage_run` = '{sgbm_stage}'")
         assert sgbm_runs and all(r.data.tags[T.PARENT_RUN_TAG] == sgbm_stage for r in sgbm_runs)
         with_model = client.search_runs(all_exps, f"tags.`{T.TAG_LOGGED_MODEL}` != ''")
         trained = [r for r in with_model if r.data.tags.get(T.TAG_CHECKPOINT)]  # training runs (evaluations carry
-        assert trained, "no run logged its model as a LoggedModel"  # the id of the model they evaluated, too)
+        assert len(trained) == 1, trained  # the id of the model they evaluated, too)
         model = client.get_logged_model(trained[0].data.tags[T.TAG_LOGGED_MODEL])
         assert model.source_run_id == trained[0].info.run_id
         evaluated = {r.data.tags[T.TAG_LOGGED_MODEL] for r in with_model if not r.data.tags.get(T.TAG_CHECKPOINT)}
         assert evaluated <= {r.data.tags[T.TAG_LOGGED_MODEL] for r in trained}  # each names a trained model
-        assert all(r.data.tags.get(T.TAG_GIT_COMMIT) for r in [parents[0], *kids.values()])
+        assert all(r.data.tags.get(T.TAG_GIT_COMMIT) for r in [*parents, *kids.values()])
+        # written on both nodes as the forwarded login (this test runs as another user)
+        assert {r.data.tags.get(T.TAG_USER) for r in [*parents, *kids.values(), *trained, *evals]} == {"admin"}
 
-        # booster compare reads the table back over HTTP
+        # the server keeps those artifacts in the bucket: the run's model, the LoggedModel's files, the tables
+        keys = bucket_keys(s3_env, bucket)
+        assert f"{_key_of(trained[0].info.artifact_uri)}/model/model.safetensors" in keys, keys
+        model_keys = [k for k in keys if k.startswith(_key_of(model.artifact_location) + "/")]
+        assert any(k.endswith("model.safetensors") for k in model_keys), model_keys
+        for r in evals:
+            assert f"{_key_of(r.info.artifact_uri)}/per_image.parquet" in keys, r.info.run_name
+        assert not [k for k in keys if k.startswith("refused/")]
+        print(f"{len(keys)} keys in {s3_bucket}:\n" + "\n".join(keys))
+
+        # booster compare, run in the checkout, prints the tables from the server
         cmp_out = subprocess.run(_booster("compare", "booster-demo", "--tracking-uri", server.uri,
                                           "--out", str(tmp_path / "report")),
-                                 cwd=tmp_path, env=env, capture_output=True, text=True, timeout=300)
+                                 cwd=ROOT, env=env, capture_output=True, text=True, timeout=300)
+        shown += [cmp_out.stdout, cmp_out.stderr]
         print(cmp_out.stdout[-3000:])
         assert cmp_out.returncode == 0, cmp_out.stderr[-3000:]
         assert "BooSTer (small)" in cmp_out.stdout and "SGBM" in cmp_out.stdout
 
-    # no SQLite store was written anywhere but the server's own backend
-    after = _sqlite_files(ROOT, tmp_path)
-    assert after - before - {server.db} == set(), sorted(map(str, after - before))
+        # nothing under the checkout, nor under Ray's unpacked copy of it where the jobs ran (every path of a
+        # copy is one of the checkout's), and the password in no output and no log of either node
+        checkout_after = _paths_under(ROOT)
+        assert checkout_after - checkout_before == set(), sorted(checkout_after - checkout_before)
+        copies = [p for d in cl.root.rglob("working_dir_files") for p in d.iterdir()
+                  if p.is_dir() and p.name.startswith("_ray_pkg_")]  # not the zip's lock file beside it
+        assert copies and all((c / "workflows" / "demo.yaml").is_file() for c in copies), copies
+        for c in copies:
+            assert _paths_under(c) - checkout_after == set(), sorted(_paths_under(c) - checkout_after)
+        assert all(PASSWORD not in text for text in shown)
+        ray_logs = [p for d in cl.root.rglob("logs") if d.is_dir() for p in d.rglob("*") if p.is_file()]
+        assert ray_logs and not [p for p in ray_logs if PASSWORD.encode() in p.read_bytes()]
+
+    # no SQLite store was written but the server's backend and its users' database
+    stray = _sqlite_files(tmp_path) - {server.db, tmp_path / "auth.db"}
+    assert stray == set(), sorted(map(str, stray))
 
 
 def _store_samples(path: Path):

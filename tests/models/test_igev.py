@@ -72,11 +72,11 @@ def test_igev_trains_with_its_own_loss():
 @pytest.mark.timeout(900)
 def test_tiny_igev_learns_to_match(monkeypatch):
     """tests/models/test_learning.py's harness and bound (0.85x the best constant) on its random-dot scenes, with
-    IGEV's own loss (the "igev" supervision) and StereoBase's learning rate. Measured: 1.105 px against the best
-    constant's 1.755 (0.63x)."""
+    IGEV's own loss (the "igev" supervision) and StereoBase's learning rate (2e-3). Measured, seed 0: 0.776 px
+    against the per-scene best constants' 1.487 (0.52x)."""
     from tests.models import test_learning as harness
 
-    monkeypatch.setitem(harness.LEARNING_RATES, "igev", 5e-4)
+    monkeypatch.setitem(harness.LEARNING_RATES, "igev", 2e-3)
     assert "igev" not in harness.INIT_CE_WEIGHTS  # the harness trains it with its own loss
     threads = torch.get_num_threads()
     torch.set_num_threads(1)  # the harness is single-threaded (deterministic)

@@ -90,4 +90,4 @@ def test_tiny_psmnet_learns_to_match():
     assert epe < 0.85 * best_constant, (epe, best_constant)  # StereoBase's bound (tests/models/test_learning.py)
 
 
-LEARNING_STEPS = 150  # measured: 0.84 px against the best constant's 1.75 (0.48x) after 150 steps, 27 CPU-s
+LEARNING_STEPS = 150  # measured (lr 2e-3, seed 0): 0.846 px against the per-scene best constants' 1.487 (0.57x)

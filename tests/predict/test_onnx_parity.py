@@ -1,7 +1,12 @@
 """ONNX export of both models, run by onnxruntime on the motorcycle pair, against `booster predict` (torch).
 
-Parity bound from the issue: 0.05 px max abs difference. Each export takes about a minute on 2 shared cores,
-so the two models are exported once per module, side by side, and the tests are marked slow.
+Parity bound from the issue: 0.05 px max abs difference. Three graphs are exported once per module, in two
+processes side by side: each model as a static graph at the pair's padded size (500x741 pads to 512x768),
+which is what the parity on the pair needs, and one dynamic graph (the booster model) for the test that one
+file serves every size. A dynamic export costs about 3.4x a static one here (torch.export's symbolic-shape
+reasoning: igev tiny, 82 s against 24 s on an idle machine), so only one is dynamic. StereoBase's dynamic
+graph is not exported here: its encoder is plain convolutions, and the shape-dependent parts (padding, the
+volumes, the refinement) are the booster model's; PSMNet's and IGEV's dynamic exports are tested in tests/models/.
 """
 
 from pathlib import Path
@@ -18,6 +23,8 @@ from tests.predict import motorcycle as moto
 
 PARITY_PX = 0.05
 ITERS = 4
+DYNAMIC_ITERS = 1  # the dynamic graph: each unrolled iteration repeats the same ops at the same symbolic shapes
+PADDED = (512, 768)  # the motorcycle pair (500x741) padded to multiples of 32
 
 
 @pytest.fixture(scope="module")
@@ -30,27 +37,37 @@ def motorcycle_dir(tmp_path_factory):
     return d
 
 
-def export_small(name: str, d: str) -> None:
-    """A seeded ``small`` ``name`` checkpoint in ``d``/ck, exported by ``booster export`` to ``d``/model.onnx."""
+def export_small(name: str, d: str, static: bool) -> None:
+    """A seeded ``small`` ``name`` checkpoint in ``d``/ck, exported by ``booster export`` to ``d``/model.onnx:
+    a static graph at :data:`PADDED` with :data:`ITERS` iterations, or a dynamic one (example size 128x160)
+    with :data:`DYNAMIC_ITERS`."""
     d = Path(d)
     torch.manual_seed(0)
     save_checkpoint(build_model(name, {"size": "small"}), d / "ck")
-    assert main(["export", "--checkpoint", str(d / "ck"), "--out", str(d / "model.onnx"), "--iters", str(ITERS),
-                 "--height", "128", "--width", "160"]) == 0
+    size, iters = (PADDED, ITERS) if static else ((128, 160), DYNAMIC_ITERS)
+    assert main(["export", "--checkpoint", str(d / "ck"), "--out", str(d / "model.onnx"), "--iters", str(iters),
+                 "--height", str(size[0]), "--width", str(size[1]), *(["--static"] if static else [])]) == 0
+
+
+def _export_all(calls: list[tuple[str, str, bool]]) -> None:
+    for call in calls:
+        export_small(*call)
 
 
 @pytest.fixture(scope="module")
 def exports(tmp_path_factory):
-    """{name: folder} for both models, exported side by side (one process and one torch thread each)."""
-    names = ["booster", "stereobase"]
-    dirs = [tmp_path_factory.mktemp(n) for n in names]
-    map_in_processes(export_small, [(n, str(d)) for n, d in zip(names, dirs, strict=True)])
-    return dict(zip(names, dirs, strict=True))
+    """{(name, static): folder}: booster and stereobase static, booster dynamic; the dynamic export in one
+    process, the two static ones one after another in the other (one torch thread each)."""
+    keys = [("booster", False), ("booster", True), ("stereobase", True)]
+    dirs = {k: tmp_path_factory.mktemp(f"{k[0]}-{'static' if k[1] else 'dynamic'}") for k in keys}
+    calls = [(n, str(dirs[(n, st)]), st) for n, st in keys]
+    map_in_processes(_export_all, [(calls[:1],), (calls[1:],)])
+    return dirs
 
 
 @pytest.fixture(params=["booster", "stereobase"])
 def exported(request, exports):
-    d = exports[request.param]
+    d = exports[(request.param, True)]
     assert not (d / "model.onnx.data").exists()  # one self-contained file
     return d
 
@@ -77,13 +94,15 @@ def test_onnxruntime_matches_torch_on_motorcycle(exported, motorcycle_dir, capsy
 
 
 @pytest.mark.slow
-def test_one_graph_serves_a_batch_of_two_sizes(exported):
+def test_one_graph_serves_a_batch_of_two_sizes(exports):
     from booster.export.onnx_runtime import OnnxPredictor
     from booster.models import load_checkpoint
     from booster.models.inference import predict_batch
 
+    exported = exports[("booster", False)]
+    assert not (exported / "model.onnx.data").exists()
     ort = OnnxPredictor(exported / "model.onnx")
-    assert ort.static_size is None and ort.metadata["booster.iters"] == str(ITERS)
+    assert ort.static_size is None and ort.metadata["booster.iters"] == str(DYNAMIC_ITERS)
     model = load_checkpoint(exported / "ck")
     rng = np.random.default_rng(0)
     for b, h, w in ((2, 70, 100), (1, 96, 200)):
@@ -91,4 +110,4 @@ def test_one_graph_serves_a_batch_of_two_sizes(exported):
         rights = np.roll(lefts, -3, axis=2)
         got = ort.predict_batch(lefts, rights)
         assert got.shape == (b, h, w)
-        assert np.abs(got - predict_batch(model, lefts, rights, iters=ITERS)).max() <= PARITY_PX
+        assert np.abs(got - predict_batch(model, lefts, rights, iters=DYNAMIC_ITERS)).max() <= PARITY_PX

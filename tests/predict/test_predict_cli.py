@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 import torch
 
+from booster import storage
 from booster.cli import main
 from booster.errors import UserError
 from booster.io import read_image, read_pfm, write_image
@@ -71,7 +72,7 @@ def test_suffix_folder_mixed_sizes_depth_and_ply(ckpt, tmp_path, capsys):
         np.testing.assert_allclose(np.sort(verts["z"]), np.sort(500 * 0.1 / (disp[ok] + 1.5)), rtol=1e-5)
 
 
-def test_calib_file_drives_depth(ckpt, tmp_path):
+def test_calib_file_drives_depth(ckpt, tmp_path, s3_bucket):
     rng = np.random.default_rng(3)
     left, right = _scene(rng)
     write_image(tmp_path / "l.png", left)
@@ -84,6 +85,13 @@ def test_calib_file_drives_depth(ckpt, tmp_path):
     ok = disp > 0
     np.testing.assert_allclose(depth[ok], 720 * 0.54 / disp[ok], rtol=1e-5)
     assert not (tmp_path / "o" / "l.ply").exists()
+    # --out on object storage: the same files, uploaded whole
+    assert main(["predict", str(tmp_path / "l.png"), str(tmp_path / "r.png"), "--checkpoint", str(ckpt),
+                 "--out", f"{s3_bucket}/pred", "--iters", "1", "--calib", str(tmp_path / "c.yaml")]) == 0
+    local = sorted(p.name for p in (tmp_path / "o").iterdir())
+    assert [e.name for e in storage.list_dir(f"{s3_bucket}/pred")] == local
+    for name in ("l.pfm", "l_depth.pfm", "l.png", "l_depth.png"):
+        assert storage.read_bytes(f"{s3_bucket}/pred/{name}") == (tmp_path / "o" / name).read_bytes()
 
 
 def test_flags_refused_before_any_work(ckpt, tmp_path, capsys):

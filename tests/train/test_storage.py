@@ -4,13 +4,22 @@ server) for the run file, resume and Ray Train's storage keywords."""
 from __future__ import annotations
 
 import json
+import pickle
 
 import pytest
 
 from booster import storage
 from booster.errors import UserError
 from booster.train.config import TrainConfig
-from booster.train.driver import RUN_FILE, _read_run_file, create_run, final_checkpoint, ray_storage, reopen_run
+from booster.train.driver import (
+    RUN_FILE,
+    _read_run_file,
+    create_run,
+    final_checkpoint,
+    ray_storage,
+    reopen_run,
+    worker_runtime_env,
+)
 
 
 def _cfg(root: str, tmp_path) -> TrainConfig:
@@ -35,7 +44,7 @@ def test_run_file_round_trips_through_the_storage(tmp_path, as_uri):
         _read_run_file(storage.join(storage.normalize(root), "nope"))
 
 
-def test_run_file_and_ray_keywords_on_s3(s3_bucket, tmp_path):
+def test_run_file_and_ray_keywords_on_s3(s3_bucket, s3_env, tmp_path):
     root = f"{s3_bucket}/train"
     run_dir = storage.join(root, "run-a")
     create_run(_cfg(root, tmp_path), run_dir, None, resume_hint="--resume X")
@@ -45,6 +54,11 @@ def test_run_file_and_ray_keywords_on_s3(s3_bucket, tmp_path):
     kw = ray_storage(root)  # Ray Train gets the filesystem (custom endpoint) and the path inside it
     assert kw["storage_path"] == root.removeprefix("s3://")
     assert type(kw["storage_filesystem"]).__name__ == "S3FileSystem"
+    # Ray pickles it into its controller and workers, whose environment may lack this one's AWS keys: the copy
+    # carries the endpoint and the keys themselves (without them a delete there is refused: 403)
+    carried = pickle.loads(pickle.dumps(kw["storage_filesystem"])).__reduce__()[1][0]
+    assert (carried["access_key"], carried["secret_key"]) == ("testing", "testing")
+    assert carried["endpoint_override"] == s3_env.removeprefix("http://") and carried["scheme"] == "http"
     assert ray_storage(str(tmp_path)) == {"storage_path": str(tmp_path)}
 
     class Ckpt:  # what Ray's Checkpoint.path looks like on S3: no scheme
@@ -52,6 +66,12 @@ def test_run_file_and_ray_keywords_on_s3(s3_bucket, tmp_path):
 
     assert final_checkpoint(run_dir, Ckpt()) == f"{run_dir}/checkpoint_00000004"
     assert final_checkpoint(run_dir, None) is None
+
+
+def test_ray_train_workers_get_the_drivers_aws_environment_and_nothing_else():
+    env = {"AWS_ENDPOINT_URL": "http://127.0.0.1:9", "AWS_ACCESS_KEY_ID": "k", "HOME": "/h", "PATH": "/bin"}
+    assert worker_runtime_env(env) == {"env_vars": {"AWS_ENDPOINT_URL": "http://127.0.0.1:9", "AWS_ACCESS_KEY_ID": "k"}}
+    assert worker_runtime_env({"HOME": "/h"}) == {}  # no runtime env of its own: Ray reuses idle workers
 
 
 def test_multi_day_default_survives_more_than_one_failure():

@@ -5,6 +5,7 @@ from __future__ import annotations
 import pytest
 from mlflow import MlflowClient
 
+from booster import storage
 from booster import tracking as T
 from booster.cli import main
 from booster.workflow.compare import compare
@@ -39,7 +40,7 @@ def store(mlflow_uri):
     return mlflow_uri, new
 
 
-def test_tables_and_deltas(store, tmp_path):
+def test_tables_and_deltas(store, s3_bucket, tmp_path):
     uri, new = store
     res = compare("abl-exp", tracking_uri=uri, out_dir=tmp_path / "cmp")
     assert res["workflow_run"] == new  # the newest workflow run
@@ -54,9 +55,18 @@ def test_tables_and_deltas(store, tmp_path):
     assert "## mixture" in md and "## inpainting" in md
     assert "| SF+MONO | SF | 1.250 (+0.250) | 1.500 (-0.500) | 14.000 (-6.000) |" in md  # eth3d epe, kitti epe, bad_2
     assert (tmp_path / "cmp" / "tables.csv").read_text().count("\n") == len(res["frame"]) + 1
+    assert res["csv"] == tmp_path / "cmp" / "tables.csv"
     charts = sorted(p.name for p in res["charts"])
     assert charts == ["eth3d.png", "kitti.png"]
     assert all(p.stat().st_size > 5000 for p in res["charts"])
+
+    # an out_dir on object storage: the same tables, and the charts, land in the bucket
+    remote = compare("abl-exp", tracking_uri=uri, out_dir=f"{s3_bucket}/report/")
+    assert remote["csv"] == f"{s3_bucket}/report/tables.csv"
+    assert storage.read_text(remote["csv"]) == (tmp_path / "cmp" / "tables.csv").read_text()
+    assert storage.read_text(f"{s3_bucket}/report/tables.md") == md
+    assert [storage.basename(c) for c in remote["charts"]] == ["eth3d.png", "kitti.png"]
+    assert [storage.read_bytes(c) for c in remote["charts"]] == [storage.read_bytes(c) for c in res["charts"]]
 
 
 def test_cli_and_errors(store, capsys):

@@ -59,7 +59,12 @@ def test_a_workflow_on_s3_writes_only_to_the_bucket_and_reruns_from_cache(s3_buc
     assert total == 2.0 * ((0 + 1 + 2) + (100 + 101 + 102))
     assert "=== stage a" in storage.read_text(storage.join(stage_dir(uri, a.kind, a.key), "stage.log"))
 
-    s2 = run_workflow(load_workflow(wf_file, ["scale=tiny"]), local=True, track=False, echo=lambda m: None)
+    remote_file = f"{s3_bucket}/workflows/toy.yaml"  # the workflow file may be in the bucket too
+    storage.write_bytes(remote_file, Path(wf_file).read_bytes())
+    wf2 = load_workflow(remote_file, ["scale=tiny"])
+    assert wf2.path == remote_file and {k: s.key for k, s in wf2.stages.items()} == {
+        k: s.key for k, s in wf.stages.items()}
+    s2 = run_workflow(wf2, local=True, track=False, echo=lambda m: None)
     assert {r.status for r in s2.stages.values()} == {"cached"}
 
     assert main(["workflow", "plan", str(wf_file), "--json", "--set", "scale=tiny"]) == 0

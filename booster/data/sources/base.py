@@ -1,7 +1,9 @@
 """What every dataset reader shares: the PairRecord, the Source base class and layout helpers.
 
 A :class:`Source` lists a dataset root into :class:`PairRecord` s (cheap: file paths only, no pixels)
-and loads one record into a :class:`~booster.data.sample.StereoSample`. Listing checks the layout
+and loads one record into a :class:`~booster.data.sample.StereoSample`. A root is a local folder
+(``storage.local_path``: the readers open files by name; a remote URI is refused with one line, copy the dataset to a
+local disk). Listing checks the layout
 (directories) and raises :class:`DataError` naming the expected path; loading reads the files and
 raises :class:`DataError` for a missing or corrupt one (ingest records those as rejects).
 """
@@ -10,11 +12,11 @@ from __future__ import annotations
 
 import os
 from dataclasses import asdict, dataclass, field
-from pathlib import Path
 from typing import Any, ClassVar
 
 import numpy as np
 
+from booster import storage
 from booster.config import Config, parse_config
 from booster.data.sample import StereoSample
 from booster.errors import DataError
@@ -59,21 +61,21 @@ class Source:
         """Validate keyword options into this source's pydantic model (ConfigError on a bad one)."""
         return parse_config(self.options_model, opts, source=f"{self.name} options")
 
-    def list(self, root: str | Path | None = None, **opts: Any) -> list[PairRecord]:
-        """All pairs under ``root`` sorted by id; DataError if the root or its layout is wrong."""
+    def list(self, root: str | os.PathLike | None = None, **opts: Any) -> list[PairRecord]:
+        """All pairs under ``root`` (a local folder) sorted by id; DataError if the root or its layout is wrong."""
         cfg = self.options(**opts)
         if self.needs_root:
             if root is None:
                 raise DataError(f"{self.name}: a dataset root is required (pass --root DIR)")
-            root = Path(os.path.abspath(Path(root).expanduser()))  # absolute: records work from any cwd / Ray worker
+            root = storage.local_path(root)  # absolute, ~ expanded: records work from any cwd / Ray worker
             require_dir(root, f"{self.name} dataset root")
-        records = self._list(Path(root) if root is not None else None, cfg)
+        records = self._list(root if self.needs_root else None, cfg)  # a source without a root ignores one
         ids = [r.id for r in records]
         if len(set(ids)) != len(ids):  # pragma: no cover - a bug in a reader, not user input
             raise RuntimeError(f"{self.name}: duplicate record ids")
         return sorted(records, key=lambda r: r.id)
 
-    def _list(self, root: Path | None, cfg: Any) -> list[PairRecord]:
+    def _list(self, root: os.PathLike | None, cfg: Any) -> list[PairRecord]:
         raise NotImplementedError
 
     def load(self, record: PairRecord) -> StereoSample:
@@ -83,7 +85,7 @@ class Source:
         return f"<Source {self.name}>"
 
 
-def require_dir(path: Path, what: str, hint: str = "") -> Path:
+def require_dir(path: os.PathLike, what: str, hint: str = "") -> os.PathLike:
     """Return ``path`` if it is a directory, else DataError saying which path was expected."""
     if not path.is_dir():
         state = "is a file, not a directory" if path.exists() else "does not exist"
@@ -92,7 +94,7 @@ def require_dir(path: Path, what: str, hint: str = "") -> Path:
     return path
 
 
-def first_existing_dir(root: Path, names: list[str]) -> Path | None:
+def first_existing_dir(root: os.PathLike, names: list[str]) -> os.PathLike | None:
     """The first ``root/name`` that is a directory (used for case variants such as Monkaa / monkaa)."""
     for n in names:
         if (root / n).is_dir():
@@ -100,7 +102,7 @@ def first_existing_dir(root: Path, names: list[str]) -> Path | None:
     return None
 
 
-def files_with_ext(folder: Path, exts: tuple[str, ...]) -> list[Path]:
+def files_with_ext(folder: os.PathLike, exts: tuple[str, ...]) -> list[os.PathLike]:
     """Plain files directly in ``folder`` whose lower-cased suffix is in ``exts``, sorted by name."""
     return sorted(p for p in folder.iterdir() if p.is_file() and p.suffix.lower() in exts)
 

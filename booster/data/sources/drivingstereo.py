@@ -19,7 +19,6 @@ Disparity: 16-bit PNG, px = value / 256 (half-size) or / 128 (full-size; overrid
 from __future__ import annotations
 
 import os
-from pathlib import Path
 from typing import Any
 
 from booster.data.sample import StereoSample
@@ -31,7 +30,7 @@ from booster.errors import DataError
 _IMAGE_EXTS = (".jpg", ".jpeg", ".png")
 
 
-def _folders(root: Path, split: str, res: str) -> tuple[Path, Path, Path]:
+def _folders(root: os.PathLike, split: str, res: str) -> tuple[os.PathLike, os.PathLike, os.PathLike]:
     """(left, right, disparity) folders for a split and resolution."""
     if split == "train":
         if res != "half":
@@ -52,22 +51,22 @@ def _folders(root: Path, split: str, res: str) -> tuple[Path, Path, Path]:
     return base / f"left-image-{res}-size", base / f"right-image-{res}-size", base / f"disparity-map-{res}-size"
 
 
-def _images_under(folder: Path) -> list[Path]:
-    """Image files under ``folder`` (recursive), as paths relative to it, sorted."""
+def _images_under(folder: os.PathLike) -> list[str]:
+    """Image files under ``folder`` (recursive), as posix paths relative to it, sorted folder by folder."""
     out = []
     for dirpath, dirnames, filenames in os.walk(folder):
         dirnames.sort()
         for f in filenames:
-            if Path(f).suffix.lower() in _IMAGE_EXTS:
-                out.append(Path(dirpath, f).relative_to(folder))
-    return sorted(out)
+            if os.path.splitext(f)[1].lower() in _IMAGE_EXTS:
+                out.append(os.path.relpath(os.path.join(dirpath, f), folder).replace(os.sep, "/"))
+    return sorted(out, key=lambda rel: rel.split("/"))
 
 
 class DrivingStereo(Source):
     name = "drivingstereo"
     options_model = DrivingStereoOptions
 
-    def _list(self, root: Path | None, cfg: Any) -> list[PairRecord]:
+    def _list(self, root: os.PathLike | None, cfg: Any) -> list[PairRecord]:
         assert root is not None
         left_dir, right_dir, disp_dir = _folders(root, cfg.split, cfg.resolution)
         what = f"DrivingStereo {cfg.split} {cfg.resolution}-size"
@@ -80,11 +79,11 @@ class DrivingStereo(Source):
         scale = cfg.scale()
         return [
             PairRecord(
-                id=f"drivingstereo/{cfg.split}/{cfg.resolution}/{rel.with_suffix('').as_posix()}",
+                id=f"drivingstereo/{cfg.split}/{cfg.resolution}/{os.path.splitext(rel)[0]}",
                 source=self.name,
                 left=str(left_dir / rel),
                 right=str(right_dir / rel),
-                disp=str(disp_dir / rel.with_suffix(".png")),
+                disp=str(disp_dir / (os.path.splitext(rel)[0] + ".png")),
                 meta={"disp_scale": scale, "sparse": True, "split": cfg.split, "resolution": cfg.resolution},
             )
             for rel in rels

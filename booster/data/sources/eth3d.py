@@ -13,7 +13,7 @@ that works too.
 
 from __future__ import annotations
 
-from pathlib import Path
+import os
 from typing import Any
 
 from booster.data.sample import StereoSample
@@ -27,7 +27,7 @@ class Eth3d(Source):
     name = "eth3d"
     options_model = Eth3dOptions
 
-    def _list(self, root: Path | None, cfg: Any) -> list[PairRecord]:
+    def _list(self, root: os.PathLike | None, cfg: Any) -> list[PairRecord]:
         assert root is not None
         img_root = require_dir(
             root / ("two_view_training" if cfg.split == "training" else "two_view_test"),

@@ -12,7 +12,7 @@ GT: PFM with inf = unknown -> 0, ``valid = disp > 0``. ``mask0nocc.png``: 255 = 
 
 from __future__ import annotations
 
-from pathlib import Path
+import os
 from typing import Any
 
 from booster.data.sample import StereoSample
@@ -26,7 +26,7 @@ class Middlebury(Source):
     name = "middlebury"
     options_model = MiddleburyOptions
 
-    def _list(self, root: Path | None, cfg: Any) -> list[PairRecord]:
+    def _list(self, root: os.PathLike | None, cfg: Any) -> list[PairRecord]:
         assert root is not None
         folder = f"{cfg.split}{cfg.resolution}"
         if not (root / folder).is_dir() and (root / "MiddEval3" / folder).is_dir():

@@ -5,7 +5,7 @@ Images (500, 741, 3) uint8; the disparity has inf where there is no ground truth
 
 from __future__ import annotations
 
-from pathlib import Path
+import os
 from typing import Any
 
 import numpy as np
@@ -20,7 +20,7 @@ class Motorcycle(Source):
     name = "motorcycle"
     needs_root = False
 
-    def _list(self, root: Path | None, cfg: Any) -> list[PairRecord]:
+    def _list(self, root: os.PathLike | None, cfg: Any) -> list[PairRecord]:
         return [PairRecord(id="motorcycle/motorcycle", source=self.name, left=None, right=None,
                            meta={"origin": "skimage.data.stereo_motorcycle"})]
 

@@ -15,7 +15,6 @@ mask; ``disp`` is the left disparity (invalid values, if any, -> 0).
 from __future__ import annotations
 
 import os
-from pathlib import Path
 from typing import Any
 
 from booster.data.sample import StereoSample
@@ -31,28 +30,29 @@ SUBSET_DIRS = {
 }
 
 
-def _left_frames(frames_dir: Path) -> list[Path]:
-    """Relative paths of every ``.../left/*.png`` under frames_dir, sorted."""
+def _left_frames(frames_dir: os.PathLike) -> list[tuple[str, ...]]:
+    """The parts of the relative path of every ``.../left/*.png`` under frames_dir, sorted."""
     out = []
     for dirpath, dirnames, filenames in os.walk(frames_dir):
         dirnames.sort()
-        if Path(dirpath).name != "left":
+        if os.path.basename(dirpath) != "left":
             continue
-        out.extend(Path(dirpath, f).relative_to(frames_dir) for f in filenames if f.lower().endswith(".png"))
+        rel_dir = os.path.relpath(dirpath, frames_dir)
+        out.extend((*rel_dir.split(os.sep), f) for f in filenames if f.lower().endswith(".png"))
     return sorted(out)
 
 
-def _swap_left(rel: Path, to: str) -> Path:
-    parts = list(rel.parts)
+def _swap_left(rel: tuple[str, ...], to: str) -> str:
+    parts = list(rel)
     parts[-2] = to  # .../left/0006.png -> .../right/0006.png
-    return Path(*parts)
+    return "/".join(parts)
 
 
 class SceneFlow(Source):
     name = "sceneflow"
     options_model = SceneFlowOptions
 
-    def _subset_roots(self, root: Path, cfg: Any) -> dict[str, Path]:
+    def _subset_roots(self, root: os.PathLike, cfg: Any) -> dict[str, os.PathLike]:
         found = {k: first_existing_dir(root, names) for k, names in SUBSET_DIRS.items()}
         wanted = cfg.subsets or [k for k, v in found.items() if v is not None]
         if not wanted:
@@ -67,7 +67,7 @@ class SceneFlow(Source):
             out[k] = found[k]
         return out
 
-    def _list(self, root: Path | None, cfg: Any) -> list[PairRecord]:
+    def _list(self, root: os.PathLike | None, cfg: Any) -> list[PairRecord]:
         assert root is not None
         records = []
         for subset, sroot in self._subset_roots(root, cfg).items():
@@ -82,15 +82,15 @@ class SceneFlow(Source):
                 tops = [frames]
             for top in tops:
                 for rel_top in _left_frames(top):
-                    rel = rel_top if top == frames else Path(top.name) / rel_top
-                    key = Path(*rel.parts[:-2], rel.stem).as_posix()  # drop 'left/' and '.png'
+                    rel = rel_top if top == frames else (top.name, *rel_top)  # the parts of the path under frames
+                    key = "/".join((*rel[:-2], os.path.splitext(rel[-1])[0]))  # drop 'left/' and '.png'
                     records.append(
                         PairRecord(
                             id=f"sceneflow/{subset}/{cfg.frames}/{key}",
                             source=self.name,
-                            left=str(frames / rel),
+                            left=str(frames / "/".join(rel)),
                             right=str(frames / _swap_left(rel, "right")),
-                            disp=str((disp / rel).with_suffix(".pfm")),
+                            disp=str((disp / "/".join(rel)).with_suffix(".pfm")),
                             meta={"subset": subset, "frames": cfg.frames},
                         )
                     )

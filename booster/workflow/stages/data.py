@@ -115,11 +115,14 @@ def sparse_real(cfg: SparseRealConfig, inputs, ctx):
 
     src = StereoStore(inputs["data"].dataset_path or inputs["data"].file(STORE))
     out = ctx.path(STORE)
+    # an object store cannot swap folders: there pass 1 writes a sibling store that pass 2 labels into `out`
+    copy = ctx.path(f"{STORE}.unlabelled") if storage.is_remote(out) and cfg.mono == "depth_anything" else out
     swap_started = any(storage.exists(ctx.path(f"{STORE}{suffix}"))
                        for suffix in (".pseudo-label.partial", ".pseudo-label.old"))
+    swap_started |= copy != out and storage.exists(storage.join(out, "manifest.json"))  # pass 2 began
     if not (_labelled(ctx.out_dir) or swap_started):
         # pass 1: copy the pairs (thinned if asked), mono kept (given) or dropped; resumable by sample id
-        with StoreWriter(out, cfg.config_hash(), shard_size=cfg.shard_size, resume=ctx.resume) as w:
+        with StoreWriter(copy, cfg.config_hash(), shard_size=cfg.shard_size, resume=ctx.resume) as w:
             done = w.done_ids
             for i in ctx.progress(range(len(src)), total=len(src), desc="pseudo-label"):
                 s = src[i]
@@ -129,11 +132,15 @@ def sparse_real(cfg: SparseRealConfig, inputs, ctx):
             w.close()
     if cfg.mono == "depth_anything" and not _labelled(ctx.out_dir):
         # pass 2: Depth Anything on every left image through the generator's Ray Data actor pool; it rewrites
-        # *this stage's own* store with a safe swap that resumes if cut off (the input store is never touched)
+        # *this stage's own* store with a safe swap that resumes if cut off (the input store is never touched);
+        # on object storage it writes `out` from the sibling copy, then the copy is removed
         from booster.generate.pseudo_label import pseudo_label_store
 
-        pseudo_label_store(out, cfg.depth.model_copy(update={"overwrite": True}), progress=True)
+        pseudo_label_store(copy, cfg.depth.model_copy(update={"overwrite": True}), progress=True,
+                           out=None if copy == out else out)
         storage.write_text(ctx.path(".mono_done"), cfg.depth.config_hash())
+    if copy != out and _labelled(ctx.out_dir):
+        storage.remove_tree(copy)  # missing_ok: also a leftover of a run cut off right after the marker
     from booster.data.store import read_manifest
 
     return store_result(read_manifest(out), ctx)

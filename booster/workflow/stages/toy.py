@@ -62,7 +62,7 @@ def _item_files(items: str) -> list[str]:
 def _append(loc: str, text: str) -> None:
     """Append to a local file; on object storage (no append) rewrite the whole object."""
     if not storage.is_remote(loc):
-        with open(storage.local_path(loc), "a") as f:
+        with storage.local_path(loc).open("a") as f:
             f.write(text)
         return
     old = storage.read_text(loc) if storage.exists(loc) else ""

@@ -121,46 +121,23 @@ def train(cfg: TrainStageConfig, inputs, ctx):
     run_dir = ctx.path(RUN_NAME)
     ctx.log(f"training {tcfg.model.name} for {tcfg.steps} steps on "
             + ", ".join(f"{n} x{s.ratio:g}{' +DSSI' if s.dssi else ''}" for n, s in zip(names, tcfg.stores)))
-    if cfg.local and storage.is_remote(ctx.out_dir):
-        result, rel = _local_training_to_remote(tcfg, run_dir, ctx)
+    if cfg.local:
+        from booster.train.local import run_local as run
     else:
-        if cfg.local:
-            from booster.train.local import run_local as run
-        else:
-            from booster.train import run_training as run  # Ray Train: storage_path may be s3:// itself
-        if ctx.resume and storage.exists(storage.join(run_dir, "booster_run.json")):
-            ctx.log(f"resuming the cut-off training run in {run_dir}")
-            result = run(None, resume=run_dir)
-        else:
-            storage.remove_tree(run_dir, missing_ok=True)
-            result = run(tcfg)
-        if not result.checkpoint_dir:
-            raise RuntimeError("training finished without a checkpoint")
-        ckpt = storage.normalize(result.checkpoint_dir)
-        root = storage.normalize(ctx.out_dir).rstrip("/") + "/"
-        rel = ckpt[len(root):] if ckpt.startswith(root) else ckpt  # relative to the output, so it moves with it
+        from booster.train import run_training as run
+    # either writes its run file and checkpoints to the output itself, a local folder or s3:// alike
+    if ctx.resume and storage.exists(storage.join(run_dir, "booster_run.json")):
+        ctx.log(f"resuming the cut-off training run in {run_dir}")
+        result = run(None, resume=run_dir)
+    else:
+        storage.remove_tree(run_dir, missing_ok=True)
+        result = run(tcfg)
+    if not result.checkpoint_dir:
+        raise RuntimeError("training finished without a checkpoint")
+    ckpt = storage.normalize(result.checkpoint_dir)
+    root = storage.normalize(ctx.out_dir).rstrip("/") + "/"
+    rel = ckpt[len(root):] if ckpt.startswith(root) else ckpt  # relative to the output, so it moves with it
     metrics = {k: float(v) for k, v in (result.metrics or {}).items()
                if isinstance(v, (int, float)) and not isinstance(v, bool)}
     return {"checkpoint": str(rel), "train_run_id": result.mlflow_run_id, "model": tcfg.model.name,
             "metrics": {f"train/{k}": v for k, v in metrics.items()}}
-
-
-def _local_training_to_remote(tcfg: TrainConfig, run_dir: str, ctx):
-    """``local: true`` with a remote output: train in a local temp folder, then upload the run folder to
-    ``run_dir`` (before the DONE marker). A cut-off attempt starts again (its checkpoints were never uploaded);
-    for resumable training on object storage use Ray Train (``local: false``), which writes there itself."""
-    import tempfile
-
-    from booster.train.local import run_local
-    from booster.workflow.staging import upload_tree
-
-    storage.remove_tree(run_dir, missing_ok=True)
-    with tempfile.TemporaryDirectory(prefix="booster-train-") as tmp:
-        result = run_local(tcfg.model_copy(update={"output_dir": tmp}))
-        if not result.checkpoint_dir:
-            raise RuntimeError("training finished without a checkpoint")
-        local_run = posixpath.join(tmp, RUN_NAME)
-        n = upload_tree(local_run, run_dir)
-        ctx.log(f"uploaded the training run ({n} files) to {run_dir}")
-        rel = posixpath.join(RUN_NAME, posixpath.relpath(result.checkpoint_dir, local_run))
-    return result, rel
