@@ -29,6 +29,15 @@ os.environ.setdefault("RAY_AUTH_MODE", "disabled")
 pytest_plugins = ["tests.storage_fixtures", "tests.skip_policy"]
 
 
+def pytest_collection_modifyitems(config, items):
+    """The ``slow`` tier first, each group in its collection order (a stable sort). Under the README's
+    ``-n 2 --dist loadfile --no-loadscope-reorder`` files are handed out in this order, one at a time as a
+    worker frees up, so the few long end-to-end files start early and the many short ones fill in around them
+    (longest first); pytest-xdist's default order, most tests first, leaves the long files to run alone at the
+    end. A serial run only runs in another order: every test is independent of the others."""
+    items.sort(key=lambda item: item.get_closest_marker("slow") is None)
+
+
 @pytest.fixture(scope="session")
 def ray_session():
     """A local Ray cluster shared by the whole test session."""
