@@ -6,7 +6,9 @@ because of, the server.
 its entries at the head of the queue, and the thread retries after a back-off that doubles from
 ``retry_min_s`` to ``retry_max_s``; once a send succeeds again the backlog drains in order. The queue holds
 at most ``capacity`` entries: when it is full the *oldest* unsent entry is dropped for each new one, each
-drop is counted (``dropped``), and the first drop of an outage is logged. ``close(timeout_s)`` sends what is
+drop is counted (``dropped``), and the first drop of an outage is logged. The oldest unsent entries may be the
+ones in flight: those are marked evicted instead (counted as dropped now); if their send fails they are not
+put back, and if it succeeds after all they count as sent and no longer as dropped. ``close(timeout_s)`` sends what is
 left for up to ``timeout_s`` seconds; what is still unsent then is counted as dropped and logged.
 
 An entry is ``(key, value, timestamp_ms, step)``. Nothing here knows MLflow (``MetricSink`` in
@@ -35,6 +37,7 @@ class MetricBuffer:
         self.retry_min_s, self.retry_max_s, self.what = retry_min_s, retry_max_s, what
         self._queue: deque[Entry] = deque()
         self._inflight = 0  # entries taken by the sender and not yet confirmed
+        self._evicted = 0  # of those, how many (the first ones) a full buffer dropped while they were in flight
         self._cond = threading.Condition()
         self._thread: threading.Thread | None = None
         self._closing = False
@@ -54,11 +57,11 @@ class MetricBuffer:
             if self._closing:
                 raise RuntimeError("MetricBuffer.add after close()")
             for key, value in metrics.items():
-                if len(self._queue) + self._inflight >= self.capacity:
-                    if not self._queue:  # everything queued is in flight: the new entry is the oldest unsent
-                        self._drop(1)
-                        continue
-                    self._queue.popleft()
+                if self._unsent() >= self.capacity:  # drop the oldest unsent: in flight first, then queued
+                    if self._inflight > self._evicted:
+                        self._evicted += 1
+                    else:
+                        self._queue.popleft()
                     self._drop(1)
                 self._queue.append((key, float(value), ts, int(step)))
             if self._thread is None:
@@ -68,7 +71,11 @@ class MetricBuffer:
 
     def pending(self) -> int:
         with self._cond:
-            return len(self._queue) + self._inflight
+            return self._unsent()
+
+    def _unsent(self) -> int:
+        """Entries queued or in flight, less those evicted while in flight (the caller holds the lock)."""
+        return len(self._queue) + self._inflight - self._evicted
 
     def flush(self, timeout_s: float) -> bool:
         """Wait until every queued entry is sent (True) or ``timeout_s`` has passed (False)."""
@@ -91,9 +98,9 @@ class MetricBuffer:
         if thread is not None:
             thread.join(timeout_s + 1.0)
         with self._cond:
-            unsent = len(self._queue) + self._inflight
+            unsent = self._unsent()
             self._queue.clear()
-            self._inflight = 0
+            self._inflight = self._evicted = 0
             if unsent:
                 self.dropped += unsent
                 log.warning("%d metric values were never sent: %s stayed unreachable for the %.0f s close() "
@@ -126,11 +133,8 @@ class MetricBuffer:
                 self._send(entries)
             except Exception as err:  # noqa: BLE001 - any failure of the server is retried, never raised
                 with self._cond:
-                    self._inflight = 0
-                    self._queue.extendleft(reversed(entries))
-                    while len(self._queue) > self.capacity:  # add() may have filled in the meantime
-                        self._queue.popleft()
-                        self._drop(1)
+                    self._queue.extendleft(reversed(entries[self._evicted:]))  # the evicted ones stay dropped
+                    self._inflight = self._evicted = 0
                     self.failures += 1
                     if self._down_since is None:
                         self._down_since = time.monotonic()
@@ -142,7 +146,8 @@ class MetricBuffer:
                     self._cond.wait(wait)
                 continue
             with self._cond:
-                self._inflight = 0
+                self.dropped -= self._evicted  # they reached the server after all
+                self._inflight = self._evicted = 0
                 self.sent += len(entries)
                 delay = self.retry_min_s
                 if self._down_since is not None:

@@ -59,21 +59,56 @@ def test_add_never_waits_for_a_slow_or_dead_server():
     buf.close(1)
 
 
-def test_a_full_buffer_drops_the_oldest_counts_and_logs_them(caplog):
-    server = FlakyServer()
+class GatedServer(FlakyServer):
+    """A down server whose first send blocks until ``release`` is set (``entered`` is set once it has begun), so
+    a test can fill the buffer while the oldest entries are in flight."""
+
+    def __init__(self):
+        super().__init__()
+        self.entered, self.release = threading.Event(), threading.Event()
+
+    def __call__(self, entries):
+        if not self.entered.is_set():
+            self.entered.set()
+            assert self.release.wait(10)
+        return super().__call__(entries)
+
+
+@pytest.mark.parametrize("first_send", ["fails", "succeeds"])
+def test_a_full_buffer_drops_the_oldest_counts_and_logs_them(first_send, caplog):
+    """25 values into a buffer of 10 while the server is down and the first send is held in flight (the oldest
+    entries are then in the sender's hands, not in the queue): the newest 10 survive, in order. If the held send
+    fails, the entries it carried were among the 15 dropped; if it succeeds after all, they count as sent."""
+    server = GatedServer()
     server.down.set()
     buf = MetricBuffer(server, capacity=10, batch=4, retry_min_s=0.01, retry_max_s=0.02)
     with caplog.at_level(logging.WARNING, logger="booster.tracking.metric_buffer"):
-        for step in range(25):
+        buf.add({"loss": 0.0}, 0)
+        assert server.entered.wait(10)  # entry 0 (and maybe up to 3 more) is in flight
+        for step in range(1, 25):
             buf.add({"loss": float(step)}, step)
         assert buf.pending() == 10 and buf.dropped == 15
-        server.down.clear()
+        if first_send == "succeeds":
+            server.down.clear()
+        server.release.set()
+        if first_send == "fails":
+            deadline = time.monotonic() + 10
+            while buf.failures < 1 and time.monotonic() < deadline:
+                time.sleep(0.001)
+            assert buf.failures >= 1
+            server.down.clear()
         assert buf.flush(10)
         buf.close(5)
-    assert [s for *_, s in server.got] == list(range(15, 25))  # the newest 10 survive, in order
-    assert buf.dropped == 15 and buf.sent == 10
+    steps = [s for *_, s in server.got]
+    held = steps[:steps.index(15)]  # what the held send carried, when it succeeded
+    assert steps[len(held):] == list(range(15, 25))  # the newest 10, in order
+    if first_send == "fails":
+        assert held == [] and buf.dropped == 15 and buf.sent == 10
+    else:
+        assert held == list(range(len(held))) and 1 <= len(held) <= 4
+        assert buf.dropped == 15 - len(held) and buf.sent == 10 + len(held)
     assert "metric buffer full (10 values)" in caplog.text
-    assert "15 metric values were dropped" in caplog.text  # the total, at close
+    assert f"{buf.dropped} metric values were dropped" in caplog.text  # the total, at close
 
 
 def test_close_gives_up_after_its_timeout_and_counts_the_unsent(caplog):
