@@ -16,6 +16,8 @@ import pytest
 from packaging.requirements import Requirement
 from packaging.utils import canonicalize_name
 
+from tests.demo.checks import assert_demo_ran_and_reported, assert_rerun_was_cached
+
 ROOT = Path(__file__).resolve().parents[2]
 PYPROJECT = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
 
@@ -120,9 +122,11 @@ def test_the_wheel_ships_every_workflow(wheel):
 @pytest.mark.slow
 @pytest.mark.timeout(900)
 def test_pip_install_then_demo_quick_from_another_directory(wheel, tmp_path):
-    """A fresh venv holding only the wheel (its dependencies are reached through a path entry to this
-    environment's site-packages, so nothing is downloaded), then `booster demo --quick` in an empty
-    directory with no PYTHONPATH: the packaged workflow is found and the demo finishes."""
+    """The README's first command as a user runs it: a fresh venv holding only the wheel (its dependencies are
+    reached through a path entry to this environment's site-packages, so nothing is downloaded), then
+    `booster demo --quick` in an empty directory with no PYTHONPATH, on its own local Ray and a SQLite MLflow
+    store under that directory. The packaged workflow is found, every stage runs, the printed table is the
+    evaluations' own output (tests/demo/checks.py), and a rerun is served from the cache."""
     venv = tmp_path / "venv"
     subprocess.run([sys.executable, "-m", "venv", "--without-pip", str(venv)], check=True, timeout=120)
     vpy = venv / "bin" / "python"
@@ -139,11 +143,17 @@ def test_pip_install_then_demo_quick_from_another_directory(wheel, tmp_path):
     Path(site, "zz_shared_deps.pth").write_text("".join(p + "\n" for p in deps))
     work = tmp_path / "elsewhere"
     work.mkdir()
-    env.update(MLFLOW_DISABLE_TELEMETRY="true", RAY_USAGE_STATS_ENABLED="0", HOME=str(tmp_path / "home"))
+    env.update(MLFLOW_DISABLE_TELEMETRY="true", RAY_USAGE_STATS_ENABLED="0", HOME=str(tmp_path / "home"),
+               PYTHONUNBUFFERED="1")
     where = subprocess.run([str(vpy), "-c", "import booster; print(booster.__file__)"], cwd=work, env=env,
                            capture_output=True, text=True, timeout=60)
     assert where.stdout.startswith(site), where.stdout + where.stderr  # the installed copy, not a checkout
-    demo = subprocess.run([str(venv / "bin" / "booster"), "demo", "--quick", "--local"], cwd=work, env=env,
-                          capture_output=True, text=True, timeout=840)
-    assert demo.returncode == 0, demo.stdout[-4000:] + demo.stderr[-3000:]
-    assert "booster/workflows/demo.yaml" in demo.stdout and (work / "runs" / "demo-report" / "tables.md").is_file()
+    demo = [str(venv / "bin" / "booster"), "demo", "--quick"]
+    first = subprocess.run(demo, cwd=work, env=env, capture_output=True, text=True, timeout=600)
+    out = first.stdout + first.stderr
+    assert first.returncode == 0, first.stdout[-4000:] + first.stderr[-3000:]
+    assert "booster/workflows/demo.yaml" in first.stdout
+    assert_demo_ran_and_reported(out, work)
+    again = subprocess.run(demo, cwd=work, env=env, capture_output=True, text=True, timeout=240)
+    assert again.returncode == 0, (again.stdout + again.stderr)[-4000:]
+    assert_rerun_was_cached(again.stdout)

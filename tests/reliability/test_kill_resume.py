@@ -140,7 +140,8 @@ def _manifest_matches_files(out: Path, want_ids: list[str], orphans_ok: bool = F
 @pytest.mark.timeout(400)
 def test_generate_sigkill_mid_shard_then_rerun(tmp_path):
     """`booster generate --procedural` killed (whole process group, SIGKILL) once 2 shards are listed,
-    rerun: the shards listed before the kill are kept unchanged, and the manifest equals the files.
+    rerun: the shards listed before the kill are kept unchanged, the manifest equals the files, and the samples,
+    those kept from before the kill and those made by the rerun, equal an uninterrupted run's bit for bit.
 
     The driver merges the manifest at most every 0.25 s (group commit), so the job must outlast a few merge
     intervals: with 24 inputs a fast machine listed all of them, complete, before the poll saw 4."""
@@ -175,3 +176,27 @@ def test_generate_sigkill_mid_shard_then_rerun(tmp_path):
     m = _manifest_matches_files(out, [f"procedural-sv-{i:06d}" for i in range(n)], orphans_ok=True)
     assert kept.items() <= {s.name: s.sha256 for s in m.shards}.items()
     assert StereoStore(out, check_sha256=True).verify() == []
+
+    # Each sample is a function of the config and its id alone (seeds from (seed, id); telea uses no donor), so an
+    # uninterrupted `--procedural k` of the same config makes the first k ids exactly. k reaches 6 ids past the
+    # last one listed before the kill: the check covers samples kept from the killed run and samples of the rerun.
+    kept_ids = {sid for s in before.shards for sid in _shard_ids(out / s.name)}
+    k = min(n, max(int(sid.rsplit("-", 1)[1]) for sid in kept_ids) + 1 + 6)
+    ref = tmp_path / "uninterrupted"
+    argv_ref = [*argv[:argv.index("--procedural") + 1], str(k), *argv[argv.index("--procedural") + 2:]]
+    argv_ref[argv_ref.index("--out") + 1] = str(ref)
+    r = subprocess.run(argv_ref, env=env, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr[-800:]
+    want = {s.id: s for s in StereoStore(ref)}
+    got = {s.id: s for s in StereoStore(out) if s.id in want}
+    assert len(want) == k and sorted(got) == sorted(want)
+    assert kept_ids & set(want) and set(want) - kept_ids  # both kinds of sample are compared
+    for sid, w in want.items():
+        for field in ("left", "right", "disp", "nonocc", "mono"):
+            assert np.array_equal(getattr(got[sid], field), getattr(w, field)), (sid, field)
+
+
+def _shard_ids(path: Path) -> list[str]:
+    import pyarrow.parquet as pq
+
+    return pq.read_table(path, columns=["id"]).column("id").to_pylist()
