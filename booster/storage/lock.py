@@ -58,15 +58,28 @@ def locked(location, ttl_s: float = LOCK_TTL_S, timeout_s: float | None = None) 
         lease.release()
 
 
-@contextmanager
-def _flock(path: str) -> Iterator[None]:
+def _open_lock_file(path: str) -> int:
+    """A read-write descriptor of the local lock file ``path``, it and its folder created if missing."""
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    return os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
+
+
+def _fcntl():
+    """The ``fcntl`` module, or None where it is missing (not POSIX: locks are then not taken)."""
     try:
         import fcntl
     except ImportError:  # pragma: no cover - not POSIX
+        return None
+    return fcntl
+
+
+@contextmanager
+def _flock(path: str) -> Iterator[None]:
+    fcntl = _fcntl()
+    if fcntl is None:  # pragma: no cover - not POSIX
         yield
         return
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
+    fd = _open_lock_file(path)
     try:
         fcntl.flock(fd, fcntl.LOCK_EX)
         yield
@@ -83,12 +96,8 @@ def try_flock(location, note: bytes = b"") -> int | None:
     path = normalize(location)
     if is_remote(path):
         raise StorageError(f"{path}: a flock needs a local file (use storage.Lease on object storage)")
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
-    try:
-        import fcntl
-    except ImportError:  # pragma: no cover - not POSIX
-        fcntl = None
+    fd = _open_lock_file(path)
+    fcntl = _fcntl()
     if fcntl is not None:
         try:
             fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)

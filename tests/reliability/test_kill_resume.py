@@ -130,7 +130,7 @@ def _manifest_matches_files(out: Path, want_ids: list[str], orphans_ok: bool = F
         path = out / s.name
         assert pq.ParquetFile(path).metadata.num_rows == s.rows
         assert path.stat().st_size == s.size_bytes and sha256_file(path) == s.sha256
-        ids.update(pq.read_table(path, columns=["id"]).column("id").to_pylist())
+        ids.update(_shard_ids(path))
     assert sorted(ids) == sorted(want_ids) and set(ids.values()) == {1}
     assert m.rows == len(want_ids)
     return m
@@ -155,8 +155,11 @@ def test_generate_sigkill_mid_shard_then_rerun(tmp_path):
     (tmp_path / "home").mkdir()
     env = dict(os.environ, PYTHONPATH=str(REPO), OMP_NUM_THREADS="1", HOME=str(tmp_path / "home"))
     env.pop("RAY_ADDRESS", None)
-    argv = [sys.executable, "-m", "booster.cli", "generate", "--procedural", str(n), "--procedural-size", "64x96",
-            "--config", str(cfg), "--out", str(out), "--no-progress"]
+    def generate(count: int, into: Path) -> list[str]:
+        return [sys.executable, "-m", "booster.cli", "generate", "--procedural", str(count), "--procedural-size",
+                "64x96", "--config", str(cfg), "--out", str(into), "--no-progress"]
+
+    argv = generate(n, out)
     proc = subprocess.Popen(argv, env=env, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     deadline = time.time() + 240
     while _listed_rows(out) < 4:
@@ -183,9 +186,7 @@ def test_generate_sigkill_mid_shard_then_rerun(tmp_path):
     kept_ids = {sid for s in before.shards for sid in _shard_ids(out / s.name)}
     k = min(n, max(int(sid.rsplit("-", 1)[1]) for sid in kept_ids) + 1 + 6)
     ref = tmp_path / "uninterrupted"
-    argv_ref = [*argv[:argv.index("--procedural") + 1], str(k), *argv[argv.index("--procedural") + 2:]]
-    argv_ref[argv_ref.index("--out") + 1] = str(ref)
-    r = subprocess.run(argv_ref, env=env, capture_output=True, text=True, timeout=300)
+    r = subprocess.run(generate(k, ref), env=env, capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr[-800:]
     want = {s.id: s for s in StereoStore(ref)}
     got = {s.id: s for s in StereoStore(out) if s.id in want}
