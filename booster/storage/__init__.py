@@ -41,7 +41,7 @@ from booster.storage.files import (
     write_bytes,
     write_text,
 )
-from booster.storage.filesystems import filesystem
+from booster.storage.filesystems import STORAGE_ENV_PREFIX, filesystem
 from booster.storage.lease import Lease
 from booster.storage.location import (
     basename,
@@ -55,7 +55,8 @@ from booster.storage.location import (
 )
 
 __all__ = [
-    "Entry", "Lease", "LeaseHeld", "StorageError", "basename", "check_access", "create_once", "exists",
+    "STORAGE_ENV_PREFIX", "Entry", "Lease", "LeaseHeld", "StorageError", "basename", "check_access", "create_once",
+    "exists",
     "filesystem", "is_dir", "is_remote", "join", "list_dir", "local_or_uri", "local_path", "makedirs", "normalize",
     "open_input", "open_output", "parent", "read_bytes", "read_text", "remove", "remove_tree", "rename_folder",
     "scheme", "size", "write_bytes", "write_text",

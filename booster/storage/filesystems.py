@@ -28,6 +28,11 @@ REQUEST_TIMEOUT_S = 60.0
 MAX_ATTEMPTS = 3
 
 
+#: every variable of the standard AWS environment that decides how a process reaches object storage (endpoint,
+#: region, credentials) starts with this: what a job or a Ray worker must be handed to reach it as this process does
+STORAGE_ENV_PREFIX = "AWS_"
+
+
 def s3_endpoint() -> str | None:
     """The custom S3 endpoint URL from the environment, or None for AWS itself."""
     return os.environ.get("AWS_ENDPOINT_URL_S3") or os.environ.get("AWS_ENDPOINT_URL") or None

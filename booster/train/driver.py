@@ -150,17 +150,13 @@ def ray_storage(storage_root: str) -> dict[str, Any]:
     return {"storage_path": path, "storage_filesystem": fs}
 
 
-#: the environment that decides how a process reaches object storage: the standard AWS variables
-STORAGE_ENV_PREFIX = "AWS_"
-
-
 def worker_runtime_env(env: Mapping[str, str] | None = None) -> dict[str, Any]:
     """Ray Train's ``worker_runtime_env``: the ``AWS_*`` variables of this process (``env``, default
     ``os.environ``), so the workers reach the stores, the fault marker and the run's storage with the same
     endpoint and credentials as this driver. A cluster joined with ``ray.init(address=...)``, or started
     before they were set, does not see this shell's environment. The values are secrets: never logged."""
     env = os.environ if env is None else env
-    env_vars = {k: v for k, v in env.items() if k.startswith(STORAGE_ENV_PREFIX)}
+    env_vars = {k: v for k, v in env.items() if k.startswith(storage.STORAGE_ENV_PREFIX)}
     return {"env_vars": env_vars} if env_vars else {}
 
 

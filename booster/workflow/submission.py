@@ -23,7 +23,7 @@ from pathlib import Path
 from typing import Mapping
 from urllib.parse import urlparse
 
-from booster import strict_yaml
+from booster import storage, strict_yaml
 from booster.errors import UserError
 from booster.tracking import GIT_COMMIT_ENV, git_commit
 from booster.workflow.cluster_checks import SUBMITTED_JOB_ENV, output_dir_problem, tracking_uri_problem
@@ -34,7 +34,7 @@ TRACKING_ENV = "MLFLOW_TRACKING_URI"
 FORWARDED = ("MLFLOW_TRACKING_URI", "MLFLOW_TRACKING_USERNAME", "MLFLOW_TRACKING_PASSWORD", "MLFLOW_TRACKING_TOKEN",
              "MLFLOW_TRACKING_INSECURE_TLS", "MLFLOW_TRACKING_SERVER_CERT_PATH", "MLFLOW_S3_ENDPOINT_URL",
              "HF_TOKEN")  # a gated Hugging Face model's token, for the depth / SD / DINOv2 downloads
-FORWARDED_PREFIXES = ("AWS_",)
+FORWARDED_PREFIXES = (storage.STORAGE_ENV_PREFIX,)  # the object-storage environment
 #: where `ray job submit` goes without --address or $RAY_ADDRESS
 DEFAULT_JOB_ADDRESS = "http://127.0.0.1:8265"
 
