@@ -8,9 +8,9 @@ Runs live in ``<output_dir>/<name>`` (Ray's ``storage_path``/``name``), a local 
 (``s3://bucket/prefix``): a remote one is handed to Ray Train as ``storage_filesystem`` (built by
 :func:`booster.storage.filesystem` from the standard AWS environment, so a custom endpoint works) plus the
 path inside it, and the final checkpoint is named by its URI (``<run dir>/<checkpoint dir name>``), never by
-Ray's scheme-less ``Checkpoint.path``. The workers get this process's ``AWS_*`` variables
-(:func:`worker_runtime_env`), so they reach the stores and the storage as the driver does, whatever
-environment the cluster was started with. Checkpoints are reported
+Ray's scheme-less ``Checkpoint.path``. The workers get this process's ``AWS_*`` variables and tracking login
+(:func:`worker_runtime_env`), so they reach the stores, the storage and the tracking server as the driver
+does, whatever environment the cluster was started with. Checkpoints are reported
 through ``ray.train.report(checkpoint=...)`` and kept by Ray (``keep_checkpoints``).
 ``FailureConfig(max_failures)`` restarts a worker group that lost a worker from the last reported
 checkpoint; ``run_training(cfg, resume=run_dir)`` (CLI ``--resume``) re-runs the same
@@ -33,6 +33,7 @@ from typing import Any, Mapping
 
 from booster import storage
 from booster.errors import ConfigError, UserError
+from booster.tracking.remote_env import remote_env
 from booster.train.config import TrainConfig
 
 log = logging.getLogger(__name__)
@@ -151,12 +152,13 @@ def ray_storage(storage_root: str) -> dict[str, Any]:
 
 
 def worker_runtime_env(env: Mapping[str, str] | None = None) -> dict[str, Any]:
-    """Ray Train's ``worker_runtime_env``: the ``AWS_*`` variables of this process (``env``, default
-    ``os.environ``), so the workers reach the stores, the fault marker and the run's storage with the same
-    endpoint and credentials as this driver. A cluster joined with ``ray.init(address=...)``, or started
+    """Ray Train's ``worker_runtime_env``: the variables of this process (``env``, default ``os.environ``) that
+    :func:`booster.tracking.remote_env.remote_env` names, so the workers reach the stores, the fault marker and
+    the run's storage with the same endpoint and credentials as this driver, and rank 0's metric sink logs in
+    to the tracking server as the driver does. A cluster joined with ``ray.init(address=...)``, or started
     before they were set, does not see this shell's environment. The values are secrets: never logged."""
     env = os.environ if env is None else env
-    env_vars = {k: v for k, v in env.items() if k.startswith(storage.STORAGE_ENV_PREFIX)}
+    env_vars = remote_env(env)
     return {"env_vars": env_vars} if env_vars else {}
 
 

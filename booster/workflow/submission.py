@@ -2,7 +2,8 @@
 
 `ray job submit` does not forward the submitting shell's environment: a variable reaches the job only
 through the runtime env. These pure functions add the tracking and object-store settings of this shell
-(:data:`FORWARDED` and every ``AWS_*`` variable, plus any variables named with ``--env``) to the runtime
+(:func:`booster.tracking.remote_env.remote_env`: the tracking login, every ``AWS_*`` variable and the
+Hugging Face token, plus any variables named with ``--env``) to the runtime
 env file's ``env_vars``. The values are secrets (a tracking password, S3 keys): nothing here prints or logs
 a value, and `booster submit` hands the runtime env to Ray in a private file (mode 0600, removed after the
 submit) rather than on the command line, where every local user could read it in ``ps``.
@@ -23,26 +24,21 @@ from pathlib import Path
 from typing import Mapping
 from urllib.parse import urlparse
 
-from booster import storage, strict_yaml
+from booster import strict_yaml
 from booster.errors import UserError
 from booster.tracking import GIT_COMMIT_ENV, git_commit
+from booster.tracking.remote_env import remote_env
 from booster.workflow.cluster_checks import SUBMITTED_JOB_ENV, output_dir_problem, tracking_uri_problem
 
 TRACKING_ENV = "MLFLOW_TRACKING_URI"
-#: forwarded from the submitting shell when set (besides every AWS_* variable): the tracking server, its
-#: basic-auth credentials or token, the S3 endpoint MLflow's artifact client uses, and the Hugging Face token
-FORWARDED = ("MLFLOW_TRACKING_URI", "MLFLOW_TRACKING_USERNAME", "MLFLOW_TRACKING_PASSWORD", "MLFLOW_TRACKING_TOKEN",
-             "MLFLOW_TRACKING_INSECURE_TLS", "MLFLOW_TRACKING_SERVER_CERT_PATH", "MLFLOW_S3_ENDPOINT_URL",
-             "HF_TOKEN")  # a gated Hugging Face model's token, for the depth / SD / DINOv2 downloads
-FORWARDED_PREFIXES = (storage.STORAGE_ENV_PREFIX,)  # the object-storage environment
 #: where `ray job submit` goes without --address or $RAY_ADDRESS
 DEFAULT_JOB_ADDRESS = "http://127.0.0.1:8265"
 
 
 def forwarded_env(env: Mapping[str, str], extra: list[str]) -> dict[str, str]:
-    """The variables of ``env`` a job gets: :data:`FORWARDED`, every ``AWS_*`` and the names in ``extra``
+    """The variables of ``env`` a job gets: :func:`~booster.tracking.remote_env.remote_env` and the names in ``extra``
     (UserError naming an ``extra`` variable that is unset; the message never holds a value)."""
-    out = {k: v for k, v in env.items() if k in FORWARDED or k.startswith(FORWARDED_PREFIXES)}
+    out = remote_env(env)
     for name in extra:
         if name not in env:
             raise UserError(f"--env {name}: the variable is not set in this shell")

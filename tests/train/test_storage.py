@@ -68,9 +68,15 @@ def test_run_file_and_ray_keywords_on_s3(s3_bucket, s3_env, tmp_path):
     assert final_checkpoint(run_dir, None) is None
 
 
-def test_ray_train_workers_get_the_drivers_aws_environment_and_nothing_else():
-    env = {"AWS_ENDPOINT_URL": "http://127.0.0.1:9", "AWS_ACCESS_KEY_ID": "k", "HOME": "/h", "PATH": "/bin"}
-    assert worker_runtime_env(env) == {"env_vars": {"AWS_ENDPOINT_URL": "http://127.0.0.1:9", "AWS_ACCESS_KEY_ID": "k"}}
+def test_ray_train_workers_get_the_drivers_storage_and_tracking_environment_and_nothing_else():
+    env = {"AWS_ENDPOINT_URL": "http://127.0.0.1:9", "AWS_ACCESS_KEY_ID": "k", "HOME": "/h", "PATH": "/bin",
+           "MLFLOW_TRACKING_URI": "http://10.0.0.5:5000", "MLFLOW_TRACKING_USERNAME": "alice",
+           "MLFLOW_TRACKING_PASSWORD": "pw", "MLFLOW_EXPERIMENT_NAME": "x", "HF_TOKEN": "hf", "SECRET": "s"}
+    # rank 0's metric sink logs in to the tracking server with the driver's login: a cluster joined with
+    # ray.init(address=...) was started without it
+    assert worker_runtime_env(env) == {"env_vars": {
+        "AWS_ENDPOINT_URL": "http://127.0.0.1:9", "AWS_ACCESS_KEY_ID": "k", "MLFLOW_TRACKING_URI": "http://10.0.0.5:5000",
+        "MLFLOW_TRACKING_USERNAME": "alice", "MLFLOW_TRACKING_PASSWORD": "pw", "HF_TOKEN": "hf"}}
     assert worker_runtime_env({"HOME": "/h"}) == {}  # no runtime env of its own: Ray reuses idle workers
 
 
