@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import os
 import shutil
+import stat
 import tempfile
 import uuid
 from contextlib import contextmanager
@@ -72,14 +73,20 @@ def temp_name(path: str) -> str:
     return os.path.join(folder, f".{name}{TMP_MARK}{uuid.uuid4().hex}")
 
 
+def write_synced(path: str, data: bytes) -> None:
+    """Write ``data`` to the local file ``path`` and fsync it (no rename: for a file in a private staging folder,
+    or a temp name renamed afterwards)."""
+    with open(path, "wb") as f:
+        f.write(data)
+        f.flush()
+        os.fsync(f.fileno())
+
+
 def _write_local(path: str, data: bytes) -> None:
     os.makedirs(os.path.dirname(path), exist_ok=True)
     tmp = temp_name(path)
     try:
-        with open(tmp, "wb") as f:
-            f.write(data)
-            f.flush()
-            os.fsync(f.fileno())
+        write_synced(tmp, data)
         os.replace(tmp, path)
     except BaseException:
         unlink_quietly(tmp)
@@ -95,30 +102,51 @@ def unlink_quietly(path: str) -> None:
 
 
 # ------------------------------------------------------------------------------------------------ queries
-def exists(location: str) -> bool:
+@dataclass(frozen=True)
+class Info:
+    """What a location holds, from one lookup: ``kind`` is ``"file"``, ``"dir"``, ``"missing"`` or ``"other"`` (a
+    local socket, device or fifo); ``size`` in bytes for a file, 0 otherwise. Local lookups follow symlinks (a
+    dangling one is ``"missing"``), as ``os.path.exists`` / ``isdir`` / ``isfile`` do."""
+
+    kind: str
+    size: int
+
+
+MISSING = Info("missing", 0)
+
+
+def info(location: str) -> Info:
+    """The :class:`Info` of a location: one ``stat`` locally, one ``get_file_info`` on object storage (S3: a HEAD,
+    and a one-key listing when there is no object of that name). StorageError when the store cannot be asked."""
     loc = normalize(location)
     if not is_remote(loc):
-        return os.path.exists(loc)
+        try:
+            st = os.stat(loc)
+        except (OSError, ValueError):  # what os.path.exists answers False for
+            return MISSING
+        if stat.S_ISDIR(st.st_mode):
+            return Info("dir", 0)
+        return Info("file", st.st_size) if stat.S_ISREG(st.st_mode) else Info("other", 0)
     from pyarrow import fs
 
     filesystem_, path = filesystem(loc)
     try:
-        return filesystem_.get_file_info(path).type != fs.FileType.NotFound
+        found = filesystem_.get_file_info(path)
     except OSError as err:
         raise translate(err, loc, "looking up") from None
+    if found.type == fs.FileType.NotFound:
+        return MISSING
+    if found.type == fs.FileType.Directory:
+        return Info("dir", 0)
+    return Info("file", int(found.size or 0)) if found.type == fs.FileType.File else Info("other", 0)
+
+
+def exists(location: str) -> bool:
+    return info(location).kind != "missing"
 
 
 def is_dir(location: str) -> bool:
-    loc = normalize(location)
-    if not is_remote(loc):
-        return os.path.isdir(loc)
-    from pyarrow import fs
-
-    filesystem_, path = filesystem(loc)
-    try:
-        return filesystem_.get_file_info(path).type == fs.FileType.Directory
-    except OSError as err:
-        raise translate(err, loc, "looking up") from None
+    return info(location).kind == "dir"
 
 
 def size(location: str) -> int:

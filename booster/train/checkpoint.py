@@ -53,6 +53,7 @@ import torch
 from booster import storage
 from booster.errors import DataError
 from booster.runtime.digest import digest_bytes, digest_file
+from booster.storage.files import fsync_dir, fsync_file, write_synced
 
 log = logging.getLogger(__name__)
 
@@ -186,16 +187,16 @@ def _write_files(staging: str, model, optimizer, scheduler, step: int, sampler_s
     }
     buf = io.BytesIO()
     torch.save(state, buf)
-    _write_synced(os.path.join(staging, STATE_FILE), buf.getvalue())
-    _write_synced(os.path.join(staging, CONFIG_FILE), config_json.encode())
+    write_synced(os.path.join(staging, STATE_FILE), buf.getvalue())
+    write_synced(os.path.join(staging, CONFIG_FILE), config_json.encode())
     files = {}
     for name in sorted(os.listdir(staging)):
         path = os.path.join(staging, name)
-        _fsync_file(path)  # the weights and model.json were written by save_checkpoint without a sync
+        fsync_file(path)  # the weights and model.json were written by save_checkpoint without a sync
         files[name] = {"size": os.path.getsize(path), "sha256": digest_file(path)}
     manifest = {"format_version": FORMAT_VERSION, "step": int(step), "files": files}
-    _write_synced(os.path.join(staging, MANIFEST_FILE), json.dumps(manifest, indent=1, sort_keys=True).encode())
-    _fsync_dir(staging)
+    write_synced(os.path.join(staging, MANIFEST_FILE), json.dumps(manifest, indent=1, sort_keys=True).encode())
+    fsync_dir(staging)
 
 
 def _commit_local(staging: str, target: str, step: int) -> None:
@@ -209,10 +210,10 @@ def _commit_local(staging: str, target: str, step: int) -> None:
         os.replace(target, aside)
     os.replace(staging, target)
     _fault_point("after_rename", step)
-    _fsync_dir(os.path.dirname(target))
+    fsync_dir(os.path.dirname(target))
     if aside is not None:
         shutil.rmtree(aside)
-        _fsync_dir(os.path.dirname(target))
+        fsync_dir(os.path.dirname(target))
 
 
 def _upload(staging: str, target: str) -> None:
@@ -223,25 +224,6 @@ def _upload(staging: str, target: str) -> None:
     for name in [*names, MANIFEST_FILE]:
         with open(os.path.join(staging, name), "rb") as f:
             storage.write_bytes(storage.join(target, name), f.read())
-
-
-def _write_synced(path: str, data: bytes) -> None:
-    with open(path, "wb") as f:
-        f.write(data)
-        f.flush()
-        os.fsync(f.fileno())
-
-
-def _fsync_file(path: str) -> None:
-    from booster.storage.files import fsync_file
-
-    fsync_file(path)
-
-
-def _fsync_dir(path: str) -> None:
-    from booster.storage.files import fsync_dir
-
-    fsync_dir(path)
 
 
 # ---------------------------------------------------------------------------------- verification
