@@ -22,8 +22,8 @@ SOURCES = ("procedural", *SOURCE_NAMES)
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("source", metavar="SOURCE", help=f"what to ingest: one of {', '.join(SOURCES)}")
-    p.add_argument("--root", metavar="DIR", help="dataset root in the public release's layout "
-                   "(not needed for procedural and motorcycle)")
+    p.add_argument("--root", metavar="DIR", help="dataset root in the public release's layout: a local folder, or "
+                   "an s3:// or gs:// URI (not needed for procedural and motorcycle)")
     p.add_argument("--out", metavar="STORE", required=True,
                    help="store to create (or resume): a local folder, or an s3:// or gs:// URI")
     p.add_argument("--n", type=int, metavar="N", help="ingest at most N samples (required for procedural)")
@@ -64,8 +64,6 @@ def _options(items: list[str]) -> dict:
 
 
 def run(args: argparse.Namespace) -> int:
-    import os
-
     from booster import storage
     from booster.config import parse_config
     from booster.data.ingest import IngestConfig, ingest
@@ -81,7 +79,7 @@ def run(args: argparse.Namespace) -> int:
         raise UserError(f"--workers must be >= 0 (0 = this process, no Ray), got {args.workers}")
     data = {
         "source": args.source.strip().lower(),
-        "root": os.path.abspath(args.root) if args.root else None,
+        "root": storage.normalize(args.root) if args.root else None,  # absolute, or the s3:// / gs:// URI
         "options": _options(args.option),
         "n": args.n,
         "seed": args.seed,

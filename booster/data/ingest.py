@@ -47,7 +47,8 @@ _MARKER = 0.001  # amount of a custom resource the workers ask for: it only says
 
 class IngestConfig(Config):
     source: str = Field(description="a booster.data.sources name, or 'procedural'")
-    root: str | None = Field(None, description="dataset root (absolute); not used by procedural/motorcycle")
+    root: str | None = Field(None, description="dataset root (absolute, or an s3:// / gs:// URI); not used by "
+                                               "procedural/motorcycle")
     options: dict[str, Any] = Field(default_factory=dict, description="source options (Source.list keywords)")
     n: int | None = Field(None, ge=1, description="at most this many samples (required for procedural)")
     seed: int = Field(0, description="procedural: base seed; scene i uses a seed derived from (seed, i)")

@@ -96,13 +96,13 @@ class ProceduralLoader(PairLoader):
         return render_scene(seed, ProceduralConfig(height=self.height, width=self.width))
 
 
-def benchmark_root(protocol: Protocol, root: str | os.PathLike | None) -> os.PathLike | None:
+def benchmark_root(protocol: Protocol, root: str | os.PathLike | None) -> storage.TreePath | None:
     """``root/<name>`` for the first of ``protocol.root_names`` that exists, else ``root`` itself (so
-    ``--root`` may be one benchmark's folder or a folder holding several). A local folder
-    (``storage.local_path``): the readers open the files by name."""
+    ``--root`` may be one benchmark's folder or a folder holding several): a local folder or an ``s3://`` /
+    ``gs://`` prefix (:class:`booster.storage.TreePath`)."""
     if root is None:
         return None
-    base = storage.local_path(root)
+    base = storage.TreePath(root)
     for name in protocol.root_names:
         if (base / name).is_dir():
             return base / name

@@ -1,8 +1,9 @@
 """Shared file checks for the readers and writers: a file that is missing, not a file or empty is a DataError.
 
-Locations go through :mod:`booster.storage`. Readers that need a local file name (OpenImageIO) take
-:func:`check_readable`, which refuses a remote URI with one line; readers that decode bytes (PFM, calibration)
-take :func:`check_readable_location`, which also accepts ``s3://`` / ``gs://``.
+Locations go through :mod:`booster.storage`. Every reader takes :func:`check_readable_location`, which accepts a
+local path and ``s3://`` / ``gs://`` (one lookup for a remote object); OpenImageIO then gets a local file name from
+``storage.local_file`` (a temporary copy of a remote object). :func:`check_readable` is the local check alone (it
+refuses a remote URI with one line).
 """
 
 from __future__ import annotations
@@ -29,16 +30,17 @@ def check_readable(path: str | os.PathLike, what: str = "file") -> os.PathLike:
 
 
 def check_readable_location(path: str | os.PathLike, what: str = "file") -> str:
-    """The normalised location of a file to read as bytes: local (checked as :func:`check_readable`) or remote
-    (an object that exists and is not empty)."""
+    """The normalised location of a file to read: local (checked as :func:`check_readable`) or remote (an object
+    that exists and is not empty, from one ``storage.info`` lookup)."""
     if not storage.is_remote(path):
         return str(check_readable(path, what))
     loc = storage.normalize(path)
-    if not storage.exists(loc):
+    found = storage.info(loc)
+    if found.kind == "missing":
         raise DataError(f"{loc}: {what} not found (check the URI)")
-    if storage.is_dir(loc):
+    if found.kind == "dir":
         raise DataError(f"{loc}: expected a file ({what}), found a folder")
-    if storage.size(loc) == 0:
+    if found.size == 0:
         raise DataError(f"{loc}: {what} is empty (0 bytes); the file is corrupt or was not fully written")
     return loc
 

@@ -11,8 +11,9 @@ from typing import Any
 
 import numpy as np
 
+from booster import storage
 from booster.errors import DataError
-from booster.io._files import check_readable, check_writable_parent
+from booster.io._files import check_readable_location, check_writable_parent
 from booster.io.limits import check_deflate_payload, check_pixel_count
 
 
@@ -41,42 +42,57 @@ def read_native(path: str | os.PathLike, config: dict[str, Any] | None = None, w
     """Read the first subimage at its native pixel type.
 
     Returns ``(pixels, channel_names)`` with pixels (H, W, C) of dtype uint8/uint16/float16/float32/...
-    ``orient``: turn the pixels upright by the file's EXIF orientation (:mod:`booster.io.orientation`).
+    ``path`` is a local file or an ``s3://`` / ``gs://`` object; OpenImageIO opens files by name, so an object's
+    bytes are fetched into a temporary local file with the same suffix, removed afterwards
+    (``storage.local_file``). The checks are the same either way, and every DataError names ``path``, never the
+    copy. ``orient``: turn the pixels upright by the file's EXIF orientation (:mod:`booster.io.orientation`).
     """
-    p = check_readable(path, what)
+    loc = check_readable_location(path, what)
+    with storage.local_file(loc) as local:
+        pixels, names, orientation = _decode(local, loc, config, what)
+    pixels = np.asarray(pixels)
+    if pixels.ndim == 2:  # defensive: always (H, W, C)
+        pixels = pixels[:, :, None]
+    if pixels.ndim != 3:
+        raise DataError(f"{loc}: unsupported {what} layout with shape {pixels.shape} (volume images are not supported)")
+    if orient and orientation != 1:
+        from booster.io.orientation import apply_orientation
+
+        pixels = apply_orientation(pixels, orientation)
+    return np.ascontiguousarray(pixels), names
+
+
+def _decode(local: str, name: str, config: dict[str, Any] | None, what: str) -> tuple[Any, list[str], int]:
+    """(pixels, channel names, EXIF orientation) of the local file ``local``; errors name ``name`` (the location
+    it holds) wherever OpenImageIO names the file."""
+
+    def error(obj: Any = None) -> str:
+        return _last_error(obj).replace(local, name)
+
     oiio = _oiio()
     cfg = oiio.ImageSpec()
     # keep stored (unassociated) alpha as is: no premultiplication of colour by alpha on read
     cfg.attribute("oiio:UnassociatedAlpha", 1)
     for k, v in (config or {}).items():
         cfg.attribute(k, v)
-    inp = oiio.ImageInput.open(str(p), cfg)
+    inp = oiio.ImageInput.open(local, cfg)
     if inp is None:
-        raise DataError(f"{p}: cannot read {what}: {_last_error()}")
+        raise DataError(f"{name}: cannot read {what}: {error()}")
     try:
         spec = inp.spec()
         # refuse a huge claimed size from the header alone, before any pixel is decoded
-        check_pixel_count(p, spec.width, spec.height * max(1, spec.depth), what)
+        check_pixel_count(name, spec.width, spec.height * max(1, spec.depth), what)
         if inp.format_name() == "png":  # and no more rows than the file's deflate stream can hold
             bits = spec.get_int_attribute("oiio:BitsPerSample", 0) or spec.format.size() * 8
-            check_deflate_payload(p, spec.width, spec.height, bits, p.stat().st_size, what)
+            check_deflate_payload(name, spec.width, spec.height, bits, storage.size(local), what)
         names = list(spec.channelnames)
         pixels = inp.read_image(format=spec.format)
         if pixels is None:
-            raise DataError(f"{p}: cannot read {what} (truncated or corrupt?): {_last_error(inp)}")
+            raise DataError(f"{name}: cannot read {what} (truncated or corrupt?): {error(inp)}")
         orientation = spec.get_int_attribute("Orientation", 1)
     finally:
         inp.close()
-    pixels = np.asarray(pixels)
-    if pixels.ndim == 2:  # defensive: always (H, W, C)
-        pixels = pixels[:, :, None]
-    if pixels.ndim != 3:
-        raise DataError(f"{p}: unsupported {what} layout with shape {pixels.shape} (volume images are not supported)")
-    if orient and orientation != 1:
-        from booster.io.orientation import apply_orientation
-
-        pixels = apply_orientation(pixels, orientation)
-    return np.ascontiguousarray(pixels), names
+    return pixels, names, orientation
 
 
 _OIIO_TYPES = {

@@ -6,8 +6,12 @@ Modules, one concept each:
 
 * ``location``    — URIs as strings: local or remote, normalise, join, parent; the only ``Path()`` of a user's location
 * ``filesystems`` — the pyarrow filesystem for a URI (S3 from the standard AWS environment, with short timeouts)
-* ``files``       — exists / read / write / list / remove; whole-or-absent writes on every filesystem; a local
-  folder rename
+* ``files``       — info / exists / read / write / list / remove; whole-or-absent writes on every filesystem; a
+  local folder rename
+* ``walk``        — a folder's tree top down, as ``os.walk`` (one recursive listing on object storage);
+  ``TreePath.walk`` is its public face
+* ``tree``        — ``TreePath``: a read-only, pathlib-like view of a local folder or a bucket prefix (dataset roots)
+* ``local_copy``  — ``local_file``: a local file name for a location, for libraries that open files by name
 * ``commit``      — ``create_once``: an exclusive create (local link, S3 ``If-None-Match: *``, GCS generation 0)
 * ``lease``       — a writer's exclusive, expiring claim on a folder, built on ``create_once``
 * ``s3_client``   — boto3, for conditional puts and marker-free deletes on S3
@@ -26,7 +30,9 @@ from booster.storage.commit import create_once
 from booster.storage.errors import LeaseHeld, StorageError
 from booster.storage.files import (
     Entry,
+    Info,
     exists,
+    info,
     is_dir,
     list_dir,
     makedirs,
@@ -43,6 +49,7 @@ from booster.storage.files import (
 )
 from booster.storage.filesystems import STORAGE_ENV_PREFIX, filesystem
 from booster.storage.lease import Lease
+from booster.storage.local_copy import local_file
 from booster.storage.location import (
     basename,
     is_remote,
@@ -53,11 +60,11 @@ from booster.storage.location import (
     parent,
     scheme,
 )
+from booster.storage.tree import TreePath
 
 __all__ = [
-    "STORAGE_ENV_PREFIX", "Entry", "Lease", "LeaseHeld", "StorageError", "basename", "check_access", "create_once",
-    "exists",
-    "filesystem", "is_dir", "is_remote", "join", "list_dir", "local_or_uri", "local_path", "makedirs", "normalize",
-    "open_input", "open_output", "parent", "read_bytes", "read_text", "remove", "remove_tree", "rename_folder",
-    "scheme", "size", "write_bytes", "write_text",
+    "STORAGE_ENV_PREFIX", "Entry", "Info", "Lease", "LeaseHeld", "StorageError", "TreePath", "basename",
+    "check_access", "create_once", "exists", "filesystem", "info", "is_dir", "is_remote", "join", "list_dir",
+    "local_file", "local_or_uri", "local_path", "makedirs", "normalize", "open_input", "open_output", "parent",
+    "read_bytes", "read_text", "remove", "remove_tree", "rename_folder", "scheme", "size", "write_bytes", "write_text",
 ]

@@ -8,6 +8,9 @@ Writes are whole-or-absent on every filesystem:
 * remote: one object PUT (or a multipart upload completed on close). An object store shows an object only
   once its upload completes, so a killed writer leaves nothing visible.
 
+Bytes are stored and read as given, whatever the name: pyarrow's streams would otherwise (de)compress by the
+suffix (``.gz``, ``.bz2``, ``.zst``, ``.lz4``), so a remote ``x.gz`` would differ from the local file.
+
 ``open_output`` streams large files (Parquet shards) with the same guarantee: local, a temp file renamed on a
 clean exit and removed on an error; remote, a local spool uploaded on a clean exit only (pyarrow's output
 streams cannot be aborted, so a raising block must never reach the upload).
@@ -201,7 +204,7 @@ def read_bytes(location: str) -> bytes:
             with open(loc, "rb") as f:
                 return f.read()
         filesystem_, path = filesystem(loc)
-        with filesystem_.open_input_stream(path) as f:
+        with filesystem_.open_input_stream(path, compression=None) as f:  # the bytes as stored
             return f.read()
     except OSError as err:
         raise translate(err, loc, "reading") from None
@@ -234,7 +237,7 @@ def write_bytes(location: str, data: bytes) -> None:
             _write_local(loc, bytes(data))
             return
         filesystem_, path = filesystem(loc)
-        with filesystem_.open_output_stream(path) as f:
+        with filesystem_.open_output_stream(path, compression=None) as f:
             f.write(data)
     except OSError as err:
         raise translate(err, loc, "writing") from None
@@ -274,7 +277,7 @@ def open_output(location: str) -> Iterator[BinaryIO]:
         spool.seek(0)
         try:
             filesystem_, path = filesystem(loc)
-            with filesystem_.open_output_stream(path) as out:
+            with filesystem_.open_output_stream(path, compression=None) as out:
                 shutil.copyfileobj(spool, out, 8 << 20)
         except OSError as err:
             raise translate(err, loc, "writing") from None

@@ -18,7 +18,8 @@ def _endpoint() -> str:
 _REMOTE_CAUSES: tuple[tuple[tuple[str, ...], str], ...] = (
     (("no_such_bucket", "nosuchbucket", "bucket does not exist", "bucket not found"),
      "the bucket does not exist (create it, or fix the bucket name in the URI)"),
-    (("invalidaccesskeyid", "signaturedoesnotmatch", "access_denied", "accessdenied", "invalidtoken",
+    (("invalidaccesskeyid", "invalid_access_key_id", "signaturedoesnotmatch", "signature_does_not_match",
+      "access_denied", "accessdenied", "invalidtoken",
       "expiredtoken", "forbidden", "(403)", "unauthenticated", "permission denied", "permission_denied"),
      "access denied: check AWS_ACCESS_KEY_ID / AWS_SECRET_ACCESS_KEY (or the instance profile / service "
      "account) and the bucket policy"),

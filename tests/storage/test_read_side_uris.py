@@ -1,7 +1,7 @@
 """The read side on object storage (issue 29): PFM, PLY, calibration, checkpoints, weights and an evaluation's
 outputs go through booster.storage, so an ``s3://`` location (the moto server) gives the same bytes as a local
-folder; readers that need a local file name (OpenImageIO, dataset roots) refuse a URI with one line and write
-nothing."""
+folder; what still needs a local folder (``find_pairs``, ``list_images``) refuses a URI with one line and writes
+nothing. Images and dataset roots on object storage: ``tests/data/test_sources_s3.py``."""
 
 from __future__ import annotations
 
@@ -100,14 +100,12 @@ def test_evaluation_outputs_on_s3_equal_the_local_ones(s3_bucket, s3_env, tmp_pa
     assert "| oracle |" in storage.read_text(written[0])
 
 
-def test_readers_that_need_a_local_file_refuse_a_uri_in_one_line(s3_bucket, s3_env):
-    from booster.data.sources import get_source
-    from booster.io import read_image
+def test_readers_that_need_a_local_folder_refuse_a_uri_in_one_line(s3_bucket, s3_env):
+    from booster.data.sources import list_images
     from booster.io.pairs import find_pairs
 
     storage.write_bytes(f"{s3_bucket}/a.png", b"not read")
-    for call in (lambda: read_image(f"{s3_bucket}/a.png"), lambda: get_source("kitti2015").list(f"{s3_bucket}/kitti"),
-                 lambda: find_pairs(f"{s3_bucket}/l", f"{s3_bucket}/r")):
+    for call in (lambda: find_pairs(f"{s3_bucket}/l", f"{s3_bucket}/r"), lambda: list_images(f"{s3_bucket}/images")):
         with pytest.raises(storage.StorageError) as err:
             call()
         msg = str(err.value)

@@ -1,11 +1,12 @@
 """What every dataset reader shares: the PairRecord, the Source base class and layout helpers.
 
-A :class:`Source` lists a dataset root into :class:`PairRecord` s (cheap: file paths only, no pixels)
-and loads one record into a :class:`~booster.data.sample.StereoSample`. A root is a local folder
-(``storage.local_path``: the readers open files by name; a remote URI is refused with one line, copy the dataset to a
-local disk). Listing checks the layout
-(directories) and raises :class:`DataError` naming the expected path; loading reads the files and
-raises :class:`DataError` for a missing or corrupt one (ingest records those as rejects).
+A :class:`Source` lists a dataset root into :class:`PairRecord` s (cheap: file locations only, no pixels)
+and loads one record into a :class:`~booster.data.sample.StereoSample`. A root is a local folder or an ``s3://`` /
+``gs://`` prefix, walked as a :class:`booster.storage.TreePath` (the same pathlib-like calls on both), and a
+record's files are plain location strings (absolute local paths, or URIs) that :mod:`booster.io` reads from
+either. Listing checks the layout (directories) and raises :class:`DataError` naming the expected location;
+loading reads the files and raises :class:`DataError` for a missing or corrupt one (ingest records those as
+rejects).
 """
 
 from __future__ import annotations
@@ -24,7 +25,8 @@ from booster.errors import DataError
 
 @dataclass(frozen=True)
 class PairRecord:
-    """One stereo pair on disk. Paths are strings so records pickle/JSON cleanly (Ray, manifests)."""
+    """One stereo pair on disk or object storage. Locations are strings so records pickle/JSON cleanly (Ray,
+    manifests)."""
 
     id: str  # stable and unique, e.g. 'kitti2015/000012_10'
     source: str  # registry name of the Source that loads it
@@ -62,12 +64,13 @@ class Source:
         return parse_config(self.options_model, opts, source=f"{self.name} options")
 
     def list(self, root: str | os.PathLike | None = None, **opts: Any) -> list[PairRecord]:
-        """All pairs under ``root`` (a local folder) sorted by id; DataError if the root or its layout is wrong."""
+        """All pairs under ``root`` (a local folder, ``s3://`` or ``gs://``) sorted by id; DataError if the root or its
+        layout is wrong, StorageError (one line) if the object store cannot be reached."""
         cfg = self.options(**opts)
         if self.needs_root:
             if root is None:
                 raise DataError(f"{self.name}: a dataset root is required (pass --root DIR)")
-            root = storage.local_path(root)  # absolute, ~ expanded: records work from any cwd / Ray worker
+            root = storage.TreePath(root)  # absolute, ~ expanded (or a URI): records work from any cwd / Ray worker
             require_dir(root, f"{self.name} dataset root")
         records = self._list(root if self.needs_root else None, cfg)  # a source without a root ignores one
         ids = [r.id for r in records]
@@ -75,7 +78,7 @@ class Source:
             raise RuntimeError(f"{self.name}: duplicate record ids")
         return sorted(records, key=lambda r: r.id)
 
-    def _list(self, root: os.PathLike | None, cfg: Any) -> list[PairRecord]:
+    def _list(self, root: storage.TreePath | None, cfg: Any) -> list[PairRecord]:
         raise NotImplementedError
 
     def load(self, record: PairRecord) -> StereoSample:
@@ -85,8 +88,8 @@ class Source:
         return f"<Source {self.name}>"
 
 
-def require_dir(path: os.PathLike, what: str, hint: str = "") -> os.PathLike:
-    """Return ``path`` if it is a directory, else DataError saying which path was expected."""
+def require_dir(path: storage.TreePath, what: str, hint: str = "") -> storage.TreePath:
+    """Return ``path`` if it is a directory, else DataError saying which location was expected."""
     if not path.is_dir():
         state = "is a file, not a directory" if path.exists() else "does not exist"
         extra = f"; {hint}" if hint else ""
@@ -94,7 +97,7 @@ def require_dir(path: os.PathLike, what: str, hint: str = "") -> os.PathLike:
     return path
 
 
-def first_existing_dir(root: os.PathLike, names: list[str]) -> os.PathLike | None:
+def first_existing_dir(root: storage.TreePath, names: list[str]) -> storage.TreePath | None:
     """The first ``root/name`` that is a directory (used for case variants such as Monkaa / monkaa)."""
     for n in names:
         if (root / n).is_dir():
@@ -102,7 +105,7 @@ def first_existing_dir(root: os.PathLike, names: list[str]) -> os.PathLike | Non
     return None
 
 
-def files_with_ext(folder: os.PathLike, exts: tuple[str, ...]) -> list[os.PathLike]:
+def files_with_ext(folder: storage.TreePath, exts: tuple[str, ...]) -> list[storage.TreePath]:
     """Plain files directly in ``folder`` whose lower-cased suffix is in ``exts``, sorted by name."""
     return sorted(p for p in folder.iterdir() if p.is_file() and p.suffix.lower() in exts)
 

@@ -26,11 +26,12 @@ from booster.data.sources.base import PairRecord, Source, require_dir
 from booster.data.sources.config import DrivingStereoOptions
 from booster.data.sources.loading import load_record
 from booster.errors import DataError
+from booster.storage import TreePath
 
 _IMAGE_EXTS = (".jpg", ".jpeg", ".png")
 
 
-def _folders(root: os.PathLike, split: str, res: str) -> tuple[os.PathLike, os.PathLike, os.PathLike]:
+def _folders(root: TreePath, split: str, res: str) -> tuple[TreePath, TreePath, TreePath]:
     """(left, right, disparity) folders for a split and resolution."""
     if split == "train":
         if res != "half":
@@ -51,14 +52,15 @@ def _folders(root: os.PathLike, split: str, res: str) -> tuple[os.PathLike, os.P
     return base / f"left-image-{res}-size", base / f"right-image-{res}-size", base / f"disparity-map-{res}-size"
 
 
-def _images_under(folder: os.PathLike) -> list[str]:
-    """Image files under ``folder`` (recursive), as posix paths relative to it, sorted folder by folder."""
+def _images_under(folder: TreePath) -> list[str]:
+    """Image files under ``folder`` (recursive), as posix paths relative to it, sorted folder by folder (one
+    recursive listing on object storage)."""
     out = []
-    for dirpath, dirnames, filenames in os.walk(folder):
+    for dirpath, dirnames, filenames in folder.walk():
         dirnames.sort()
         for f in filenames:
             if os.path.splitext(f)[1].lower() in _IMAGE_EXTS:
-                out.append(os.path.relpath(os.path.join(dirpath, f), folder).replace(os.sep, "/"))
+                out.append((dirpath / f).relative_to(folder))
     return sorted(out, key=lambda rel: rel.split("/"))
 
 
@@ -66,7 +68,7 @@ class DrivingStereo(Source):
     name = "drivingstereo"
     options_model = DrivingStereoOptions
 
-    def _list(self, root: os.PathLike | None, cfg: Any) -> list[PairRecord]:
+    def _list(self, root: TreePath | None, cfg: Any) -> list[PairRecord]:
         assert root is not None
         left_dir, right_dir, disp_dir = _folders(root, cfg.split, cfg.resolution)
         what = f"DrivingStereo {cfg.split} {cfg.resolution}-size"

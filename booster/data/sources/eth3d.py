@@ -13,7 +13,6 @@ that works too.
 
 from __future__ import annotations
 
-import os
 from typing import Any
 
 from booster.data.sample import StereoSample
@@ -21,13 +20,14 @@ from booster.data.sources.base import PairRecord, Source, require_dir
 from booster.data.sources.config import Eth3dOptions
 from booster.data.sources.loading import load_record
 from booster.errors import DataError
+from booster.storage import TreePath
 
 
 class Eth3d(Source):
     name = "eth3d"
     options_model = Eth3dOptions
 
-    def _list(self, root: os.PathLike | None, cfg: Any) -> list[PairRecord]:
+    def _list(self, root: TreePath | None, cfg: Any) -> list[PairRecord]:
         assert root is not None
         img_root = require_dir(
             root / ("two_view_training" if cfg.split == "training" else "two_view_test"),

@@ -12,13 +12,13 @@ Only ``*_10.png`` frames have ground truth (``*_11`` are the next frames for sce
 
 from __future__ import annotations
 
-import os
 from typing import Any
 
 from booster.data.sample import StereoSample
 from booster.data.sources.base import PairRecord, Source, require_dir
 from booster.data.sources.config import KittiOptions
 from booster.data.sources.loading import load_record
+from booster.storage import TreePath
 
 
 class KittiSource(Source):
@@ -28,7 +28,7 @@ class KittiSource(Source):
     occ_dir: str = ""
     noc_dir: str = ""
 
-    def _split_dir(self, root: os.PathLike, split: str) -> os.PathLike:
+    def _split_dir(self, root: TreePath, split: str) -> TreePath:
         if not (root / split).is_dir() and root.name == split:
             return root  # the user pointed at training/ itself
         return require_dir(
@@ -37,7 +37,7 @@ class KittiSource(Source):
             hint=f"pass the folder that contains {split}/{self.left_dir}/ and {split}/{self.right_dir}/",
         )
 
-    def _list(self, root: os.PathLike | None, cfg: Any) -> list[PairRecord]:
+    def _list(self, root: TreePath | None, cfg: Any) -> list[PairRecord]:
         assert root is not None
         base = self._split_dir(root, cfg.split)
         left_dir = require_dir(base / self.left_dir, f"KITTI left images ({self.left_dir}/)")

@@ -12,7 +12,6 @@ GT: PFM with inf = unknown -> 0, ``valid = disp > 0``. ``mask0nocc.png``: 255 = 
 
 from __future__ import annotations
 
-import os
 from typing import Any
 
 from booster.data.sample import StereoSample
@@ -20,13 +19,14 @@ from booster.data.sources.base import PairRecord, Source, require_dir
 from booster.data.sources.config import MiddleburyOptions
 from booster.data.sources.loading import load_record
 from booster.errors import DataError
+from booster.storage import TreePath
 
 
 class Middlebury(Source):
     name = "middlebury"
     options_model = MiddleburyOptions
 
-    def _list(self, root: os.PathLike | None, cfg: Any) -> list[PairRecord]:
+    def _list(self, root: TreePath | None, cfg: Any) -> list[PairRecord]:
         assert root is not None
         folder = f"{cfg.split}{cfg.resolution}"
         if not (root / folder).is_dir() and (root / "MiddEval3" / folder).is_dir():

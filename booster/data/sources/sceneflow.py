@@ -22,6 +22,7 @@ from booster.data.sources.base import PairRecord, Source, first_existing_dir, re
 from booster.data.sources.config import SceneFlowOptions
 from booster.data.sources.loading import load_record
 from booster.errors import DataError
+from booster.storage import TreePath
 
 SUBSET_DIRS = {
     "flyingthings3d": ["FlyingThings3D", "flyingthings3d"],
@@ -30,15 +31,16 @@ SUBSET_DIRS = {
 }
 
 
-def _left_frames(frames_dir: os.PathLike) -> list[tuple[str, ...]]:
-    """The parts of the relative path of every ``.../left/*.png`` under frames_dir, sorted."""
+def _left_frames(frames_dir: TreePath) -> list[tuple[str, ...]]:
+    """The parts of the relative path of every ``.../left/*.png`` under frames_dir, sorted (one recursive listing
+    on object storage)."""
     out = []
-    for dirpath, dirnames, filenames in os.walk(frames_dir):
+    for dirpath, dirnames, filenames in frames_dir.walk():
         dirnames.sort()
-        if os.path.basename(dirpath) != "left":
+        if dirpath.name != "left":
             continue
-        rel_dir = os.path.relpath(dirpath, frames_dir)
-        out.extend((*rel_dir.split(os.sep), f) for f in filenames if f.lower().endswith(".png"))
+        rel_dir = dirpath.relative_to(frames_dir)
+        out.extend((*rel_dir.split("/"), f) for f in filenames if f.lower().endswith(".png"))
     return sorted(out)
 
 
@@ -52,7 +54,7 @@ class SceneFlow(Source):
     name = "sceneflow"
     options_model = SceneFlowOptions
 
-    def _subset_roots(self, root: os.PathLike, cfg: Any) -> dict[str, os.PathLike]:
+    def _subset_roots(self, root: TreePath, cfg: Any) -> dict[str, TreePath]:
         found = {k: first_existing_dir(root, names) for k, names in SUBSET_DIRS.items()}
         wanted = cfg.subsets or [k for k, v in found.items() if v is not None]
         if not wanted:
@@ -67,7 +69,7 @@ class SceneFlow(Source):
             out[k] = found[k]
         return out
 
-    def _list(self, root: os.PathLike | None, cfg: Any) -> list[PairRecord]:
+    def _list(self, root: TreePath | None, cfg: Any) -> list[PairRecord]:
         assert root is not None
         records = []
         for subset, sroot in self._subset_roots(root, cfg).items():
