@@ -11,8 +11,9 @@ Layouts (:func:`find_pairs` detects them; the first that matches wins):
 
 A file that has no partner, or that is ambiguous (two candidates for one pair, e.g. ``a.png`` and
 ``a.jpg``), is not paired and is named in one of :attr:`PairScan.warnings` (never dropped silently).
-Pure path logic on local files (``storage.local_path``; a remote URI is refused with one line): nothing
-here reads pixels.
+Pure path logic on :class:`booster.storage.TreePath` s: LEFT / RIGHT are local files or folders, or ``s3://`` /
+``gs://`` objects or prefixes (one listing per folder looked into, kinds known from it); a pair's files are
+TreePaths whose ``str()`` is the location :func:`booster.io.read_image` takes. Nothing here reads pixels.
 """
 
 from __future__ import annotations
@@ -27,14 +28,15 @@ from booster.errors import UserError
 
 IMAGE_SUFFIXES = frozenset({".png", ".jpg", ".jpeg", ".webp", ".tif", ".tiff", ".bmp", ".ppm", ".pgm"})
 _SIDE = re.compile(r"^(?P<stem>.+?)[_-](?P<side>left|right|l|r)$", re.IGNORECASE)
+Files = list[storage.TreePath]
 
 
 @dataclass(frozen=True)
 class Pair:
     name: str  # output base name, unique within a scan
-    # left, right: the local files (pathlib.Path)
-    left: os.PathLike
-    right: os.PathLike
+    # left, right: the files (local or remote locations)
+    left: storage.TreePath
+    right: storage.TreePath
 
 
 @dataclass
@@ -44,13 +46,14 @@ class PairScan:
     warnings: list[str] = field(default_factory=list)
 
 
-def _images(folder: os.PathLike) -> list[os.PathLike]:
+def _images(folder: storage.TreePath) -> Files:
+    """The image files directly in ``folder``, sorted (one listing)."""
     return sorted(p for p in folder.iterdir() if p.is_file() and p.suffix.lower() in IMAGE_SUFFIXES)
 
 
-def _by_stem(files: list[os.PathLike], scan: PairScan, where: str) -> dict[str, os.PathLike]:
+def _by_stem(files: Files, scan: PairScan, where: str) -> dict[str, storage.TreePath]:
     """stem -> file; stems shared by several files (a.png + a.jpg) are ambiguous: warned, left out."""
-    groups: dict[str, list[os.PathLike]] = defaultdict(list)
+    groups: dict[str, Files] = defaultdict(list)
     for f in files:
         groups[f.stem].append(f)
     out = {}
@@ -63,7 +66,7 @@ def _by_stem(files: list[os.PathLike], scan: PairScan, where: str) -> dict[str, 
     return out
 
 
-def _match_folders(left: os.PathLike, right: os.PathLike, scan: PairScan, prefix: str = "") -> None:
+def _match_folders(left: storage.TreePath, right: storage.TreePath, scan: PairScan, prefix: str = "") -> None:
     lefts = _by_stem(_images(left), scan, str(left))
     rights = _by_stem(_images(right), scan, str(right))
     for stem in sorted(lefts.keys() - rights.keys()):
@@ -73,16 +76,23 @@ def _match_folders(left: os.PathLike, right: os.PathLike, scan: PairScan, prefix
     scan.pairs += [Pair(prefix + s, lefts[s], rights[s]) for s in sorted(lefts.keys() & rights.keys())]
 
 
-def _view(folder: os.PathLike, index: int) -> list[os.PathLike]:
-    return [p for p in _images(folder) if p.stem.lower() == f"im{index}"]
+def _views(folder: storage.TreePath) -> tuple[Files, Files]:
+    """The ``im0.*`` and ``im1.*`` images of a scene folder (one listing)."""
+    images = _images(folder)
+    return tuple([p for p in images if p.stem.lower() == f"im{index}"] for index in (0, 1))
 
 
-def _is_scene(folder: os.PathLike) -> bool:
-    return bool(_view(folder, 0) or _view(folder, 1))
+def _is_scene(folder: storage.TreePath) -> bool:
+    return any(_views(folder))
 
 
-def _scan_scene(folder: os.PathLike, scan: PairScan, name: str) -> None:
-    im0, im1 = _view(folder, 0), _view(folder, 1)
+def _scene_name(folder: storage.TreePath) -> str:
+    """A scene folder's own name: locally that of its real path (``.`` or a link names the folder it is)."""
+    return folder.name if folder.remote else storage.basename(os.path.realpath(folder))
+
+
+def _scan_scene(folder: storage.TreePath, scan: PairScan, name: str) -> None:
+    im0, im1 = _views(folder)
     if len(im0) == 1 and len(im1) == 1:
         scan.pairs.append(Pair(name, im0[0], im1[0]))
         return
@@ -96,8 +106,8 @@ def _scan_scene(folder: os.PathLike, scan: PairScan, name: str) -> None:
         scan.warnings.append(f"no partner: {have[0]} has no {missing}.* beside it; scene skipped")
 
 
-def _scan_suffix(folder: os.PathLike, scan: PairScan) -> None:
-    sides: dict[str, dict[str, list[os.PathLike]]] = defaultdict(lambda: {"left": [], "right": []})
+def _scan_suffix(folder: storage.TreePath, scan: PairScan) -> None:
+    sides: dict[str, dict[str, Files]] = defaultdict(lambda: {"left": [], "right": []})
     for f in _images(folder):
         m = _SIDE.match(f.stem)
         if not m:
@@ -116,8 +126,10 @@ def _scan_suffix(folder: os.PathLike, scan: PairScan) -> None:
             scan.warnings.append(f"no partner: {(ls or rs)[0]} has no {'right' if ls else 'left'} view; skipped")
 
 
-def detect_layout(folder: os.PathLike) -> str | None:
-    """The single-folder layout of ``folder`` (``kitti``, ``scenes``, ``suffix``) or None."""
+def detect_layout(folder: str | os.PathLike) -> str | None:
+    """The single-folder layout of ``folder`` (a local folder or a bucket prefix: ``kitti``, ``scenes``,
+    ``suffix``) or None."""
+    folder = storage.TreePath(folder)
     if (folder / "image_2").is_dir() and (folder / "image_3").is_dir():
         return "kitti"
     if _is_scene(folder) or any(d.is_dir() and _is_scene(d) for d in folder.iterdir()):
@@ -128,12 +140,14 @@ def detect_layout(folder: os.PathLike) -> str | None:
 
 
 def find_pairs(left: str | os.PathLike, right: str | os.PathLike | None = None) -> PairScan:
-    """Pairs for LEFT [RIGHT]: two files, two folders, or one folder in a detected layout.
+    """Pairs for LEFT [RIGHT]: two files, two folders, or one folder in a detected layout; each a local path or an
+    ``s3://`` / ``gs://`` location.
 
-    Raises :class:`UserError` when nothing can be paired (naming the paths and the layouts looked for).
+    Raises :class:`UserError` when nothing can be paired (naming the locations and the layouts looked for), or when
+    one is missing ("not found: LOCATION"); StorageError (one line) when the object store cannot be asked.
     """
-    lp = storage.local_path(left)  # a local folder or file: the images are read by OpenImageIO
-    rp = storage.local_path(right) if right is not None else None
+    lp = storage.TreePath(left)  # absolute, ~ expanded (or the URI)
+    rp = storage.TreePath(right) if right is not None else None
     for p in (lp, rp):
         if p is not None and not p.exists():
             raise UserError(f"not found: {p}")
@@ -158,7 +172,7 @@ def find_pairs(left: str | os.PathLike, right: str | os.PathLike | None = None) 
             _match_folders(lp / "image_2", lp / "image_3", scan)
         elif layout == "scenes":
             if _is_scene(lp):
-                _scan_scene(lp, scan, lp.resolve().name)
+                _scan_scene(lp, scan, _scene_name(lp))
             for d in sorted(d for d in lp.iterdir() if d.is_dir()):
                 if _is_scene(d):
                     _scan_scene(d, scan, d.name)

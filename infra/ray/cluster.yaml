@@ -72,8 +72,8 @@ file_mounts:
 # Host mounts, before the container starts (initialization_commands run outside docker); docker.run_options
 # bind them into the container. Every node mounts the same two (see infra/README.md):
 #  * /data: the datasets bucket, read-only, with Mountpoint for Amazon S3 (credentials from the instance
-#    profile); the dataset readers (ingest_source, evaluate) can also read the bucket directly with
-#    --set data_root=s3://<datasets-bucket> (the generators' single-view images folder still needs the mount);
+#    profile); the dataset readers (ingest_source, evaluate) and the generators' single-view images folder can
+#    also read the bucket directly with --set data_root=s3://<datasets-bucket>;
 #  * /mnt/shared: EFS (replace <fs-id>), for the Hugging Face cache and, when outputs are not on S3, outputs.
 initialization_commands:
   - sudo mkdir -p /data /mnt/shared

@@ -14,8 +14,7 @@ def _touch(d, *names):
 
 
 def _as_tuples(scan):
-    return [(p.name, p.left.relative_to(p.left.parents[1]).as_posix(),
-             p.right.relative_to(p.right.parents[1]).as_posix())
+    return [(p.name, p.left.relative_to(p.left.parent.parent), p.right.relative_to(p.right.parent.parent))
             for p in scan.pairs]
 
 

@@ -119,7 +119,7 @@ def test_list_images_survives_loops_and_skips_non_files(tmp_path):
     from booster.data.sources.single_view import list_images
 
     exp = make_single_view_folder(tmp_path / "in")
-    got = [p.relative_to(tmp_path / "in").as_posix() for p in list_images(tmp_path / "in")]
+    got = [p.relative_to(tmp_path / "in") for p in list_images(tmp_path / "in")]
     # every image file exactly once, in sorted order; the directory named folder.jpg, the self-loop
     # file and the loop back to the root (a/loop -> ..) contribute nothing
     assert got == sorted(exp)

@@ -33,7 +33,7 @@ def test_single_view_recursive_sorted_filtered(tmp_path):
     (tmp_path / "notes.txt").write_text("no")
     (tmp_path / "depth.pfm").write_text("no")
     (tmp_path / "dir.png").mkdir()  # a directory with an image name is not an image
-    got = [p.relative_to(tmp_path).as_posix() for p in list_images(tmp_path)]
+    got = [p.relative_to(tmp_path) for p in list_images(tmp_path)]
     assert got == ["a/0.jpeg", "a/x/1.JPG", "b/2.png", "c.webp", "d.tif", "e.TIFF", "top.png"]
 
 

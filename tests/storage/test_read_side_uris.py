@@ -1,7 +1,8 @@
 """The read side on object storage (issue 29): PFM, PLY, calibration, checkpoints, weights and an evaluation's
 outputs go through booster.storage, so an ``s3://`` location (the moto server) gives the same bytes as a local
-folder; what still needs a local folder (``find_pairs``, ``list_images``) refuses a URI with one line and writes
-nothing. Images and dataset roots on object storage: ``tests/data/test_sources_s3.py``."""
+folder; ``find_pairs`` finds the same pairs (and warnings) in a bucket as in the local folder. Images and dataset
+roots on object storage: ``tests/data/test_sources_s3.py``; single-view generation inputs:
+``tests/generate/test_inputs_s3.py``."""
 
 from __future__ import annotations
 
@@ -100,14 +101,35 @@ def test_evaluation_outputs_on_s3_equal_the_local_ones(s3_bucket, s3_env, tmp_pa
     assert "| oracle |" in storage.read_text(written[0])
 
 
-def test_readers_that_need_a_local_folder_refuse_a_uri_in_one_line(s3_bucket, s3_env):
-    from booster.data.sources import list_images
+#: a tree of every layout find_pairs detects, unpaired and ambiguous files included (listing reads no pixels)
+PAIR_FILES = ["L/a.png", "L/b.png", "L/only_left.png", "R/a.png", "R/b.jpg", "R/b.png", "kitti/image_2/000000_10.png",
+              "kitti/image_2/000000_11.png", "kitti/image_3/000000_10.png", "scenes/Motorcycle/im0.png",
+              "scenes/Motorcycle/im1.png", "scenes/Motorcycle/calib.txt", "scenes/broken/im0.png",
+              "suffix/x_left.png", "suffix/x_right.png", "suffix/y_L.jpg", "suffix/readme.png"]
+
+
+def test_find_pairs_in_a_bucket_finds_the_local_pairs_and_warnings(s3_bucket, s3_env, tmp_path):
+    from booster.errors import UserError
     from booster.io.pairs import find_pairs
 
-    storage.write_bytes(f"{s3_bucket}/a.png", b"not read")
-    for call in (lambda: find_pairs(f"{s3_bucket}/l", f"{s3_bucket}/r"), lambda: list_images(f"{s3_bucket}/images")):
-        with pytest.raises(storage.StorageError) as err:
-            call()
-        msg = str(err.value)
-        assert "\n" not in msg and s3_bucket in msg and "needs a local path" in msg, msg
-    assert bucket_keys(s3_env, s3_bucket.removeprefix("s3://")) == ["a.png"]  # nothing written
+    for rel in PAIR_FILES:
+        (tmp_path / rel).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / rel).write_bytes(b"")
+        storage.write_bytes(f"{s3_bucket}/pairs/{rel}", b"")
+    local, uri = str(tmp_path), f"{s3_bucket}/pairs"
+    calls = [("L", "R"), ("kitti",), ("scenes",), ("scenes/Motorcycle",), ("suffix",), ("L/a.png", "R/a.png")]
+    for args in calls:
+        here = find_pairs(*(f"{local}/{a}" for a in args))
+        there = find_pairs(*(f"{uri}/{a}" for a in args))
+        assert there.layout == here.layout and there.pairs and len(there.pairs) == len(here.pairs), args
+        for a, b in zip(here.pairs, there.pairs):
+            assert b.name == a.name and (str(b.left), str(b.right)) == (str(a.left).replace(local, uri),
+                                                                       str(a.right).replace(local, uri)), args
+        assert there.warnings == [w.replace(local, uri) for w in here.warnings], args
+    assert [p.name for p in find_pairs(f"{uri}/scenes").pairs] == ["Motorcycle"]
+    for args, msg in (((f"{uri}/nowhere",), f"not found: {uri}/nowhere"),
+                      ((f"{uri}/L", f"{uri}/R/a.png"), "LEFT and RIGHT must both be files or both be folders")):
+        with pytest.raises(UserError) as err:
+            find_pairs(*args)
+        assert "\n" not in str(err.value) and str(err.value).startswith(msg), str(err.value)
+    assert bucket_keys(s3_env, s3_bucket.removeprefix("s3://")) == sorted(f"pairs/{r}" for r in PAIR_FILES)
