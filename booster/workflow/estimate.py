@@ -43,9 +43,9 @@ PAPER_ITEMS = {
 
 #: seconds per item on one device
 SECONDS_PER_ITEM = {
-    # measured here: ingest 2.5-3.8 samples/s in one process at the demo's sizes (issue 33) -> 1/3 s per sample;
-    # SceneFlow's 960x540 PFM and DrivingStereo's 881x400 PNG pairs are larger: x1.5 (estimated from pixel count)
-    "ingest": 0.5,
+    # measured here at the datasets' own sizes, one process on a quiet core (benchmarks/ingest.py, 22 Dec): KITTI 2015
+    # 1242x375 9.8-10.7, SceneFlow 960x540 PFM 10.3, DrivingStereo 881x400 14.9 samples/s -> 0.10 s, the slowest
+    "ingest": 0.10,
     # Depth Anything V2 Small: "30+ FPS with the small model on consumer GPUs" (tokrepo.com, Depth Anything V2
     # overview) -> 0.033 s on a 4090-class card; the A10G has about half a 4090's FP16 tensor throughput (125
     # against ~330 TFLOPS, vendor sheets) -> 0.067 s per 518-px image on an A10G (estimated)
