@@ -102,6 +102,39 @@ def test_loss_is_the_official_nine_weighted_smooth_l1_terms():
     assert cfnet_loss_per_sample(out, gt_far, valid)["valid_px"].item() == 0
 
 
+def _frozen_bn_gradient(model, left, right, gt, valid) -> torch.Tensor:
+    """The flat parameter gradient of the batch-mean CFNet loss, in training mode with frozen BatchNorm."""
+    model.zero_grad(set_to_none=True)
+    out = model(left, right)
+    loss_per_sample(out, {"disp": gt, "valid": valid}, None, model="cfnet")["total"].mean().backward()
+    return torch.cat([(p.grad if p.grad is not None else torch.zeros_like(p)).reshape(-1)
+                      for p in model.parameters()])
+
+
+def test_a_samples_gradient_does_not_depend_on_its_batch_mates():
+    """Batch of 2 == mean of the two batch-of-1 gradients: nothing in the forward pass (the search ranges, the
+    sampled volumes) or in the loss (a masked mean per sample, not over the batch's pooled pixels: the two
+    samples here have 100 % and ~30 % valid pixels) mixes samples. In float64: measured 1.5e-15 relative. In
+    float32 the two differ by ~5e-4 relative at initialisation, which is rounding, not coupling: the CPU 3D
+    convolutions round differently at batch sizes 1 and 2 (~1e-6 relative), and CFNet's untrained cost logits
+    (|logit| up to ~6e3 with frozen BatchNorm) turn that into ~1e-2 absolute logit errors, which the saturated
+    softmaxes of the regressions pass on to the gradient (tests/train/test_ddp.py)."""
+    model = nets.tiny("cfnet").double().train()
+    for m in model.modules():
+        if isinstance(m, torch.nn.modules.batchnorm._BatchNorm):
+            m.eval()
+    left, right = (t.double() for t in nets.pair(2, 64, 96))
+    g = torch.Generator().manual_seed(0)
+    gt = (torch.rand(2, 1, 64, 96, generator=g) * 20 + 1).double()
+    valid = torch.ones_like(gt)
+    valid[1] = (torch.rand(1, 64, 96, generator=g) < 0.3).double()
+    batched = _frozen_bn_gradient(model, left, right, gt, valid)
+    alone = [_frozen_bn_gradient(model, left[i:i + 1], right[i:i + 1], gt[i:i + 1], valid[i:i + 1]) for i in (0, 1)]
+    mean = (alone[0] + alone[1]) / 2
+    assert float(batched.norm()) > 0
+    assert float((batched - mean).norm() / batched.norm()) < 1e-10  # float64 rounding: 1e-15 measured
+
+
 def test_checkpoint_round_trip(tmp_path):
     nets.check_checkpoint_round_trip("cfnet", tmp_path)
 

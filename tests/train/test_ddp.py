@@ -13,10 +13,20 @@ The gradients are read after the loop's own step (``_build_run`` + ``_train_step
 ``no_sync`` accumulation, clipping) with the clip threshold out of reach, so they are the averaged raw
 gradients. Cases: DDP with one micro-batch, DDP with two accumulated micro-batches, the manual all-reduce
 path. CFNet (learnable scalars that never reach the loss graph: DDP needs ``find_unused_parameters`` for
-it, or its second step fails) is checked for two accumulated steps completing with the same gradient on
-both ranks; its averaged gradient differs from the single process's by 6e-4 relative (not yet explained:
-its discrete per-pixel search ranges or its own loss's normalisation over the batch), so it is not in the
-single-process equality.
+it, or its second step fails) is run for two accumulated steps.
+
+CFNet's reference accumulates micro-batches of the workers' size (one sample) instead of taking the whole
+batch at once. Its per-sample math is independent of the batch (float64: batch-of-2 gradient == mean of the
+batch-of-1 gradients to 1.5e-15 relative, tests/models/test_cfnet.py), but in float32 its gradient depends on
+the batch *size* by ~5e-4 relative (6e-4 here, batch 4 against micro-batches of 1; StereoBase: 1e-6). The CPU
+3D convolutions round differently at different batch sizes (~1e-6 relative; a sample's outputs do not change
+with its batch mates at a fixed batch size, and then the gradients agree to 7e-7), and at initialisation
+CFNet's cost logits are large (|logit| up to ~6e3: frozen BatchNorm is the identity, nothing normalises the
+3D stacks), so those roundings are ~1e-2 absolute logit errors, which the saturated softmaxes of its
+regressions (booster.models.cascade.expectation_and_spread, soft_argmin) carry into the gradient: scaling the
+classifier weights by 0.1 / 0.01 brings the 5e-4 down to 5e-5 / 1e-6. No integer search-range sample
+changes between the two. At the same micro-batch size the rounding is the same, and the comparison is as
+tight as StereoBase's.
 """
 
 from __future__ import annotations
@@ -32,7 +42,9 @@ from .helpers import make_store, tiny_config
 
 #: case -> (model, TrainConfig overrides, steps); batch_size is the global batch (both workers)
 #: the cases compared with one process on the whole batch (the rest: both ranks agree)
-EQUAL_TO_SINGLE = ("ddp", "manual", "ddp-accum")
+EQUAL_TO_SINGLE = ("ddp", "manual", "ddp-accum", "cfnet-accum")
+#: the cases whose single-process reference runs micro-batches of the workers' size (see the module docstring)
+SINGLE_AT_WORKER_MICRO_BATCH = ("cfnet-accum",)
 CASES = {
     "ddp": ("stereobase", {"batch_size": 2, "grad_sync": "ddp"}, 1),
     "manual": ("stereobase", {"batch_size": 2, "grad_sync": "manual"}, 1),
@@ -98,8 +110,9 @@ def test_two_gloo_workers_give_the_gradients_of_one_process_on_the_whole_batch(t
             torch.testing.assert_close(ranks[0][k], ranks[1][k], rtol=0, atol=0, msg=f"{name}: ranks differ at {k}")
         if name not in EQUAL_TO_SINGLE:
             continue
-        # the same global batch in one process, no accumulation
-        single = _gradients(_config(stores, tmp_path, model, 1, **{**over, "grad_accum": 1}), 0, 1, steps)
+        # the same global batch in one process: at once, or accumulated in micro-batches of the workers' size
+        accum = 2 * over.get("grad_accum", 1) if name in SINGLE_AT_WORKER_MICRO_BATCH else 1
+        single = _gradients(_config(stores, tmp_path, model, 1, **{**over, "grad_accum": accum}), 0, 1, steps)
         assert ranks[0].keys() == single.keys(), name
         flat = torch.cat([g.reshape(-1) for g in single.values()])
         for r in range(2):  # every rank holds the averaged (not summed, not rank-local) gradient
