@@ -3,8 +3,8 @@
 #  * The venv sees the system site-packages, so a torch you already have (e.g. a CUDA build) is kept.
 #  * Without any torch, installs torch==2.13.0 (on the reference machine: the CPU wheel on local disk).
 #  * Everything else at the versions of constraints/tested.txt.
-#  * --no-compile: Python writes the bytecode of the modules a process imports when it first imports them, instead of
-#    pip compiling every installed file up front (122 s -> 68 s for a fresh --test set-up on the reference machine).
+#  * pip compiles the bytecode at install (no --no-compile): with PYTHONDONTWRITEBYTECODE=1, as on the reference
+#    machine, Python never caches it on import, and every process would compile torch, ray, mlflow... again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PY=${PYTHON:-python3}
@@ -16,7 +16,7 @@ VPY=.venv/bin/python
 quiet() { grep -v -E "^WARNING: Location .* is ignored" || true; }
 if ! "$VPY" -c "import torch" >/dev/null 2>&1; then
   echo "[setup] no torch found: installing torch==2.13.0"
-  "$VPY" -m pip install -q --no-compile torch==2.13.0 2>&1 | quiet
+  "$VPY" -m pip install -q torch==2.13.0 2>&1 | quiet
 fi
 # extras: fast = numba (compiled warp kernel), sd = diffusers (SD inpainting); see pyproject.toml
 EXTRA="[fast,sd]"
@@ -27,5 +27,5 @@ PINS=$(mktemp)
 trap 'rm -f "$PINS"' EXIT
 grep -v -E '^torch==' constraints/tested.txt > "$PINS"
 echo "[setup] installing booster${EXTRA} and its dependencies (pinned by constraints/tested.txt)"
-"$VPY" -m pip install -q --no-compile -c "$PINS" -e ".${EXTRA}" 2>&1 | quiet
+"$VPY" -m pip install -q -c "$PINS" -e ".${EXTRA}" 2>&1 | quiet
 "$VPY" -c "import booster, torch; print('[setup] booster', booster.__version__, '| torch', torch.__version__)"
