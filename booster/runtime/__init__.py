@@ -1,2 +1,2 @@
-"""Cross-cutting plumbing with one home each: content digests (more to come: starting or joining Ray, seeds,
-dict helpers). Nothing here imports another booster package."""
+"""Cross-cutting plumbing with one home each: content digests, starting or joining Ray, seeds, dict helpers, the
+variables a remote process needs (remote_env). Nothing here imports a booster package but booster.storage."""

@@ -4,7 +4,11 @@ Rules used here:
 
 1. Ray already initialised in this process (a test session, a notebook, a Ray job's driver): use it as is.
 2. Else an address (the argument, then ``$RAY_ADDRESS``): join that cluster. It may autoscale, so a
-   resource missing now can still appear.
+   resource missing now can still appear. The cluster's nodes were started with their own environment, so
+   this driver's tracking login and ``AWS_*`` variables (:func:`booster.runtime.remote_env.remote_env`) go
+   into the job's runtime env, and every task and actor it starts reaches the stores as this process does.
+   Not inside a submitted job (``RAY_JOB_CONFIG_JSON_ENV_VAR`` set): the job's runtime env holds them already
+   (``booster submit``), and Ray refuses to merge the same variable twice.
 3. Else start a local cluster with logical CPUs oversubscribed (at least 4): stage tasks, Ray Data actor
    pools and Ray Train workers nest, and on a 2-core machine whole-CPU requests would deadlock. Its size is
    fixed: a missing resource never appears.
@@ -17,8 +21,12 @@ from __future__ import annotations
 import os
 from contextlib import contextmanager
 from dataclasses import dataclass
-from typing import Any, Iterator
+from typing import Any, Iterator, Mapping
 
+from booster.runtime.remote_env import remote_env
+
+#: set by Ray in a submitted job's driver (ray._private.runtime_env.constants): the job's runtime env
+JOB_CONFIG_ENV = "RAY_JOB_CONFIG_JSON_ENV_VAR"
 #: logical CPUs a local cluster gets at least (see rule 3)
 MIN_LOCAL_CPUS = 4
 
@@ -38,11 +46,21 @@ def ensure_ray(address: str | None = None, *, log_to_driver: bool = False, local
         return RaySession(started=False, fixed=not addr)
     os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
     if addr:  # rule 2
-        ray.init(address=addr, log_to_driver=log_to_driver, configure_logging=False)
+        ray.init(address=addr, log_to_driver=log_to_driver, configure_logging=False, **joined_runtime_env(os.environ))
         return RaySession(started=True, fixed=False)
     cpus = local_cpus or max(MIN_LOCAL_CPUS, os.cpu_count() or 1)  # rule 3
     ray.init(num_cpus=cpus, include_dashboard=False, log_to_driver=log_to_driver, configure_logging=False)
     return RaySession(started=True, fixed=True)
+
+
+def joined_runtime_env(env: Mapping[str, str]) -> dict[str, Any]:
+    """``ray.init`` keywords for a driver that joins a cluster (rule 2): ``runtime_env`` with the
+    :func:`~booster.runtime.remote_env.remote_env` variables of ``env``; nothing inside a submitted job or when
+    there are none (a runtime env of its own makes Ray start workers for it instead of reusing idle ones)."""
+    if JOB_CONFIG_ENV in env:
+        return {}
+    env_vars = remote_env(env)
+    return {"runtime_env": {"env_vars": env_vars}} if env_vars else {}
 
 
 @contextmanager

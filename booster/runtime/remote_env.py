@@ -2,25 +2,26 @@
 object store's endpoint and keys, the Hugging Face token.
 
 A Ray cluster's processes see the environment their node was started with, not the shell of the user who
-submits a job or runs a driver against the cluster. Two places hand these variables on, both from here:
-``booster submit`` (the job's runtime env, :mod:`booster.workflow.submission`) and Ray Train's
-``worker_runtime_env`` (:mod:`booster.train.driver`: rank 0 logs metrics to the tracking server and every
-worker reads the stores). The values are secrets (a tracking password, S3 keys): code that uses this never
-prints or logs a value.
+submits a job or runs a driver against the cluster. Three places hand these variables on, all from here:
+``booster submit`` (the job's runtime env, :mod:`booster.workflow.submission`), a driver that joins a running
+cluster (the job runtime env of ``ray.init(address=...)``, :func:`booster.runtime.ray_session.ensure_ray`: the
+ingest, generation and pseudo-label workers write the stores) and Ray Train's ``worker_runtime_env``
+(:mod:`booster.train.driver`: rank 0 logs metrics to the tracking server and every worker reads the stores). The
+values are secrets (a tracking password, S3 keys): code that uses this never prints or logs a value.
 """
 
 from __future__ import annotations
 
 from typing import Mapping
 
-from booster import storage
+from booster.storage.filesystems import STORAGE_ENV_PREFIX
 
 #: forwarded when set: the tracking server, its basic-auth credentials or token, its TLS settings, the S3
 #: endpoint MLflow's artifact client uses, and a gated Hugging Face model's token (depth / SD / DINOv2)
 NAMES = ("MLFLOW_TRACKING_URI", "MLFLOW_TRACKING_USERNAME", "MLFLOW_TRACKING_PASSWORD", "MLFLOW_TRACKING_TOKEN",
          "MLFLOW_TRACKING_INSECURE_TLS", "MLFLOW_TRACKING_SERVER_CERT_PATH", "MLFLOW_S3_ENDPOINT_URL", "HF_TOKEN")
 #: every variable with one of these prefixes is forwarded: the object-storage environment (``AWS_*``)
-PREFIXES = (storage.STORAGE_ENV_PREFIX,)
+PREFIXES = (STORAGE_ENV_PREFIX,)
 
 
 def remote_env(env: Mapping[str, str]) -> dict[str, str]:

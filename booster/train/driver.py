@@ -33,7 +33,7 @@ from typing import Any, Mapping
 
 from booster import storage
 from booster.errors import ConfigError, UserError
-from booster.tracking.remote_env import remote_env
+from booster.runtime.remote_env import remote_env
 from booster.train.config import TrainConfig
 
 log = logging.getLogger(__name__)
@@ -153,7 +153,7 @@ def ray_storage(storage_root: str) -> dict[str, Any]:
 
 def worker_runtime_env(env: Mapping[str, str] | None = None) -> dict[str, Any]:
     """Ray Train's ``worker_runtime_env``: the variables of this process (``env``, default ``os.environ``) that
-    :func:`booster.tracking.remote_env.remote_env` names, so the workers reach the stores, the fault marker and
+    :func:`booster.runtime.remote_env.remote_env` names, so the workers reach the stores, the fault marker and
     the run's storage with the same endpoint and credentials as this driver, and rank 0's metric sink logs in
     to the tracking server as the driver does. A cluster joined with ``ray.init(address=...)``, or started
     before they were set, does not see this shell's environment. The values are secrets: never logged."""

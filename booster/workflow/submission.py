@@ -2,7 +2,7 @@
 
 `ray job submit` does not forward the submitting shell's environment: a variable reaches the job only
 through the runtime env. These pure functions add the tracking and object-store settings of this shell
-(:func:`booster.tracking.remote_env.remote_env`: the tracking login, every ``AWS_*`` variable and the
+(:func:`booster.runtime.remote_env.remote_env`: the tracking login, every ``AWS_*`` variable and the
 Hugging Face token, plus any variables named with ``--env``) to the runtime
 env file's ``env_vars``. The values are secrets (a tracking password, S3 keys): nothing here prints or logs
 a value, and `booster submit` hands the runtime env to Ray in a private file (mode 0600, removed after the
@@ -26,8 +26,8 @@ from urllib.parse import urlparse
 
 from booster import strict_yaml
 from booster.errors import UserError
+from booster.runtime.remote_env import remote_env
 from booster.tracking import GIT_COMMIT_ENV, git_commit
-from booster.tracking.remote_env import remote_env
 from booster.workflow.cluster_checks import SUBMITTED_JOB_ENV, output_dir_problem, tracking_uri_problem
 
 TRACKING_ENV = "MLFLOW_TRACKING_URI"
@@ -36,7 +36,7 @@ DEFAULT_JOB_ADDRESS = "http://127.0.0.1:8265"
 
 
 def forwarded_env(env: Mapping[str, str], extra: list[str]) -> dict[str, str]:
-    """The variables of ``env`` a job gets: :func:`~booster.tracking.remote_env.remote_env` and the names in ``extra``
+    """The variables of ``env`` a job gets: :func:`~booster.runtime.remote_env.remote_env` and the names in ``extra``
     (UserError naming an ``extra`` variable that is unset; the message never holds a value)."""
     out = remote_env(env)
     for name in extra:

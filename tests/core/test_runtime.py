@@ -49,3 +49,16 @@ def test_ensure_ray_uses_an_initialised_ray(ray_session):
     with data_context(preserve_order=not before) as ctx:
         assert ctx.execution_options.preserve_order is (not before)
     assert ray.data.DataContext.get_current().execution_options.preserve_order is before
+
+
+def test_a_joining_driver_hands_its_storage_and_tracking_login_to_the_job_but_not_inside_a_submitted_job():
+    from booster.runtime.ray_session import JOB_CONFIG_ENV, joined_runtime_env
+
+    shell = {"AWS_ACCESS_KEY_ID": "k", "AWS_ENDPOINT_URL": "http://10.0.0.9:9000", "MLFLOW_TRACKING_PASSWORD": "pw",
+             "MLFLOW_EXPERIMENT_NAME": "e", "HOME": "/h", "SECRET": "s"}
+    # the cluster's nodes started with their own environment: every task of the joined job gets these
+    assert joined_runtime_env(shell) == {"runtime_env": {"env_vars": {
+        "AWS_ACCESS_KEY_ID": "k", "AWS_ENDPOINT_URL": "http://10.0.0.9:9000", "MLFLOW_TRACKING_PASSWORD": "pw"}}}
+    # a submitted job's runtime env holds them already (booster submit), and Ray refuses the same key twice
+    assert joined_runtime_env({**shell, JOB_CONFIG_ENV: "{}"}) == {}
+    assert joined_runtime_env({"HOME": "/h"}) == {}  # nothing to hand on: Ray reuses idle workers

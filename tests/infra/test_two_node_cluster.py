@@ -8,7 +8,8 @@
   pinned to the second node run there (Ray's state API). Every stage's outputs, the model and the
   LoggedModel's files land in the bucket, nothing is written under the checkout (nor under Ray's unpacked
   copy of it, the job's working dir), a second submit serves every stage from cache, and `booster compare`
-  prints the tables from the server;
+  prints the tables from the server; a driver joined to the cluster from that shell (no job) hands its S3 keys to
+  its own ingest workers;
 * multi-node runs refuse a SQLite tracking URI and a relative output_dir before writing anything;
 * `booster generate`, its CPU stages pinned to the second node, survives losing that node's raylet mid-job:
   once a replacement node joins, the same job finishes through Ray's retries, and the store equals an
@@ -217,6 +218,18 @@ def test_submitted_demo_on_s3_keeps_its_tracking_on_two_nodes(s3_bucket, s3_env,
         assert rel.returncode == 2 and "output_dir 'runs/workflows' is relative" in rel.stderr, rel.stderr[-2000:]
         shown += [bad.stdout, bad.stderr, rel.stdout, rel.stderr]
         assert not (tmp_path / "x.db").exists() and not (tmp_path / "runs").exists()
+
+        # a driver that joins the cluster from the submitting shell (no job): its ingest workers run on nodes with
+        # no S3 key and reach the bucket with the driver's (ensure_ray hands them to the joined job's runtime env)
+        joined = subprocess.run(_booster("ingest", "procedural", "--n", "4", "--shard-size", "2", "--height", "32",
+                                         "--width", "64", "--workers", "2", "--quiet", "--out", f"{s3_bucket}/joined"),
+                                cwd=tmp_path, env={**env, "RAY_ADDRESS": cl.gcs}, capture_output=True, text=True,
+                                timeout=300)
+        shown += [joined.stdout, joined.stderr]
+        assert joined.returncode == 0, joined.stderr[-3000:]
+        from booster.data.store import StereoStore
+
+        assert sorted(StereoStore(f"{s3_bucket}/joined").ids) == [f"procedural/s0-{i:06d}" for i in range(4)]
 
         # the tracking server holds both workflow runs, their stage runs and their artifacts
         client = MlflowClient(server.uri)
