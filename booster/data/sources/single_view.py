@@ -31,13 +31,14 @@ def list_images(root: str | os.PathLike, extensions: tuple[str, ...] = IMAGE_EXT
         raise DataError(f"expected a folder of images at {base}, but it {state}")
     exts = tuple(e.lower() for e in extensions)
     names = _remote_files(base) if base.remote else _local_files(str(base))
-    found = (base / rel for rel in sorted(names))
-    return [p for p in found if p.suffix.lower() in exts]
+    images = [p for p in (base / rel for rel in sorted(names)) if p.suffix.lower() in exts]
+    # locally, a name that is not a regular file (a dangling link, a fifo) is skipped: one stat an image, not a name
+    return images if base.remote else [p for p in images if p.is_file()]
 
 
 def _local_files(base: str) -> Iterator[str]:
-    """``/``-separated paths, relative to the local folder ``base``, of the regular files below it (symlinks
-    followed, each directory entered once)."""
+    """``/``-separated paths, relative to the local folder ``base``, of the names of files below it (symlinks
+    followed, each directory entered once; not yet checked to be regular files)."""
     seen: set[tuple[int, int]] = set()
     for dirpath, dirnames, filenames in os.walk(base, followlinks=True):
         st = os.stat(dirpath)
@@ -48,9 +49,7 @@ def _local_files(base: str) -> Iterator[str]:
         seen.add(key)
         dirnames.sort()
         rel = os.path.relpath(dirpath, base)
-        for f in filenames:
-            if os.path.isfile(os.path.join(dirpath, f)):
-                yield f if rel == "." else f"{rel.replace(os.sep, '/')}/{f}"
+        yield from (f if rel == "." else f"{rel.replace(os.sep, '/')}/{f}" for f in filenames)
 
 
 def _remote_files(base: storage.TreePath) -> Iterator[str]:
