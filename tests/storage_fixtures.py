@@ -1,4 +1,5 @@
-"""A real S3 API for tests: a moto server on 127.0.0.1, reached exactly as AWS would be.
+"""A real S3 API and a GCS JSON API for tests: a moto server and gcp-storage-emulator on 127.0.0.1, reached
+exactly as AWS and Google would be.
 
 Fixtures (imported into ``tests/conftest.py``, so every test can ask for them):
 
@@ -12,14 +13,33 @@ Fixtures (imported into ``tests/conftest.py``, so every test can ask for them):
   ``INITIAL_NO_AUTH_ACTION_COUNT = 0``), so every request answers 403 InvalidAccessKeyId.
 
 moto accepts any access key by default; bucket names follow S3's rules (3-63 lower-case characters).
+
+GCS, on ``gcp-storage-emulator`` (``tests/gcs_emulator.py``: its own process, in memory, with GCS's
+``ifGenerationMatch`` rule added, which the emulator lacks):
+
+* ``gcs_endpoint`` (session): the emulator on a free loopback port, started once, stopped by its process id at
+  the end of the session; its ``http://127.0.0.1:PORT`` URL.
+* ``gcs_env``: the standard Google variable ``STORAGE_EMULATOR_HOST`` pointed at it for one test (and no
+  ``GOOGLE_APPLICATION_CREDENTIALS`` / ``GOOGLE_CLOUD_PROJECT`` from the shell); returns the URL.
+* ``gcs_bucket``: a fresh, empty bucket there for one test; yields its ``gs://name`` URI and deletes its objects
+  and the bucket afterwards. ``gcs_keys(endpoint, bucket)`` lists a bucket's object names.
+
+The emulator checks no credentials, so refused Google credentials cannot be shown on it.
 """
 
 from __future__ import annotations
 
+import os
+import signal
 import socket
+import subprocess
+import sys
 import uuid
+from pathlib import Path
 
 import pytest
+
+GCS_EMULATOR = Path(__file__).resolve().parent / "gcs_emulator.py"
 
 
 def free_port() -> int:
@@ -96,3 +116,65 @@ def s3_refuses_credentials(s3_env):
         yield s3_env
     finally:
         settings.INITIAL_NO_AUTH_ACTION_COUNT = before
+
+
+# --------------------------------------------------------------------------------------------------------- GCS
+@pytest.fixture(scope="session")
+def gcs_endpoint(tmp_path_factory):
+    port = free_port()
+    work = tmp_path_factory.mktemp("gcs-emulator")
+    with open(work / "emulator.log", "wb") as log:
+        proc = subprocess.Popen([sys.executable, str(GCS_EMULATOR), str(port)], cwd=work, stdout=subprocess.PIPE,
+                                stderr=log, start_new_session=True)
+    try:
+        line = proc.stdout.readline().decode().strip()
+        assert line == "ready", f"the GCS emulator did not start: {(work / 'emulator.log').read_text()[-2000:]}"
+        yield f"http://127.0.0.1:{port}"
+    finally:
+        os.killpg(proc.pid, signal.SIGTERM)
+        try:
+            proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait(timeout=10)
+        proc.stdout.close()
+
+
+@pytest.fixture()
+def gcs_env(gcs_endpoint, monkeypatch) -> str:
+    """The Google environment of a client of the emulator; returns its URL."""
+    from booster.storage.filesystems import clear_cache
+
+    monkeypatch.setenv("STORAGE_EMULATOR_HOST", gcs_endpoint)
+    for var in ("GOOGLE_APPLICATION_CREDENTIALS", "GOOGLE_CLOUD_PROJECT"):
+        monkeypatch.delenv(var, raising=False)
+    clear_cache()
+    return gcs_endpoint
+
+
+def gcs_admin(endpoint: str):
+    """A google-cloud-storage client of the emulator, for the tests' own set-up and checks."""
+    from google.auth.credentials import AnonymousCredentials
+    from google.cloud import storage
+
+    return storage.Client(project="test", credentials=AnonymousCredentials(), client_options={"api_endpoint": endpoint})
+
+
+def gcs_keys(endpoint: str, bucket: str) -> list[str]:
+    """Every object name in ``bucket``, sorted."""
+    return sorted(b.name for b in gcs_admin(endpoint).list_blobs(bucket))
+
+
+@pytest.fixture()
+def gcs_bucket(gcs_env):
+    """A fresh bucket on the emulator: yields ``gs://<name>``; its objects and it deleted afterwards."""
+    name = f"booster-test-{uuid.uuid4().hex[:12]}"
+    client = gcs_admin(gcs_env)
+    client.create_bucket(name)
+    try:
+        yield f"gs://{name}"
+    finally:
+        bucket = client.bucket(name)
+        for blob in client.list_blobs(name):
+            blob.delete()
+        bucket.delete()

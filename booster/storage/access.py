@@ -12,7 +12,7 @@ from booster.storage.errors import StorageError
 from booster.storage.files import remove
 from booster.storage.filesystems import filesystem
 from booster.storage.location import is_remote, join, normalize
-from booster.storage.messages import translate
+from booster.storage.messages import fs_errors, translate
 
 
 def _nearest_existing(path: str) -> str:
@@ -46,7 +46,7 @@ def check_access(location: str, write: bool = True) -> None:
     bucket = path.split("/", 1)[0]
     try:
         info = filesystem_.get_file_info(bucket)
-    except OSError as err:
+    except fs_errors() as err:
         raise translate(err, loc, "checking") from None
     if info.type == fs.FileType.NotFound:
         raise StorageError(f"{loc}: the bucket '{bucket}' does not exist (create it, or fix the bucket name)")

@@ -8,7 +8,10 @@ concurrent writers exactly one succeeds. The same primitive on each filesystem:
   target — a hard link fails with ``EEXIST`` when the target exists, atomically — and the folder is fsynced;
 * ``s3://``: ``PutObject`` with ``If-None-Match: *`` (boto3); ``412 PreconditionFailed`` means it exists.
   ``409 ConditionalRequestConflict`` (a concurrent conditional write in flight) is retried;
-* ``gs://``: an upload with ``if_generation_match=0`` (google-cloud-storage), ``412`` when it exists.
+* ``gs://``: one upload with ``if_generation_match=0`` (google-cloud-storage, :mod:`booster.storage.gcs_client`);
+  ``412 Precondition Failed`` means it exists. A failed attempt is retried for a few seconds; a retry of an
+  attempt whose answer was lost reads False for an object this call wrote (as on S3), which a lease survives
+  (the next acquire finds its own record).
 
 The object is whole when it appears (a single PUT, or a linked, fsynced file), so a reader never sees half a
 marker. Used for done markers, commit records and lease generations (``lease.py``).
@@ -87,16 +90,15 @@ def _create_s3(loc: str, bucket: str, key: str, data: bytes) -> bool:
 
 
 def _create_gcs(loc: str, bucket: str, key: str, data: bytes) -> bool:
+    from booster.storage.gcs_client import call_options, client_errors, gcs_client
+
+    errors = client_errors(loc)
+    from google.api_core.exceptions import PreconditionFailed
+
     try:
-        from google.api_core.exceptions import GoogleAPIError, PreconditionFailed
-        from google.cloud import storage as gcs
-    except ImportError:
-        raise StorageError(f"{loc}: gs:// commits need google-cloud-storage (pip install google-cloud-storage)") \
-            from None
-    try:
-        gcs.Client().bucket(bucket).blob(key).upload_from_string(data, if_generation_match=0)
+        gcs_client().bucket(bucket).blob(key).upload_from_string(data, if_generation_match=0, **call_options())
         return True
     except PreconditionFailed:
         return False
-    except GoogleAPIError as err:
+    except errors as err:
         raise translate(err, loc, "creating") from None

@@ -29,8 +29,8 @@ from typing import BinaryIO, Iterator
 
 from booster.storage.errors import StorageError
 from booster.storage.filesystems import filesystem
-from booster.storage.location import is_remote, normalize, scheme
-from booster.storage.messages import translate
+from booster.storage.location import GCS_SCHEMES, is_remote, normalize, scheme
+from booster.storage.messages import fs_errors, translate
 
 SPOOL_IN_MEMORY_BYTES = 64 << 20  # a remote write below this size is buffered in memory, above it on local disk
 TMP_MARK = ".tmp-"
@@ -135,7 +135,7 @@ def info(location: str) -> Info:
     filesystem_, path = filesystem(loc)
     try:
         found = filesystem_.get_file_info(path)
-    except OSError as err:
+    except fs_errors() as err:
         raise translate(err, loc, "looking up") from None
     if found.type == fs.FileType.NotFound:
         return MISSING
@@ -162,12 +162,13 @@ def size(location: str) -> int:
         if info.size is None:
             raise FileNotFoundError(2, "no such object", loc)
         return int(info.size)
-    except OSError as err:
+    except fs_errors() as err:
         raise translate(err, loc, "reading the size of") from None
 
 
 def list_dir(location: str) -> list[Entry]:
-    """The folder's direct children, sorted by name; [] when the folder does not exist."""
+    """The folder's direct children, sorted by name; [] when the folder does not exist. On GCS through
+    google-cloud-storage (:func:`booster.storage.gcs_client.list_folder`: pyarrow's listing leaves out folders)."""
     loc = normalize(location)
     try:
         if not is_remote(loc):
@@ -182,11 +183,16 @@ def list_dir(location: str) -> list[Entry]:
                         continue
                     out.append(Entry(e.name, 0 if e.is_dir() else st.st_size, e.is_dir(), st.st_mtime))
             return sorted(out, key=lambda e: e.name)
+        if scheme(loc) in GCS_SCHEMES:
+            from booster.storage.gcs_client import list_folder
+
+            bucket, key = _bucket_key(loc)
+            return sorted((Entry(*child) for child in list_folder(loc, bucket, key)), key=lambda e: e.name)
         from pyarrow import fs
 
         filesystem_, path = filesystem(loc)
         infos = filesystem_.get_file_info(fs.FileSelector(path, recursive=False, allow_not_found=True))
-    except OSError as err:
+    except fs_errors() as err:
         raise translate(err, loc, "listing") from None
     out = []
     for info in infos:
@@ -206,7 +212,7 @@ def read_bytes(location: str) -> bytes:
         filesystem_, path = filesystem(loc)
         with filesystem_.open_input_stream(path, compression=None) as f:  # the bytes as stored
             return f.read()
-    except OSError as err:
+    except fs_errors() as err:
         raise translate(err, loc, "reading") from None
 
 
@@ -224,7 +230,7 @@ def open_input(location: str):
             return pa.OSFile(loc, "rb")
         filesystem_, path = filesystem(loc)
         return filesystem_.open_input_file(path)
-    except OSError as err:
+    except fs_errors() as err:
         raise translate(err, loc, "opening") from None
 
 
@@ -239,7 +245,7 @@ def write_bytes(location: str, data: bytes) -> None:
         filesystem_, path = filesystem(loc)
         with filesystem_.open_output_stream(path, compression=None) as f:
             f.write(data)
-    except OSError as err:
+    except fs_errors() as err:
         raise translate(err, loc, "writing") from None
 
 
@@ -279,7 +285,7 @@ def open_output(location: str) -> Iterator[BinaryIO]:
             filesystem_, path = filesystem(loc)
             with filesystem_.open_output_stream(path, compression=None) as out:
                 shutil.copyfileobj(spool, out, 8 << 20)
-        except OSError as err:
+        except fs_errors() as err:
             raise translate(err, loc, "writing") from None
 
 
@@ -294,7 +300,8 @@ def makedirs(location: str) -> None:
         raise translate(err, loc, "creating the folder") from None
 
 
-def _s3_bucket_key(loc: str) -> tuple[str, str]:
+def _bucket_key(loc: str) -> tuple[str, str]:
+    """``(bucket, key)`` of a remote location."""
     bucket, _, key = loc.partition("://")[2].partition("/")
     return bucket, key
 
@@ -315,7 +322,8 @@ def _removing(loc: str, missing_ok: bool, what: str) -> Iterator[None]:
 
 
 def remove(location: str, missing_ok: bool = True) -> None:
-    """Remove one file or object. On S3 through boto3: pyarrow's delete leaves an empty "folder" marker object."""
+    """Remove one file or object. On S3 through boto3: pyarrow's delete leaves an empty "folder" marker object
+    (pyarrow's GCS delete leaves none)."""
     loc = normalize(location)
     with _removing(loc, missing_ok, "file"):
         if not is_remote(loc):
@@ -326,7 +334,7 @@ def remove(location: str, missing_ok: bool = True) -> None:
         if scheme(loc) == "s3":
             from booster.storage.s3_client import s3_client
 
-            bucket, key = _s3_bucket_key(loc)
+            bucket, key = _bucket_key(loc)
             s3_client().delete_object(Bucket=bucket, Key=key)
             return
         filesystem_, path = filesystem(loc)
@@ -334,22 +342,31 @@ def remove(location: str, missing_ok: bool = True) -> None:
 
 
 def remove_tree(location: str, missing_ok: bool = True) -> None:
-    """Remove a folder and everything under it (on S3: every object under the prefix, no marker left)."""
+    """Remove a folder and everything under it: on object storage every object under the prefix, folder marker
+    objects included and none left behind (S3 through boto3, GCS through google-cloud-storage); the bucket itself
+    stays, also when ``location`` is a bare bucket."""
     loc = normalize(location)
     with _removing(loc, missing_ok, "folder"):
         if not is_remote(loc):
             shutil.rmtree(loc)
             return
+        if not missing_ok and not exists(loc):
+            raise FileNotFoundError(2, "no such folder", loc)
         if scheme(loc) == "s3":
             from booster.storage.s3_client import s3_client
 
             client = s3_client()
-            bucket, key = _s3_bucket_key(loc)
+            bucket, key = _bucket_key(loc)
             prefix = key.rstrip("/") + "/" if key else ""
             for page in client.get_paginator("list_objects_v2").paginate(Bucket=bucket, Prefix=prefix):
                 objects = [{"Key": o["Key"]} for o in page.get("Contents", [])]
                 if objects:
                     client.delete_objects(Bucket=bucket, Delete={"Objects": objects, "Quiet": True})
+            return
+        if scheme(loc) in GCS_SCHEMES:
+            from booster.storage.gcs_client import delete_prefix
+
+            delete_prefix(loc, *_bucket_key(loc))
             return
         filesystem_, path = filesystem(loc)
         filesystem_.delete_dir(path)

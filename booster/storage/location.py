@@ -13,6 +13,8 @@ from booster.storage.errors import StorageError
 
 #: schemes pyarrow.fs opens that are not the local disk
 REMOTE_SCHEMES = ("s3", "gs", "gcs", "hdfs", "abfs", "abfss")
+#: the schemes of Google Cloud Storage
+GCS_SCHEMES = ("gs", "gcs")
 
 
 def scheme(location: str | os.PathLike) -> str:

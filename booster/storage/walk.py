@@ -4,7 +4,8 @@ every folder below it.
 * local: ``os.walk`` itself (symlinks to folders listed but not entered; errors, a missing folder included, end
   the walk quietly);
 * object storage: one recursive listing of the prefix (S3: a paginated ``ListObjectsV2``, 1000 keys a request,
-  instead of a request per folder), grouped by folder. A missing prefix yields nothing.
+  instead of a request per folder), grouped by folder. The folders are those of the keys (GCS's listing names
+  no folders, S3's does) and any folder marker objects. A missing prefix yields nothing.
 
 Either way the caller may prune or reorder ``dir_names`` in place to steer the walk, as with ``os.walk``.
 Folder locations are strings (:func:`booster.storage.location.join` of the top and the relative folder).
@@ -17,7 +18,7 @@ from typing import Iterator
 
 from booster.storage.filesystems import filesystem
 from booster.storage.location import is_remote, join, normalize
-from booster.storage.messages import translate
+from booster.storage.messages import fs_errors, translate
 
 Step = tuple[str, list[str], list[str]]
 
@@ -45,21 +46,31 @@ def _remote_children(loc: str) -> dict[str, tuple[list[str], list[str]]] | None:
         infos = filesystem_.get_file_info(fs.FileSelector(base, recursive=True, allow_not_found=True))
         if not infos and filesystem_.get_file_info(base).type != fs.FileType.Directory:
             return None  # no such prefix (an existing one with no keys below it is an empty folder)
-    except OSError as err:
+    except fs_errors() as err:
         raise translate(err, loc, "listing") from None
     children: dict[str, tuple[list[str], list[str]]] = {"": ([], [])}
+
+    def folder(rel: str) -> tuple[list[str], list[str]]:
+        """The entry of folder ``rel``, made (and named in its parent's dir names) when first seen."""
+        if rel not in children:
+            parent, _, name = rel.rpartition("/")
+            folder(parent)[0].append(name)
+            children[rel] = ([], [])
+        return children[rel]
+
     prefix = base.rstrip("/") + "/"
-    for info in sorted(infos, key=lambda i: i.path):
+    for info in infos:
         rel = info.path[len(prefix):] if info.path.startswith(prefix) else ""
         if not rel:
             continue
-        folder, _, name = rel.rpartition("/")
-        dirs, files = children.setdefault(folder, ([], []))
         if info.type == fs.FileType.Directory:
-            dirs.append(name)
-            children.setdefault(rel, ([], []))
+            folder(rel)
         else:
-            files.append(name)
+            parent, _, name = rel.rpartition("/")
+            folder(parent)[1].append(name)
+    for dirs, files in children.values():
+        dirs.sort()
+        files.sort()
     return children
 
 

@@ -62,3 +62,14 @@ def test_a_joining_driver_hands_its_storage_and_tracking_login_to_the_job_but_no
     # a submitted job's runtime env holds them already (booster submit), and Ray refuses the same key twice
     assert joined_runtime_env({**shell, JOB_CONFIG_ENV: "{}"}) == {}
     assert joined_runtime_env({"HOME": "/h"}) == {}  # nothing to hand on: Ray reuses idle workers
+
+
+def test_a_gcs_jobs_workers_get_the_emulator_endpoint_and_project_but_not_a_local_key_file_path():
+    from booster.runtime.remote_env import remote_env
+
+    shell = {"STORAGE_EMULATOR_HOST": "http://10.0.0.9:9023", "GOOGLE_CLOUD_PROJECT": "p",
+             "GOOGLE_APPLICATION_CREDENTIALS": "/home/me/key.json", "AWS_ACCESS_KEY_ID": "k", "HOME": "/h"}
+    # a key file path names a file on this machine: a node without it would fail to load it instead of using its
+    # own service account
+    assert remote_env(shell) == {"STORAGE_EMULATOR_HOST": "http://10.0.0.9:9023", "GOOGLE_CLOUD_PROJECT": "p",
+                                 "AWS_ACCESS_KEY_ID": "k"}

@@ -1,5 +1,6 @@
 """booster.storage.lock.locked: no lost update among concurrent read-modify-writes, on the local disk (flock)
-and on a real S3 API (a waited-for Lease); a dead holder's lease is taken over once it expires."""
+and on a real S3 API and a GCS emulator (a waited-for Lease); a dead holder's lease is taken over once it
+expires."""
 
 from __future__ import annotations
 
@@ -10,13 +11,19 @@ import pytest
 
 from booster import storage
 from booster.storage.lock import locked
+from tests.storage.test_storage import BUCKET_FIXTURES
 
 
-@pytest.fixture(params=["local", "s3"])
+@pytest.fixture(params=["local", "s3", "gs"])
 def root(request, tmp_path):
     if request.param == "local":
         return str(tmp_path)
-    return request.getfixturevalue("s3_bucket") + "/prefix"
+    return request.getfixturevalue(BUCKET_FIXTURES[request.param]) + "/prefix"
+
+
+@pytest.fixture(params=["s3", "gs"])
+def bucket(request):
+    return request.getfixturevalue(BUCKET_FIXTURES[request.param])
 
 
 @pytest.mark.timeout(120)
@@ -44,8 +51,8 @@ def test_concurrent_increments_under_the_lock_lose_nothing(root):
 
 
 @pytest.mark.timeout(60)
-def test_a_dead_holders_lease_is_taken_over_after_it_expires(s3_bucket):
-    lock = f"{s3_bucket}/.x.lock"
+def test_a_dead_holders_lease_is_taken_over_after_it_expires(bucket):
+    lock = f"{bucket}/.x.lock"
     storage.Lease.acquire(lock, owner="dead-host:1:gone", ttl_s=1.0)  # never released: its holder "died"
     t = time.monotonic()
     with locked(lock, ttl_s=30.0):

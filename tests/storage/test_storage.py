@@ -1,5 +1,6 @@
-"""booster.storage on the local disk and on a real S3 API (moto server): the same calls, the same results;
-whole-or-absent writes; exclusive creates with one winner; leases; one-line errors for bad locations."""
+"""booster.storage on the local disk, on a real S3 API (moto server) and on a GCS JSON API (gcp-storage-emulator):
+the same calls, the same results; whole-or-absent writes; exclusive creates with one winner; leases; one-line
+errors for bad locations. GCS-only behaviour is in test_gcs.py."""
 
 from __future__ import annotations
 
@@ -17,16 +18,19 @@ import pytest
 
 from booster import storage
 from booster.storage.filesystems import clear_cache
-from tests.storage_fixtures import bucket_keys, free_port
+from tests.storage_fixtures import bucket_keys, free_port, gcs_keys
+
+#: the fixture of a fresh bucket, per scheme
+BUCKET_FIXTURES = {"s3": "s3_bucket", "gs": "gcs_bucket"}
 
 
-@pytest.fixture(params=["local", "s3"])
+@pytest.fixture(params=["local", "s3", "gs"])
 def root(request, tmp_path):
-    """A folder on each filesystem: a tmp dir, or a fresh moto bucket."""
+    """A folder on each filesystem: a tmp dir, a fresh moto bucket, or a fresh bucket on the GCS emulator."""
     if request.param == "local":
         return str(tmp_path / "root")
     clear_cache()
-    return request.getfixturevalue("s3_bucket") + "/prefix"
+    return request.getfixturevalue(BUCKET_FIXTURES[request.param]) + "/prefix"
 
 
 # ------------------------------------------------------------------------------------------- locations
@@ -214,6 +218,8 @@ def test_access_check_writes_nothing(root):
     if root.startswith("s3://"):
         endpoint = os.environ["AWS_ENDPOINT_URL"]
         assert bucket_keys(endpoint, root[5:].split("/")[0]) == []
+    if root.startswith("gs://"):
+        assert gcs_keys(os.environ["STORAGE_EMULATOR_HOST"], root[5:].split("/")[0]) == []
 
 
 def test_access_check_names_a_read_only_folder(tmp_path):

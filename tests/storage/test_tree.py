@@ -1,5 +1,6 @@
-"""booster.storage.TreePath: the same answers on a local folder and on the same files in a (moto) bucket; local
-answers are pathlib's; a listed remote child knows its kind without a request; walk, info and local_file."""
+"""booster.storage.TreePath: the same answers on a local folder and on the same files in a bucket (moto's S3, the
+GCS emulator); local answers are pathlib's; a listed remote child knows its kind without a request; walk, info and
+local_file."""
 
 from __future__ import annotations
 
@@ -11,7 +12,8 @@ import pytest
 from booster import storage
 from booster.storage.filesystems import clear_cache
 from booster.workflow.staging import upload_tree
-from tests.storage_fixtures import s3_client
+from tests.storage.test_storage import BUCKET_FIXTURES
+from tests.storage_fixtures import gcs_admin, s3_client
 
 FILES = ["a/000001_10.png", "a/000001_11.png", "a/000002_10.png", "a/.hidden_10.png", "b/c/z.pfm",
          "b/c/d/e/deep.txt", "b-x/y.png", "f.tar.gz", "noext", "a/sub_10.png/inner.txt"]
@@ -26,12 +28,12 @@ def _local_tree(tmp_path: Path) -> Path:
     return root
 
 
-@pytest.fixture()
-def trees(tmp_path, s3_bucket):
-    """(local TreePath, remote TreePath) holding the same files."""
+@pytest.fixture(params=["s3", "gs"])
+def trees(request, tmp_path):
+    """(local TreePath, remote TreePath) holding the same files, on each object store."""
     clear_cache()
     local = _local_tree(tmp_path)
-    uri = f"{s3_bucket}/data/tree"
+    uri = f"{request.getfixturevalue(BUCKET_FIXTURES[request.param])}/data/tree"
     assert upload_tree(local, uri) == len(FILES)
     return storage.TreePath(local), storage.TreePath(uri)
 
@@ -113,7 +115,7 @@ def test_local_answers_are_pathlibs_and_strings_are_absolute_paths(tmp_path, mon
 @pytest.mark.timeout(60)
 def test_a_listed_remote_child_knows_its_kind_without_a_request(trees, monkeypatch):
     _, remote = trees
-    assert str(remote).startswith("s3://") and repr(remote) == f"TreePath({str(remote)!r})"
+    assert str(remote).startswith(("s3://", "gs://")) and repr(remote) == f"TreePath({str(remote)!r})"
     with pytest.raises(ValueError, match="absolute"):
         remote / "/etc"
     children = list((remote / "a").iterdir()) + list(remote.glob("*"))
@@ -132,10 +134,15 @@ def test_a_listed_remote_child_knows_its_kind_without_a_request(trees, monkeypat
 
 
 @pytest.mark.timeout(60)
-def test_info_and_local_file_on_both_filesystems(trees, s3_env):
+def test_info_and_local_file_on_both_filesystems(trees):
     local, remote = trees
-    bucket, _, key = str(remote).removeprefix("s3://").partition("/")
-    stored = s3_client(s3_env).get_object(Bucket=bucket, Key=f"{key}/f.tar.gz")["Body"].read()
+    sch, _, rest = str(remote).partition("://")
+    bucket, _, key = rest.partition("/")
+    name = f"{key}/f.tar.gz"
+    if sch == "s3":
+        stored = s3_client(os.environ["AWS_ENDPOINT_URL"]).get_object(Bucket=bucket, Key=name)["Body"].read()
+    else:
+        stored = gcs_admin(os.environ["STORAGE_EMULATOR_HOST"]).bucket(bucket).blob(name).download_as_bytes()
     assert stored == b"x" * 8  # as given: pyarrow would gzip a ".gz" name on the way in (and unzip it on the way out)
     for root in (local, remote):
         assert storage.info(root / "f.tar.gz") == storage.Info("file", 8)
