@@ -54,11 +54,14 @@ services:
       MLFLOW_TRACKING_PASSWORD: ${MLFLOW_ADMIN_PASSWORD:?set MLFLOW_ADMIN_PASSWORD in mlflow.env}
       MLFLOW_SERVER_ENABLE_JOB_EXECUTION: "false"   # no job-runner workers (~1.6 GiB saved)
       MLFLOW_DISABLE_TELEMETRY: "true"
+    # auth_cache_ttl_seconds: MLflow checks the password hash (scrypt) on every request unless it caches a good
+    # login; measured here, about 0.3 s of server CPU per request, 81 s for a tiny two-node demo's 277 requests
+    # (docs/notes/cluster.md). 60 s of cache: a changed password is honoured everywhere within a minute.
     command:
       - /bin/sh
       - -c
       - >-
-        mkdir -p /auth && printf '[mlflow]\ndefault_permission = READ\ndatabase_uri = %s\nadmin_username = admin\nadmin_password = %s\n'
+        mkdir -p /auth && printf '[mlflow]\ndefault_permission = READ\ndatabase_uri = %s\nadmin_username = admin\nadmin_password = %s\nauth_cache_ttl_seconds = 60\n'
         "$$MLFLOW_BACKEND_STORE_URI" "$$MLFLOW_TRACKING_PASSWORD" > /auth/basic_auth.ini &&
         mlflow server --app-name basic-auth --host 0.0.0.0 --port 5000
         --backend-store-uri "$$MLFLOW_BACKEND_STORE_URI"

@@ -297,3 +297,27 @@ def test_the_rayjob_is_bounded_and_carries_its_commit():
     assert strict_yaml.load(job["spec"]["runtimeEnvYAML"])["env_vars"][GIT_COMMIT_ENV] == "GIT_COMMIT"
     readme = (INFRA / "README.md").read_text()
     assert 's/GIT_COMMIT/$(git rev-parse HEAD)/' in readme  # the docs say how it is filled in
+
+
+def test_the_compose_servers_auth_config_is_what_mlflow_reads(tmp_path, monkeypatch):
+    """The basic_auth.ini the compose server writes at start, rendered by sh as the container does and read by
+    MLflow's own config reader: the admin login comes from the environment, and good logins are cached (without
+    the cache every request re-checks the scrypt hash, ~0.3 s of server CPU each: docs/notes/cluster.md)."""
+    import subprocess
+
+    from mlflow.server.auth.config import read_auth_config
+
+    script = _load("mlflow/docker-compose.yaml")["services"]["mlflow"]["command"][2]
+    render = next(part for part in script.split("&&") if "printf" in part)
+    ini = tmp_path / "basic_auth.ini"
+    render = render.replace("$$", "$").replace("/auth/basic_auth.ini", shlex.quote(str(ini)))  # compose's $$ is $
+    env = {"PATH": "/usr/bin:/bin", "MLFLOW_BACKEND_STORE_URI": f"sqlite:///{tmp_path / 'auth.db'}",
+           "MLFLOW_TRACKING_PASSWORD": "pw-from-env"}
+    subprocess.run(["/bin/sh", "-c", render], env=env, check=True, timeout=30)
+    monkeypatch.setenv("MLFLOW_AUTH_CONFIG_PATH", str(ini))
+    monkeypatch.delenv("MLFLOW_AUTH_ADMIN_PASSWORD", raising=False)
+    monkeypatch.delenv("MLFLOW_AUTH_ADMIN_USERNAME", raising=False)
+    conf = read_auth_config()
+    assert (conf.admin_username, conf.admin_password) == ("admin", "pw-from-env")
+    assert conf.database_uri == env["MLFLOW_BACKEND_STORE_URI"] and conf.default_permission == "READ"
+    assert conf.auth_cache_ttl_seconds > 0

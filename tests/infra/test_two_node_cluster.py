@@ -157,7 +157,7 @@ def test_submitted_demo_on_s3_keeps_its_tracking_on_two_nodes(s3_bucket, s3_env,
     aws = {k: v for k, v in os.environ.items() if k.startswith("AWS_")}  # s3_env: the moto server's
     auth_ini = tmp_path / "basic_auth.ini"
     auth_ini.write_text(f"[mlflow]\ndefault_permission = READ\ndatabase_uri = sqlite:///{tmp_path / 'auth.db'}\n"
-                        f"admin_username = admin\nadmin_password = {PASSWORD}\n")
+                        f"admin_username = admin\nadmin_password = {PASSWORD}\nauth_cache_ttl_seconds = 60\n")
     server = MlflowServer(tmp_path / "mlflow", app_name="basic-auth", artifacts=f"{s3_bucket}/mlflow",
                           env={**aws, "MLFLOW_S3_ENDPOINT_URL": s3_env, "MLFLOW_AUTH_CONFIG_PATH": str(auth_ini),
                                "MLFLOW_FLASK_SERVER_SECRET_KEY": "test-secret-key"})
