@@ -13,12 +13,13 @@ WORKDIR /home/ray/booster
 # dependencies first (a cached layer that only changes with pyproject.toml / the constraints): torch is the
 # version the tests ran (constraints/tested.txt) in its CUDA build (PyPI's Linux x86_64 torch wheel is the
 # CUDA one), then the package's own dependency list and extras installed from pyproject.toml against an
-# empty package: fast (numba), sd (diffusers), server (mlflow[auth], psycopg2, boto3 for infra/mlflow).
+# empty package: fast (numba), sd (diffusers), server (mlflow[auth], psycopg2, boto3 for infra/mlflow), gcs
+# (google-cloud-storage, for gs:// outputs and commits).
 COPY --chown=ray:users pyproject.toml setup.py README.md ./
 COPY --chown=ray:users constraints ./constraints
 RUN pip install --no-cache-dir -c constraints/tested.txt "torch==2.13.0" && \
     mkdir -p booster workflows && touch booster/__init__.py workflows/__init__.py && \
-    pip install --no-cache-dir -c constraints/tested.txt ".[server,sd,fast]" "ray[data,train,default]==2.61.0" && \
+    pip install --no-cache-dir -c constraints/tested.txt ".[server,sd,fast,gcs]" "ray[data,train,default]==2.61.0" && \
     pip uninstall -y booster && rm -rf booster workflows build *.egg-info
 
 # the package, its workflows (workflows/*.yaml, shipped as the data package booster.workflows) included

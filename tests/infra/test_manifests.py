@@ -93,7 +93,13 @@ def test_dockerfile_installs_the_package_and_its_runtime_dependencies():
     dockerfile = (INFRA / "docker" / "Dockerfile").read_text()
     assert "COPY --chown=ray:users pyproject.toml setup.py README.md ./" in dockerfile
     # pyproject's
-    assert re.search(r'pip install --no-cache-dir -c constraints/tested.txt "\.\[[a-z,]+\]" ', dockerfile)
+    extras = re.search(r'pip install --no-cache-dir -c constraints/tested.txt "\.\[([a-z,]+)\]" ', dockerfile)
+    assert extras, dockerfile
+    import tomllib
+
+    declared = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["optional-dependencies"]
+    # what the cluster's jobs use: the tracking server's clients, SD, the fast kernels, gs:// storage
+    assert {"server", "sd", "fast", "gcs"} <= set(extras.group(1).split(",")) <= set(declared)
     import torch
 
     tested_torch = torch.__version__.split("+")[0]  # the CUDA build of the torch the tests run
