@@ -19,10 +19,13 @@ choices: PNG level and filter for the images, and the float32 maps raw or compre
 
 ``--uri s3://BUCKET/PREFIX`` measures instead the first size written to the local disk against the same on S3
 (a moto server it starts, benchmarks/moto_s3.py), alternating: the plain loop's write throughput, the Ray
-pipeline's steady rate (goal: S3 at most 10 % slower), and the resume start-up at --resume-n tiny samples.
+pipeline's steady rate with each writer (goal: S3 at most 10 % slower), and the resume start-up at --resume-n
+tiny samples. ``--server-core`` puts the moto server on the last core and the benchmark (its Ray cluster
+included) on the others, local and S3 runs alike: on a cluster the S3 service runs on no worker's core, and
+without this the server's request handling is taken out of the generation's own CPU.
 
 Usage: OMP_NUM_THREADS=1 .venv/bin/python benchmarks/generate.py [--n 256] [--sizes 240x320,480x640]
-       [--repeats 1] [--cpus-per-worker 0.25] [--encode] [--models] [--uri s3://bench/gen]
+       [--repeats 1] [--cpus-per-worker 0.25] [--encode] [--models] [--uri s3://bench/gen [--server-core]]
 """
 
 from __future__ import annotations
@@ -197,12 +200,12 @@ def bench_size(tmp: Path, n: int, h: int, w: int, repeats: int, cpus_per_worker:
 
 
 def bench_uri(tmp: Path, uri: str, n: int, h: int, w: int, cpus_per_worker: float, shard_size: int,
-              repeats: int, resume_n: int, with_ray: bool = True, server=None) -> None:
+              repeats: int, resume_n: int, with_ray: bool = True, server=None, workers: int = 2) -> None:
     """The same generation into a local folder and into ``uri`` (S3 on the moto server), in one run: the plain
-    loop (write throughput), the Ray pipeline's steady rate (2 workers, the fill actors writing), and the
-    resume start-up (ManifestAssembler open: manifest, then each listed shard's size and ids) at ``resume_n``
-    tiny samples. Local and S3 runs alternate, ``repeats`` times. ``server``: the moto process, whose CPU
-    time per image is reported (on this machine it shares the cores with the pipeline; a real S3 does not)."""
+    loop (write throughput), the Ray pipeline's steady rate (``workers`` fill actors, each writer of
+    :data:`WRITERS`), and the resume start-up (ManifestAssembler open: manifest, then each listed shard's size
+    and ids) at ``resume_n`` tiny samples. Local and S3 runs alternate, ``repeats`` times. ``server``: the moto
+    process, whose CPU time per image is reported (a real S3's is spent on no worker's core)."""
     from moto_s3 import server_cpu_s
     from store_read import tiny_rows
 
@@ -231,15 +234,18 @@ def bench_uri(tmp: Path, uri: str, n: int, h: int, w: int, cpus_per_worker: floa
             put("plain loop (images/s)", name, n / wall)
             put("plain loop: write (MB/s)", name, store_bytes(out) / st["write"] / 1e6)
             put("plain loop: write + commit (ms/image)", name, (st["write"] + st["commit (manifest)"]) / n * 1e3)
-        for j, (name, base) in enumerate(targets.items() if with_ray else ()):
+        for j, (wr, (name, base)) in enumerate((wr, t) for wr in WRITERS for t in targets.items()):
+            if not with_ray:
+                break
             cpu0 = server_cpu_s(server) if server is not None else 0.0
-            s = ray_run(items, cfg, f"{base}-ray-{r}", 2, "fill_worker", warm=r == 0 and j == 0)
-            if server is not None:  # the S3 server shares this machine's cores with the pipeline
-                put("ray, 2 workers: S3 server CPU (ms/image)", name, (server_cpu_s(server) - cpu0) / n * 1e3)
-            put("ray, 2 workers: steady (images/s)", name, s["steady"])
-            put("ray, 2 workers: start-up to first shard (s)", name, s["first_result_s"])
-            put("ray, 2 workers: writing (ms/image, wall)", name, s["write_s"] / n * 1e3)
-            put("ray, 2 workers: writing (ms/image, writer CPU)", name, s["write_cpu_s"] / n * 1e3)
+            s = ray_run(items, cfg, f"{base}-ray-{wr}-{r}", workers, wr, warm=r == 0 and j == 0)
+            ray_key = f"ray, {workers} worker{'s' * (workers > 1)}, writer {wr}"
+            if server is not None and name == "s3":
+                put(f"{ray_key}: S3 server CPU (ms/image)", name, (server_cpu_s(server) - cpu0) / n * 1e3)
+            put(f"{ray_key}: steady (images/s)", name, s["steady"])
+            put(f"{ray_key}: start-up to first shard (s)", name, s["first_result_s"])
+            put(f"{ray_key}: writing (ms/image, wall)", name, s["write_s"] / n * 1e3)
+            put(f"{ray_key}: writing (ms/image, writer CPU)", name, s["write_cpu_s"] / n * 1e3)
     tiny = tiny_rows(resume_n)
     for name, base in targets.items():
         out = f"{base}-tiny"
@@ -263,13 +269,14 @@ def bench_uri(tmp: Path, uri: str, n: int, h: int, w: int, cpus_per_worker: floa
     print(f"  {'figure':46s} {'local':>10s} {'s3':>10s} {'s3/local':>9s}")
     for k, v in fig.items():
         pick = min if k.endswith("(s)") or "ms/image" in k else max
-        a, b = pick(v["local"]), pick(v["s3"])
-        ratio = f"{b / a:9.2f}" if a else f"{'-':>9s}"  # the local disk has no S3 server CPU
-        print(f"  {k:46s} {a:10.2f} {b:10.2f} {ratio}")
-    key = "ray, 2 workers: steady (images/s)" if with_ray else "plain loop (images/s)"
-    slow = 1 - max(fig[key]["s3"]) / max(fig[key]["local"])
-    print(f"  S3 slows the {'steady Ray' if with_ray else 'plain loop'} generation rate by {slow:.1%} "
-          "(goal: at most 10 %)")
+        a = pick(v["local"]) if "local" in v else None  # the local disk has no S3 server CPU
+        b = pick(v["s3"])
+        ratio = f"{b / a:9.2f}" if a else f"{'-':>9s}"
+        print(f"  {k:60s} {a if a is not None else float('nan'):10.2f} {b:10.2f} {ratio}")
+    keys = [k for k in fig if k.endswith("steady (images/s)")] if with_ray else ["plain loop (images/s)"]
+    for key in keys:
+        slow = 1 - max(fig[key]["s3"]) / max(fig[key]["local"])
+        print(f"  S3 slows the {key.rsplit(':', 1)[0]} rate by {slow:.1%} (goal: at most 10 %)")
 
 
 def encode_choices(h: int = 480, w: int = 640, n: int = 6) -> None:
@@ -388,6 +395,8 @@ def main() -> int:
                     "a moto server it starts (write throughput, Ray steady rate, resume start-up)")
     ap.add_argument("--resume-n", type=int, default=10_000, help="samples of the resume start-up figure (--uri)")
     ap.add_argument("--no-ray", action="store_true", help="with --uri: the plain loop and resume figures only")
+    ap.add_argument("--server-core", action="store_true",
+                    help="with --uri: the S3 server on the last core, the benchmark and its Ray cluster on the rest")
     ap.add_argument("--encode", action="store_true", help="also measure the encode choices")
     ap.add_argument("--models", action="store_true",
                     help="also time Depth Anything V2-S and one SD-2 inpainting UNet step on CPU (slow, ~4 GB)")
@@ -402,10 +411,19 @@ def main() -> int:
 
         try:
             with moto_for(args.uri) as server:
-                ray.init(num_cpus=2, include_dashboard=False, configure_logging=False, log_to_driver=False)
+                cores = sorted(os.sched_getaffinity(0))
+                if args.server_core:
+                    if len(cores) < 2:
+                        raise SystemExit("--server-core needs at least 2 cores")
+                    os.sched_setaffinity(server.pid, {cores[-1]})
+                    cores = cores[:-1]
+                    os.sched_setaffinity(0, set(cores))  # Ray's processes, started below, inherit it
+                    print(f"S3 server on core {os.sched_getaffinity(server.pid)}, the benchmark on cores {cores}")
+                ray.init(num_cpus=min(2, len(cores)), include_dashboard=False, configure_logging=False,
+                         log_to_driver=False)
                 h, w = (int(v) for v in args.sizes.split(",")[0].split("x"))
                 bench_uri(tmp, args.uri, args.n, h, w, args.cpus_per_worker, args.shard_size, args.repeats,
-                          args.resume_n, with_ray=not args.no_ray, server=server)
+                          args.resume_n, with_ray=not args.no_ray, server=server, workers=min(2, len(cores)))
                 ray.shutdown()
             print(f"load average at the end: {os.getloadavg()}")
         finally:

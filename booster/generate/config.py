@@ -90,15 +90,22 @@ class ActorPoolSize(Config):
         return self
 
 
-def actor_pool_strategy(pool: ActorPoolSize):
+def actor_pool_strategy(pool: ActorPoolSize, calls_per_actor: int = 1):
     """The Ray Data compute strategy of a stage's actor pool: a fixed ``size`` when min == max, else an
-    autoscaling pool between ``min_size`` and ``max_size`` (Ray 2.61's ``ActorPoolStrategy``)."""
+    autoscaling pool between ``min_size`` and ``max_size`` (Ray 2.61's ``ActorPoolStrategy``).
+
+    ``calls_per_actor`` > 1 lets that many calls run at once in each actor, in threads (Ray's
+    ``max_concurrent_calls_per_actor`` with ``enable_true_multi_threading``): an actor that writes its own shards
+    then computes the next batch while the last one uploads (the upload waits on the network, not on the GIL).
+    The actor's ``__call__`` must be safe to run in two threads at once."""
     import ray.data
 
     lo, hi = pool.pool_size
+    threads = {} if calls_per_actor == 1 else {"max_concurrent_calls_per_actor": int(calls_per_actor),
+                                               "enable_true_multi_threading": True}
     if lo == hi:
-        return ray.data.ActorPoolStrategy(size=lo)
-    return ray.data.ActorPoolStrategy(min_size=lo, max_size=hi)
+        return ray.data.ActorPoolStrategy(size=lo, **threads)
+    return ray.data.ActorPoolStrategy(min_size=lo, max_size=hi, **threads)
 
 
 class DepthConfig(ActorPoolSize):

@@ -64,3 +64,16 @@ def test_autoscaling_pool_of_one_to_two_actors_completes(ray_session):
     ds = ray.data.range(16, override_num_blocks=8).map_batches(
         _Double, batch_size=2, compute=actor_pool_strategy(pool), num_cpus=0.5)
     assert sorted(r["id"] for r in ds.take_all()) == [2 * i for i in range(16)]
+
+
+def test_a_writing_fill_actor_runs_two_calls_at_once_and_an_sd_one_a_single_call():
+    """Ray runs ``calls_per_actor`` calls of one actor in threads at once (the upload of a shard overlaps the
+    next batch's compute); one call at a time stays the default, and what an SD fill gets."""
+    from booster.generate.fanout import WRITING_CALLS
+
+    cfg = _gen(inpaint={"method": "telea", "workers": 2})
+    one = actor_pool_strategy(cfg.inpaint)
+    assert not one.enable_true_multi_threading and one.max_concurrent_calls_per_actor in (None, 1)
+    two = actor_pool_strategy(cfg.inpaint, calls_per_actor=WRITING_CALLS)
+    assert WRITING_CALLS == 2 and two.enable_true_multi_threading and two.max_concurrent_calls_per_actor == 2
+    assert (two.min_size, two.max_size) == (2, 2)
