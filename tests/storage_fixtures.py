@@ -25,6 +25,8 @@ GCS, on ``gcp-storage-emulator`` (``tests/gcs_emulator.py``: its own process, in
   and the bucket afterwards. ``gcs_keys(endpoint, bucket)`` lists a bucket's object names.
 
 The emulator checks no credentials, so refused Google credentials cannot be shown on it.
+
+``one_line_error(capsys, uri, *words)``: the command's stderr is one line naming ``uri`` and holding each word.
 """
 
 from __future__ import annotations
@@ -40,6 +42,15 @@ from pathlib import Path
 import pytest
 
 GCS_EMULATOR = Path(__file__).resolve().parent / "gcs_emulator.py"
+
+
+def one_line_error(capsys, uri: str, *words: str) -> str:
+    """What the command wrote to stderr: one line that names ``uri`` and holds each of ``words``."""
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and uri in err, err
+    for w in words:
+        assert w in err, err
+    return err
 
 
 def free_port() -> int:

@@ -44,3 +44,22 @@ def assert_same(a: StereoSample, b: StereoSample) -> None:
         # bit-exact, NaN payloads and signed zeros included
         assert x.tobytes() == y.tobytes(), name
     assert a.provenance == b.provenance
+
+
+def assert_reads_back_like_the_local_store(uri: str, local: str, n: int) -> None:
+    """The store at ``uri`` (a bucket) reads back through the torch Dataset exactly as the store at ``local``
+    (the same command's output on the local disk): ``n`` samples, the same ids in the same order, every tensor
+    equal; its checksums verify."""
+    import torch
+
+    from booster.data.store import StereoStore
+    from booster.data.torch_dataset import StereoTorchDataset
+
+    remote, here = StereoTorchDataset(uri), StereoTorchDataset(str(local))
+    assert len(remote) == len(here) == n
+    for i in range(n):
+        a, b = remote[i], here[i]
+        assert a["id"] == b["id"] == f"procedural/s0-{i:06d}"
+        for k in ("left", "right", "disp", "valid", "mono", "has_mono"):
+            assert torch.equal(a[k], b[k]), (i, k)
+    assert StereoStore(uri, check_sha256=True).verify() == []

@@ -15,8 +15,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from tests.data.helpers import assert_same, procedural
-from tests.storage_fixtures import bucket_keys, free_port
+from tests.data.helpers import assert_reads_back_like_the_local_store, assert_same, procedural
+from tests.storage_fixtures import bucket_keys, free_port, one_line_error
 
 REPO = Path(__file__).resolve().parents[2]
 SIZE = ["--height", "32", "--width", "48", "--max-disp", "8"]
@@ -33,11 +33,7 @@ def _bucket(uri: str) -> str:
 @pytest.mark.timeout(120)
 def test_ingest_to_s3_verifies_and_reads_back_the_same_samples_as_a_local_store(s3_bucket, s3_env, tmp_path,
                                                                                   monkeypatch, capsys):
-    import torch
-
     from booster.cli import main
-    from booster.data.store import StereoStore
-    from booster.data.torch_dataset import StereoTorchDataset
 
     cwd = tmp_path / "cwd"
     cwd.mkdir()
@@ -54,14 +50,7 @@ def test_ingest_to_s3_verifies_and_reads_back_the_same_samples_as_a_local_store(
     out = capsys.readouterr().out
     assert "all 3 shard checksums match" in out and f"store        {uri}" in out and "orphans" not in out
 
-    remote, local = StereoTorchDataset(uri), StereoTorchDataset(str(tmp_path / "local"))
-    assert len(remote) == len(local) == 8
-    for i in range(8):
-        a, b = remote[i], local[i]
-        assert a["id"] == b["id"] == f"procedural/s0-{i:06d}"
-        for k in ("left", "right", "disp", "valid", "mono", "has_mono"):
-            assert torch.equal(a[k], b[k]), (i, k)
-    assert StereoStore(uri, check_sha256=True).verify() == []
+    assert_reads_back_like_the_local_store(uri, str(tmp_path / "local"), 8)
     from booster.train.data import open_store  # a train config's store path is the same URI
 
     assert [s.id for s in open_store(uri)] == sorted(f"procedural/s0-{i:06d}" for i in range(8))
@@ -188,14 +177,6 @@ def test_two_concurrent_assemblers_on_s3_list_every_shard_once_and_lose_no_entry
     assert st.orphans() == []
 
 
-def _one_line_error(capsys, uri: str, *words: str) -> str:
-    err = capsys.readouterr().err.strip()
-    assert "\n" not in err and uri in err, err
-    for w in words:
-        assert w in err, err
-    return err
-
-
 @pytest.mark.timeout(60)
 def test_a_missing_bucket_is_one_line_exit_2_and_nothing_is_written(s3_env, tmp_path, monkeypatch, capsys):
     from booster.cli import main
@@ -203,9 +184,9 @@ def test_a_missing_bucket_is_one_line_exit_2_and_nothing_is_written(s3_env, tmp_
     monkeypatch.chdir(tmp_path)
     uri = "s3://no-such-bucket-for-booster/store"
     assert main(_ingest_argv(uri, 2)) == 2
-    _one_line_error(capsys, uri, "bucket", "does not exist")
+    one_line_error(capsys, uri, "bucket", "does not exist")
     assert main(["info", uri]) == 2
-    _one_line_error(capsys, uri, "does not exist")
+    one_line_error(capsys, uri, "does not exist")
     assert list(tmp_path.iterdir()) == []
 
 
@@ -219,7 +200,7 @@ def test_refused_credentials_are_one_line_exit_2_and_nothing_is_written(s3_bucke
     with_auth = request.getfixturevalue("s3_refuses_credentials")  # after the bucket exists
     assert with_auth == s3_env
     assert main(_ingest_argv(uri, 2)) == 2
-    _one_line_error(capsys, uri, "access denied", "AWS_ACCESS_KEY_ID")
+    one_line_error(capsys, uri, "access denied", "AWS_ACCESS_KEY_ID")
     from moto import settings
 
     settings.INITIAL_NO_AUTH_ACTION_COUNT = float("inf")  # look with a key the server accepts again
@@ -237,7 +218,7 @@ def test_an_unreachable_endpoint_gives_up_within_seconds_in_one_line(s3_env, tmp
     t = time.monotonic()
     assert main(_ingest_argv(uri, 2)) == 2
     elapsed = time.monotonic() - t
-    _one_line_error(capsys, uri, "cannot reach", "AWS_ENDPOINT_URL")
+    one_line_error(capsys, uri, "cannot reach", "AWS_ENDPOINT_URL")
     assert elapsed < 20, f"took {elapsed:.1f} s to give up"
     assert list(tmp_path.iterdir()) == []
 
@@ -262,5 +243,5 @@ def test_pseudo_label_refuses_a_remote_store_in_one_line_and_writes_nothing(s3_b
     assert main(_ingest_argv(uri, 2)) == 0
     before = bucket_keys(s3_env, _bucket(s3_bucket))
     assert main(["pseudo-label", uri, "--no-progress"]) == 2
-    _one_line_error(capsys, uri, "local copy")
+    one_line_error(capsys, uri, "local copy")
     assert bucket_keys(s3_env, _bucket(s3_bucket)) == before and list(tmp_path.iterdir()) == []

@@ -14,7 +14,8 @@ import pytest
 
 from booster import storage
 from booster.storage.filesystems import clear_cache
-from tests.storage_fixtures import free_port, gcs_admin, gcs_keys
+from tests.data.helpers import assert_reads_back_like_the_local_store
+from tests.storage_fixtures import free_port, gcs_admin, gcs_keys, one_line_error
 
 SIZE = ["--height", "32", "--width", "48", "--max-disp", "8"]
 
@@ -25,14 +26,6 @@ def _ingest_argv(out: str, n: int) -> list[str]:
 
 def _bucket(uri: str) -> str:
     return uri.partition("://")[2].split("/", 1)[0]
-
-
-def _one_line_error(capsys, uri: str, *words: str) -> str:
-    err = capsys.readouterr().err.strip()
-    assert "\n" not in err and uri in err, err
-    for w in words:
-        assert w in err, err
-    return err
 
 
 # ------------------------------------------------------------------------------------------- the emulator
@@ -129,11 +122,7 @@ def test_remove_tree_leaves_no_object_and_no_marker_and_keeps_the_bucket(gcs_buc
 @pytest.mark.timeout(120)
 def test_ingest_to_gcs_reads_back_the_same_ids_and_arrays_as_a_local_store(gcs_bucket, gcs_env, tmp_path,
                                                                            monkeypatch, capsys):
-    import torch
-
     from booster.cli import main
-    from booster.data.store import StereoStore
-    from booster.data.torch_dataset import StereoTorchDataset
 
     cwd = tmp_path / "cwd"
     cwd.mkdir()
@@ -149,14 +138,7 @@ def test_ingest_to_gcs_reads_back_the_same_ids_and_arrays_as_a_local_store(gcs_b
     out = capsys.readouterr().out
     assert "all 4 shard checksums match" in out and f"store        {uri}" in out and "orphans" not in out
 
-    remote, local = StereoTorchDataset(uri), StereoTorchDataset(str(tmp_path / "local"))
-    assert len(remote) == len(local) == 12
-    for i in range(12):
-        a, b = remote[i], local[i]
-        assert a["id"] == b["id"] == f"procedural/s0-{i:06d}"
-        for k in ("left", "right", "disp", "valid", "mono", "has_mono"):
-            assert torch.equal(a[k], b[k]), (i, k)
-    assert StereoStore(uri, check_sha256=True).verify() == []
+    assert_reads_back_like_the_local_store(uri, str(tmp_path / "local"), 12)
     assert list(cwd.iterdir()) == []  # nothing under the working directory (no folder named "gs:")
 
 
@@ -168,9 +150,9 @@ def test_a_missing_bucket_is_one_line_exit_2_and_nothing_is_written(gcs_env, tmp
     monkeypatch.chdir(tmp_path)
     uri = "gs://no-such-bucket-for-booster/store"
     assert main(_ingest_argv(uri, 2)) == 2
-    _one_line_error(capsys, uri, "bucket", "does not exist")
+    one_line_error(capsys, uri, "bucket", "does not exist")
     assert main(["info", uri]) == 2
-    _one_line_error(capsys, uri, "does not exist")
+    one_line_error(capsys, uri, "does not exist")
     with pytest.raises(storage.StorageError, match=f"{uri}/DONE: creating failed: the bucket does not exist"):
         storage.create_once(f"{uri}/DONE", b"")  # through google-cloud-storage: 404 on an upload
     with pytest.raises(storage.StorageError, match=f"{uri}/x: writing failed: the bucket does not exist"):
@@ -189,7 +171,7 @@ def test_an_unreachable_endpoint_gives_up_within_seconds_in_one_line(gcs_env, tm
     t = time.monotonic()
     assert main(_ingest_argv(uri, 2)) == 2
     elapsed = time.monotonic() - t
-    _one_line_error(capsys, uri, "cannot reach the object store at http://127.0.0.1:", "STORAGE_EMULATOR_HOST")
+    one_line_error(capsys, uri, "cannot reach the object store at http://127.0.0.1:", "STORAGE_EMULATOR_HOST")
     assert elapsed < 20, f"took {elapsed:.1f} s to give up"
     t = time.monotonic()
     with pytest.raises(storage.StorageError, match=f"{uri}/DONE: creating failed: cannot reach"):
@@ -211,7 +193,7 @@ def test_an_unreadable_credentials_file_is_one_line_exit_2(tmp_path, monkeypatch
     clear_cache()
     uri = "gs://some-bucket/store"
     assert main(_ingest_argv(uri, 2)) == 2
-    _one_line_error(capsys, uri, "no usable Google credentials", "GOOGLE_APPLICATION_CREDENTIALS")
+    one_line_error(capsys, uri, "no usable Google credentials", "GOOGLE_APPLICATION_CREDENTIALS")
     with pytest.raises(storage.StorageError, match=f"{uri}/DONE: creating failed: no usable Google credentials"):
         storage.create_once(f"{uri}/DONE", b"")
     with pytest.raises(storage.StorageError, match=f"{uri}: listing failed: no usable Google credentials"):
