@@ -16,7 +16,8 @@ Modules, one concept each:
 * ``commit``      — ``create_once``: an exclusive create (local link, S3 ``If-None-Match: *``, GCS generation 0)
 * ``lease``       — a writer's exclusive, expiring claim on a folder, built on ``create_once``
 * ``s3_client``   — boto3, for conditional puts and marker-free deletes on S3
-* ``gcs_client``  — google-cloud-storage (the ``gcs`` extra), for conditional creates on GCS
+* ``gcs_client``  — google-cloud-storage (the ``gcs`` extra), for conditional creates, folder listings and
+  marker-free deletes on GCS
 * ``access``      — the pre-flight check that a location can be read or written, with one-line errors
 * ``errors``      — ``StorageError``, ``LeaseHeld``
 * ``messages``    — the translation of filesystem errors into one line that names the location and says what to do

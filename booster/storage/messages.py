@@ -27,6 +27,12 @@ def _endpoint(sch: str) -> str:
 
 
 _NO_BUCKET = "the bucket does not exist (create it, or fix the bucket name in the URI)"
+_NO_BUCKET_FRAGMENTS = ("no_such_bucket", "nosuchbucket", "bucket does not exist", "bucket not found")
+_GCS_NO_CREDENTIALS = ("no usable Google credentials: point GOOGLE_APPLICATION_CREDENTIALS at a readable "
+                       "service-account key, or run `gcloud auth application-default login` (STORAGE_EMULATOR_HOST "
+                       "for an emulator)")
+_GCS_DENIED = ("access denied: check the Google credentials (GOOGLE_APPLICATION_CREDENTIALS, gcloud's login or the "
+               "service account) and the bucket's IAM permissions")
 _UNREACHABLE = ("curlcode: 7", "curlcode: 6", "curlcode: 28", "curl error [7]", "curl error [6]", "curl error [28]",
                 "could not connect", "couldn't connect", "could not resolve", "connection refused",
                 "network_connection", "timed out", "timeout", "endpointconnectionerror", "connect timeout",
@@ -34,7 +40,7 @@ _UNREACHABLE = ("curlcode: 7", "curlcode: 6", "curlcode: 28", "curl error [7]", 
 
 #: (fragments of the message, what it means and what to do); first match wins, matched case-insensitively
 _S3_CAUSES: tuple[tuple[tuple[str, ...], str], ...] = (
-    (("no_such_bucket", "nosuchbucket", "bucket does not exist", "bucket not found"), _NO_BUCKET),
+    (_NO_BUCKET_FRAGMENTS, _NO_BUCKET),
     (("invalidaccesskeyid", "invalid_access_key_id", "signaturedoesnotmatch", "signature_does_not_match",
       "access_denied", "accessdenied", "invalidtoken",
       "expiredtoken", "forbidden", "(403)", "unauthenticated", "permission denied", "permission_denied"),
@@ -43,17 +49,13 @@ _S3_CAUSES: tuple[tuple[tuple[str, ...], str], ...] = (
     (_UNREACHABLE, "cannot reach the object store at {endpoint}: check AWS_ENDPOINT_URL and the network"),
 )
 _GCS_CAUSES: tuple[tuple[tuple[str, ...], str], ...] = (
-    (("no_such_bucket", "nosuchbucket", "bucket does not exist", "bucket not found"), _NO_BUCKET),
+    (_NO_BUCKET_FRAGMENTS, _NO_BUCKET),
     # before the unreachable ones: a failed credential lookup names the network error under it
     (("could not create a oauth2 access token", "default credentials were not found", "cannot open credentials file",
       "failed to load service account", "could not automatically determine credentials", "invalid_grant",
-      "invalid serviceaccountcredentials"),
-     "no usable Google credentials: point GOOGLE_APPLICATION_CREDENTIALS at a readable service-account key, or run "
-     "`gcloud auth application-default login` (STORAGE_EMULATOR_HOST for an emulator)"),
+      "invalid serviceaccountcredentials"), _GCS_NO_CREDENTIALS),
     (("status code: 401", "status code: 403", "unauthenticated", "permission_denied", "permission denied",
-      "forbidden", "unauthorized", "does not have storage.", "access denied", "accessdenied"),
-     "access denied: check the Google credentials (GOOGLE_APPLICATION_CREDENTIALS, gcloud's login or the "
-     "service account) and the bucket's IAM permissions"),
+      "forbidden", "unauthorized", "does not have storage.", "access denied", "accessdenied"), _GCS_DENIED),
     (_UNREACHABLE, "cannot reach the object store at {endpoint}: check STORAGE_EMULATOR_HOST and the network"),
 )
 
@@ -85,7 +87,7 @@ def _describe_gcs(err: BaseException, action: str) -> str:
     """A GCS error's cause: google-auth's errors are about credentials; others by their message, else by their
     kind (an emulator answers 404 or 403 with no text)."""
     if type(err).__module__.startswith("google.auth"):  # google-auth: no credentials, an unreadable key, a refresh
-        return _match("default credentials were not found", "gs")
+        return _GCS_NO_CREDENTIALS
     cause = _match(str(err), "gs")
     if cause is not None:
         return cause
@@ -96,7 +98,7 @@ def _describe_gcs(err: BaseException, action: str) -> str:
     if not_found:
         return "no such object or folder (check the URI; or the bucket does not exist)"
     if status in (401, 403):
-        return _match("permission_denied", "gs")
+        return _GCS_DENIED
     return describe_remote(str(err), "gs")
 
 
