@@ -183,6 +183,23 @@ class TwoNodeCluster:
                 raise TimeoutError(f"{what} did not come up in {timeout:.0f} s")
             time.sleep(2)
 
+    def working_dir_report(self, checkout: Path) -> str:
+        """What each node's unpacked job working dir (``runtime_resources/working_dir_files/_ray_pkg_*``, one
+        folder the nodes share) lacks of ``checkout``'s ``booster/*.py``, and the runtime-env agents' log lines
+        about those packages: appended to a failed job's assertion, so a job that could not import the project
+        says whether the package or the import was at fault."""
+        want = {p.relative_to(checkout) for p in (checkout / "booster").rglob("*.py")}
+        lines = []
+        for pkg in sorted(self.root.rglob("working_dir_files/_ray_pkg_*")):
+            if pkg.is_dir():
+                have = {p.relative_to(pkg) for p in (pkg / "booster").rglob("*.py")}
+                lines.append(f"{pkg.name}: {len(have)} of {len(want)} booster/*.py; "
+                             f"missing {sorted(map(str, want - have))[:10]}")
+        for log in sorted(self.root.rglob("runtime_env_agent*.log")):
+            lines += [f"{log.name}: {line}" for line in log.read_text(errors="replace").splitlines()
+                      if "_ray_pkg_" in line][-20:]
+        return "\n".join(lines) or "no unpacked working dir on the nodes"
+
     def stop(self) -> None:
         for p in (*self.replacements, self.second, self.head):
             if p is not None:

@@ -181,7 +181,7 @@ def test_submitted_demo_on_s3_keeps_its_tracking_on_two_nodes(s3_bucket, s3_env,
         said, status, logs = _submit_and_wait(cl, env, job_id, run)
         shown += [said, logs]
         print(logs[-6000:])
-        assert status == "SUCCEEDED", f"{status}\n{logs[-5000:]}"
+        assert status == "SUCCEEDED", f"{status}\n{logs[-5000:]}\n{cl.working_dir_report(ROOT)}"
         for sid in STAGES:
             assert f"✓ {sid} ran" in logs, logs[-3000:]
         placed = _node_of_stage_tasks(cl.gcs, cl.dashboard, cl.env)
@@ -201,7 +201,7 @@ def test_submitted_demo_on_s3_keeps_its_tracking_on_two_nodes(s3_bucket, s3_env,
         said, status, again = _submit_and_wait(cl, env, f"{job_id}-again", run)
         shown += [said, again]
         print(again[-1500:])
-        assert status == "SUCCEEDED", f"{status}\n{again[-5000:]}"
+        assert status == "SUCCEEDED", f"{status}\n{again[-5000:]}\n{cl.working_dir_report(ROOT)}"
         for sid in STAGES:
             assert f"= {sid} cached" in again and f"✓ {sid} ran" not in again, again[-3000:]
 
