@@ -5,8 +5,8 @@ Writes are whole-or-absent on every filesystem:
 * local: the bytes go to a hidden temporary name in the same folder (``.NAME.tmp-<uuid>``), are fsynced,
   renamed over the target (atomic on POSIX) and the folder is fsynced, so after a crash the file is either the
   old one or the new one, never a mixture, and once the call returns it survives a power loss;
-* remote: one object PUT (or a multipart upload completed on close). An object store shows an object only
-  once its upload completes, so a killed writer leaves nothing visible.
+* remote: one object PUT below 10 MB, a multipart upload completed on close above. An object store shows an
+  object only once its upload completes, so a killed writer leaves nothing visible.
 
 Bytes are stored and read as given, whatever the name: pyarrow's streams would otherwise (de)compress by the
 suffix (``.gz``, ``.bz2``, ``.zst``, ``.lz4``), so a remote ``x.gz`` would differ from the local file.
@@ -210,7 +210,12 @@ def read_bytes(location: str) -> bytes:
             with open(loc, "rb") as f:
                 return f.read()
         filesystem_, path = filesystem(loc)
-        with filesystem_.open_input_stream(path, compression=None) as f:  # the bytes as stored
+        if scheme(loc) in GCS_SCHEMES:
+            with filesystem_.open_input_stream(path, compression=None) as f:  # the bytes as stored
+                return f.read()
+        # S3: a random-access file knows its size (one HEAD) and reads it whole in one GET; the input
+        # stream's read() would GET it in 256 KB ranges (20 requests for a 4.8 MB shard)
+        with filesystem_.open_input_file(path) as f:
             return f.read()
     except fs_errors() as err:
         raise translate(err, loc, "reading") from None

@@ -78,7 +78,10 @@ def _env_credentials() -> tuple[str, str, str | None] | None:
 def _s3(bucket: str, endpoint: str | None, region: str | None, credentials: tuple[str, str, str | None] | None):
     from pyarrow import fs
 
-    kwargs = dict(connect_timeout=CONNECT_TIMEOUT_S, request_timeout=REQUEST_TIMEOUT_S,
+    # allow_delayed_open: an output stream opens no multipart upload until a part's worth (10 MB) is written, so
+    # an object below that is one PutObject on close instead of three requests (create, part, complete); a
+    # missing bucket or a refused key is then reported on close, which every write here is inside of
+    kwargs = dict(connect_timeout=CONNECT_TIMEOUT_S, request_timeout=REQUEST_TIMEOUT_S, allow_delayed_open=True,
                   retry_strategy=fs.AwsStandardS3RetryStrategy(max_attempts=MAX_ATTEMPTS))
     if credentials:  # explicit, so a pickled copy (Ray) carries them to processes without this environment
         kwargs.update(access_key=credentials[0], secret_key=credentials[1], session_token=credentials[2])
