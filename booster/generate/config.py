@@ -250,10 +250,16 @@ class GenerateConfig(Config):
         "rows it has just encoded: no hand-off of the encoded bytes, the write on the worker's own core), "
         "'tasks' (separate CPU tasks after the fill), 'auto' (tasks after SD, so an accelerator never waits on "
         "a disk; the fill worker otherwise)")
+    writer_calls: int = Field(
+        4, ge=1, le=16, description="calls each fill actor that writes its own shards runs at once, in threads "
+        "(not SD): while some upload a shard, another computes. Synchronous, a shard's upload to S3 stalls the "
+        "actor; 2 hid a quarter of that wait here, 4 nearly all of it (docs/notes/cluster.md). Each call holds "
+        "one shard of rows in memory")
 
     #: worker counts and batch sizes of depth/inpaint live (and are listed) in those sub-configs
     EXECUTION_FIELDS: ClassVar[tuple[str, ...]] = ("cpus_per_worker", "gpus_per_worker", "batch_size",
-                                                   "accelerator_resource", "cpu_resource", "writer")
+                                                   "accelerator_resource", "cpu_resource", "writer",
+                                                   "writer_calls")
 
     def content_hash(self, length: int = 16) -> str:
         """Hash of the fields that decide the samples (:meth:`result_dump`: no worker counts or batch sizes

@@ -97,9 +97,6 @@ def preflight_models(cfg: GenerateConfig) -> None:
                                   f"give a local directory, allow downloads, or use {alt}") from None
 
 
-#: calls at once in a fill actor that writes its own shards (writer ``fill_worker``): the upload of one shard
-#: overlaps the compute of the next; synchronous, a shard on S3 cost 10 ms an image of waiting (docs/notes/cluster.md)
-WRITING_CALLS = 2
 _MARKER = 0.001  # amount of a custom resource a stage asks for: it only says which nodes may run the stage
 
 
@@ -108,6 +105,13 @@ def fill_worker_writes(cfg: GenerateConfig) -> bool:
     if cfg.writer == "auto":
         return cfg.inpaint.method != "sd"
     return cfg.writer == "fill_worker"
+
+
+def fill_actor_calls(cfg: GenerateConfig) -> int:
+    """Calls each inpaint actor runs at once: ``writer_calls`` for a classical fill that writes its own shards
+    (while some upload, another computes), else 1 (never SD: a diffusers pipeline's scheduler keeps per-call
+    state; and an actor that writes nothing has no upload to hide)."""
+    return cfg.writer_calls if fill_worker_writes(cfg) and cfg.inpaint.method != "sd" else 1
 
 
 def placement(cfg: GenerateConfig, accelerator: bool) -> dict:
@@ -160,11 +164,8 @@ def build_dataset(todo: list[dict], cfg: GenerateConfig, donor_ref, out: str, st
     sd = cfg.inpaint.method == "sd"
     writes = fill_worker_writes(cfg)
     write_to = {"out_dir": str(out), "store_hash": store_hash}
-    # a classical fill actor that writes its shards runs two calls at once: one computes while the other uploads
-    # (never SD: a diffusers pipeline's scheduler keeps per-call state, so one call at a time)
-    calls = WRITING_CALLS if writes and not sd else 1
     ds = ds.map_batches(InpaintStage, batch_size=cfg.shard_size if writes else bs,
-                        compute=actor_pool_strategy(cfg.inpaint, calls_per_actor=calls),
+                        compute=actor_pool_strategy(cfg.inpaint, calls_per_actor=fill_actor_calls(cfg)),
                         num_cpus=cfg.cpus_per_worker, num_gpus=gpus if sd else 0.0,
                         fn_constructor_kwargs={"cfg_json": cj, "proc_shape": proc_shape, "donor_items": donor_ref,
                                                "write_to": write_to if writes else None},

@@ -9,6 +9,7 @@ import pytest
 from booster.config import parse_config
 from booster.errors import ConfigError
 from booster.generate.config import GenerateConfig, PseudoLabelConfig, actor_pool_strategy
+from booster.generate.fanout import fill_actor_calls
 
 
 def _gen(**over) -> GenerateConfig:
@@ -66,14 +67,17 @@ def test_autoscaling_pool_of_one_to_two_actors_completes(ray_session):
     assert sorted(r["id"] for r in ds.take_all()) == [2 * i for i in range(16)]
 
 
-def test_a_writing_fill_actor_runs_two_calls_at_once_and_an_sd_one_a_single_call():
+def test_a_writing_fill_actor_runs_several_calls_at_once_and_an_sd_one_a_single_call():
     """Ray runs ``calls_per_actor`` calls of one actor in threads at once (the upload of a shard overlaps the
     next batch's compute); one call at a time stays the default, and what an SD fill gets."""
-    from booster.generate.fanout import WRITING_CALLS
-
     cfg = _gen(inpaint={"method": "telea", "workers": 2})
     one = actor_pool_strategy(cfg.inpaint)
     assert not one.enable_true_multi_threading and one.max_concurrent_calls_per_actor in (None, 1)
-    two = actor_pool_strategy(cfg.inpaint, calls_per_actor=WRITING_CALLS)
-    assert WRITING_CALLS == 2 and two.enable_true_multi_threading and two.max_concurrent_calls_per_actor == 2
+    assert cfg.writer_calls == 4  # the default: a shard's upload to S3 hidden behind three others' compute
+    two = actor_pool_strategy(cfg.inpaint, calls_per_actor=cfg.writer_calls)
+    assert two.enable_true_multi_threading and two.max_concurrent_calls_per_actor == 4
     assert (two.min_size, two.max_size) == (2, 2)
+    assert fill_actor_calls(cfg) == 4
+    assert fill_actor_calls(_gen(inpaint={"method": "telea"}, writer_calls=2)) == 2
+    assert fill_actor_calls(_gen(inpaint={"method": "telea"}, writer="tasks")) == 1  # nothing to upload
+    assert fill_actor_calls(_gen(inpaint={"method": "sd"}, writer="fill_worker")) == 1  # SD: one call at a time
