@@ -46,10 +46,11 @@ def assert_same(a: StereoSample, b: StereoSample) -> None:
     assert a.provenance == b.provenance
 
 
-def assert_reads_back_like_the_local_store(uri: str, local: str, n: int) -> None:
+def assert_reads_back_like_the_local_store(uri: str, local: str, n: int, ordered: bool = True) -> None:
     """The store at ``uri`` (a bucket) reads back through the torch Dataset exactly as the store at ``local``
-    (the same command's output on the local disk): ``n`` samples, the same ids in the same order, every tensor
-    equal; its checksums verify."""
+    (the same command's output on the local disk): ``n`` samples, the same ids in the same order (``ordered``;
+    else the same ids, paired by id: shards written by several Ray workers are listed in the order they
+    finished), every tensor equal; its checksums verify."""
     import torch
 
     from booster.data.store import StereoStore
@@ -57,9 +58,12 @@ def assert_reads_back_like_the_local_store(uri: str, local: str, n: int) -> None
 
     remote, here = StereoTorchDataset(uri), StereoTorchDataset(str(local))
     assert len(remote) == len(here) == n
+    mine = {here[i]["id"]: here[i] for i in range(n)}
+    assert sorted(mine) == [f"procedural/s0-{i:06d}" for i in range(n)]
     for i in range(n):
-        a, b = remote[i], here[i]
-        assert a["id"] == b["id"] == f"procedural/s0-{i:06d}"
+        a = remote[i]
+        b = here[i] if ordered else mine[a["id"]]
+        assert a["id"] == b["id"] == (f"procedural/s0-{i:06d}" if ordered else a["id"])
         for k in ("left", "right", "disp", "valid", "mono", "has_mono"):
             assert torch.equal(a[k], b[k]), (i, k)
     assert StereoStore(uri, check_sha256=True).verify() == []

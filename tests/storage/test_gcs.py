@@ -6,6 +6,7 @@ listings, a store written end to end, and the one-line errors."""
 
 from __future__ import annotations
 
+import os
 import pickle
 import sys
 import time
@@ -140,6 +141,45 @@ def test_ingest_to_gcs_reads_back_the_same_ids_and_arrays_as_a_local_store(gcs_b
 
     assert_reads_back_like_the_local_store(uri, str(tmp_path / "local"), 12)
     assert list(cwd.iterdir()) == []  # nothing under the working directory (no folder named "gs:")
+
+
+@pytest.fixture()
+def ray_reaching_gcs(gcs_env, monkeypatch):
+    """The shared local Ray cluster (conftest ``ray_session``'s settings), its job runtime env what a driver that
+    joins a cluster gives it (:func:`booster.runtime.ray_session.joined_runtime_env` of this environment). The
+    cluster is started without the emulator's variable in its own environment, so its workers reach the emulator
+    only if the Google variables are among those forwarded. A cluster started with another runtime env is
+    restarted once with this one."""
+    import ray
+
+    from booster.runtime.ray_session import joined_runtime_env
+
+    runtime_env = joined_runtime_env(dict(os.environ))["runtime_env"]
+    assert runtime_env["env_vars"]["STORAGE_EMULATOR_HOST"] == gcs_env
+    if ray.is_initialized() and dict(ray.get_runtime_context().runtime_env.get("env_vars") or {}) != \
+            runtime_env["env_vars"]:
+        ray.shutdown()
+    if not ray.is_initialized():
+        monkeypatch.delenv("STORAGE_EMULATOR_HOST")  # the raylet and its workers inherit this process's env
+        ray.init(num_cpus=4, include_dashboard=False, log_to_driver=False, configure_logging=False,
+                 object_store_memory=512 * 1024 * 1024, runtime_env=runtime_env)
+        monkeypatch.setenv("STORAGE_EMULATOR_HOST", gcs_env)
+    return ray
+
+
+@pytest.mark.ray
+@pytest.mark.timeout(300)
+def test_ingest_on_ray_workers_writes_the_store_to_gcs(gcs_bucket, gcs_env, ray_reaching_gcs, tmp_path, capsys):
+    """Two Ray workers decode, check and write the shards into the bucket (``--workers 2``); the store reads back
+    as the same command's local store."""
+    from booster.cli import main
+
+    uri = f"{gcs_bucket}/stores/on-ray"
+    assert main([*_ingest_argv(uri, 12), "--workers", "2"]) == 0, capsys.readouterr().err
+    assert main(_ingest_argv(str(tmp_path / "local"), 12)) == 0
+    keys = gcs_keys(gcs_env, _bucket(gcs_bucket))
+    assert "stores/on-ray/manifest.json" in keys and sum(k.endswith(".parquet") for k in keys) >= 2, keys
+    assert_reads_back_like_the_local_store(uri, str(tmp_path / "local"), 12, ordered=False)
 
 
 # ---------------------------------------------------------------------------------------- one-line errors
