@@ -253,8 +253,9 @@ class GenerateConfig(Config):
     writer_calls: int = Field(
         4, ge=1, le=16, description="calls each fill actor that writes its own shards runs at once, in threads "
         "(not SD): while some upload a shard, another computes. Synchronous, a shard's upload to S3 stalls the "
-        "actor; 2 hid a quarter of that wait here, 4 nearly all of it (docs/notes/cluster.md). Each call holds "
-        "one shard of rows in memory")
+        "actor; 2 hid a quarter of that wait here, 4 nearly all of it (docs/notes/cluster.md). Memory: each call "
+        "holds one shard of decoded rows, so an actor holds writer_calls x shard_size samples; lower one of them "
+        "for large images on a small node")
 
     #: worker counts and batch sizes of depth/inpaint live (and are listed) in those sub-configs
     EXECUTION_FIELDS: ClassVar[tuple[str, ...]] = ("cpus_per_worker", "gpus_per_worker", "batch_size",
