@@ -73,17 +73,23 @@ def moto_endpoint():
         server.stop()
 
 
-@pytest.fixture()
-def s3_env(moto_endpoint, monkeypatch) -> str:
-    """The AWS environment of a client of the moto server; returns the endpoint URL."""
-    monkeypatch.setenv("AWS_ENDPOINT_URL", moto_endpoint)
+def point_aws_env_at(endpoint: str, monkeypatch) -> str:
+    """Set the standard AWS environment of a client of the moto server at ``endpoint`` (for this test); returns
+    ``endpoint``."""
+    monkeypatch.setenv("AWS_ENDPOINT_URL", endpoint)
     monkeypatch.setenv("AWS_ACCESS_KEY_ID", "testing")
     monkeypatch.setenv("AWS_SECRET_ACCESS_KEY", "testing")
     monkeypatch.setenv("AWS_DEFAULT_REGION", "us-east-1")
     monkeypatch.setenv("AWS_EC2_METADATA_DISABLED", "true")  # no instance-metadata probe for credentials
     for var in ("AWS_PROFILE", "AWS_SESSION_TOKEN", "AWS_ENDPOINT_URL_S3"):
         monkeypatch.delenv(var, raising=False)
-    return moto_endpoint
+    return endpoint
+
+
+@pytest.fixture()
+def s3_env(moto_endpoint, monkeypatch) -> str:
+    """The AWS environment of a client of the moto server; returns the endpoint URL."""
+    return point_aws_env_at(moto_endpoint, monkeypatch)
 
 
 def s3_client(endpoint: str):

@@ -58,12 +58,16 @@ def assert_reads_back_like_the_local_store(uri: str, local: str, n: int, ordered
 
     remote, here = StereoTorchDataset(uri), StereoTorchDataset(str(local))
     assert len(remote) == len(here) == n
-    mine = {here[i]["id"]: here[i] for i in range(n)}
-    assert sorted(mine) == [f"procedural/s0-{i:06d}" for i in range(n)]
+    mine = [here[i] for i in range(n)]
+    assert [s["id"] for s in mine] == [f"procedural/s0-{i:06d}" for i in range(n)]
+    by_id = {s["id"]: s for s in mine}
+    seen = []
     for i in range(n):
         a = remote[i]
-        b = here[i] if ordered else mine[a["id"]]
-        assert a["id"] == b["id"] == (f"procedural/s0-{i:06d}" if ordered else a["id"])
+        b = mine[i] if ordered else by_id[a["id"]]
+        assert a["id"] == b["id"], i
+        seen.append(a["id"])
         for k in ("left", "right", "disp", "valid", "mono", "has_mono"):
             assert torch.equal(a[k], b[k]), (i, k)
+    assert sorted(seen) == sorted(by_id)  # every local sample once in the remote store
     assert StereoStore(uri, check_sha256=True).verify() == []

@@ -14,8 +14,7 @@ import re
 import pytest
 
 from booster import storage
-from booster.storage.filesystems import clear_cache
-from tests.storage_fixtures import free_port, s3_client
+from tests.storage_fixtures import free_port, point_aws_env_at, s3_client
 
 #: one werkzeug access-log line: "PUT /bucket/key?uploads HTTP/1.1" 200
 REQUEST = re.compile(r'"([A-Z]+) /[^ ?"]*(\?[A-Za-z]+)?')
@@ -51,12 +50,7 @@ def counted_bucket(monkeypatch):
     level = log.level
     log.addHandler(counter)
     log.setLevel(logging.INFO)
-    endpoint = f"http://127.0.0.1:{port}"
-    for name, value in {"AWS_ENDPOINT_URL": endpoint, "AWS_ACCESS_KEY_ID": "testing",
-                        "AWS_SECRET_ACCESS_KEY": "testing", "AWS_DEFAULT_REGION": "us-east-1",
-                        "AWS_EC2_METADATA_DISABLED": "true"}.items():
-        monkeypatch.setenv(name, value)
-    clear_cache()
+    endpoint = point_aws_env_at(f"http://127.0.0.1:{port}", monkeypatch)
     try:
         s3_client(endpoint).create_bucket(Bucket="counted")
         counter.take()
@@ -65,7 +59,6 @@ def counted_bucket(monkeypatch):
         log.removeHandler(counter)
         log.setLevel(level)
         server.stop()
-        clear_cache()
 
 
 @pytest.mark.parametrize("size", [5, 4_800_000])  # a done marker; a 16-row shard of 240x320 samples
